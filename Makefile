@@ -1,0 +1,21 @@
+# The two quick-start commands: `make demo` and `make test`. Each does the set-up itself.
+BUILD ?= build
+
+.PHONY: setup demo test bench format clean
+setup:
+	RAYSET_BUILD_DIR=$(abspath $(BUILD)) scripts/setup.sh
+
+demo: setup
+	$(BUILD)/rayset demo -o demo-out
+
+test: setup
+	cd $(BUILD) && ctest --output-on-failure --parallel $$(nproc)
+
+bench: setup
+	$(BUILD)/bench/rayset_bench
+
+format:
+	clang-format -i $$(git ls-files '*.h' '*.cc')
+
+clean:
+	rm -rf $(BUILD)

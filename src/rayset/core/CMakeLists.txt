@@ -1,0 +1,25 @@
+rayset_library(core
+  SRCS
+    attributes.cc
+    camera.cc
+    lattice.cc
+    parallel.cc
+    progress.cc
+    rayset.cc
+    taxonomy.cc
+    io/image_io.cc
+    io/pfm.cc
+  PUBLIC_DEPS
+    Eigen3::Eigen
+    ${OpenCV_LIBS}
+    fmt::fmt
+    nlohmann_json::nlohmann_json
+    OpenMP::OpenMP_CXX
+  TESTS
+    attributes_test.cc
+    camera_test.cc
+    image_test.cc
+    lattice_test.cc
+    io/image_io_test.cc
+    io/pfm_test.cc
+)

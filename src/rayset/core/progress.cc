@@ -1,0 +1,44 @@
+#include "rayset/core/progress.h"
+
+#include <cstdio>
+
+namespace rayset {
+namespace {
+std::atomic<bool> g_progress_enabled{false};
+}  // namespace
+
+void Progress::SetEnabled(bool enabled) { g_progress_enabled = enabled; }
+
+Progress::Progress(std::string label, std::int64_t total)
+    : label_(std::move(label)),
+      total_(total > 0 ? total : 1),
+      start_(std::chrono::steady_clock::now()),
+      last_print_(start_) {}
+
+Progress::~Progress() {
+  if (printed_) Print(true);
+}
+
+void Progress::Advance(std::int64_t done) {
+  done_ += done;
+  if (!g_progress_enabled) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (now - start_ < std::chrono::seconds(1) || now - last_print_ < std::chrono::milliseconds(500))
+    return;
+  std::unique_lock lock(mutex_, std::try_to_lock);
+  if (!lock.owns_lock()) return;
+  last_print_ = now;
+  Print(false);
+}
+
+void Progress::Print(bool final) {
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const int percent = int(100 * std::min<std::int64_t>(done_, total_) / total_);
+  std::fprintf(stderr, "\r%s: %3d%% (%.1f s)%s", label_.c_str(), final ? 100 : percent, seconds,
+               final ? "\n" : "");
+  std::fflush(stderr);
+  printed_ = true;
+}
+
+}  // namespace rayset
