@@ -10,8 +10,8 @@ namespace rayset {
 AttributeChannel& AttributeStore::Add(const std::string& name, int components, float fill) {
   CheckInput(!Has(name), "attribute channel '{}' exists already", name);
   CheckInput(components > 0, "attribute channel '{}' needs components > 0", name);
-  channels_.push_back({name, components,
-                       std::vector<float>(std::size_t(num_samples_) * components, fill)});
+  channels_.push_back(
+      {name, components, std::vector<float>(std::size_t(num_samples_) * components, fill)});
   return channels_.back();
 }
 

@@ -8,9 +8,9 @@ namespace rayset {
 
 // Names of the channels the modules agree on.
 namespace channel {
-inline constexpr const char* kColor = "color";          // 3 components, linear [0, 1] RGB
-inline constexpr const char* kDepth = "depth";          // 1: distance along the ray; +inf: none
-inline constexpr const char* kNormal = "normal";        // 3: unit world normal at the hit
+inline constexpr const char* kColor = "color";         // 3 components, linear [0, 1] RGB
+inline constexpr const char* kDepth = "depth";         // 1: distance along the ray; +inf: none
+inline constexpr const char* kNormal = "normal";       // 3: unit world normal at the hit
 inline constexpr const char* kObjectId = "object_id";  // 1: scene object index; −1: none
 }  // namespace channel
 

@@ -62,7 +62,8 @@ Vec2 PinholeCamera::Undistort(const Vec2& distorted) const {
 }
 
 Vec3 PinholeCamera::PixelDirectionCam(double x, double y) const {
-  const Vec2 distorted((x - intrinsics_.cx) / intrinsics_.fx, (y - intrinsics_.cy) / intrinsics_.fy);
+  const Vec2 distorted((x - intrinsics_.cx) / intrinsics_.fx,
+                       (y - intrinsics_.cy) / intrinsics_.fy);
   const Vec2 ideal = Undistort(distorted);
   return {ideal.x(), ideal.y(), 1.0};
 }

@@ -10,7 +10,8 @@ namespace rayset {
 namespace {
 
 Intrinsics TestIntrinsics(double k1 = 0, double k2 = 0) {
-  return {.width = 640, .height = 480, .fx = 500, .fy = 510, .cx = 320, .cy = 240, .k1 = k1, .k2 = k2};
+  return {
+      .width = 640, .height = 480, .fx = 500, .fy = 510, .cx = 320, .cy = 240, .k1 = k1, .k2 = k2};
 }
 
 TEST(CameraTest, ProjectInvertsPixelRayWithDistortion) {

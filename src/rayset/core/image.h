@@ -20,7 +20,9 @@ template <typename T>
 class Image {
  public:
   Image() = default;
-  Image(int width, int height, int channels, T fill = T{}) { Allocate(width, height, channels, fill); }
+  Image(int width, int height, int channels, T fill = T{}) {
+    Allocate(width, height, channels, fill);
+  }
   // Wraps memory that `owner` keeps alive.
   Image(T* data, int width, int height, int channels, std::ptrdiff_t row_stride,
         std::shared_ptr<void> owner)
@@ -123,7 +125,8 @@ Image<T> FromMat(const cv::Mat& mat) {
 // A cv::Mat header over the image's pixels; valid while the image's buffer lives.
 template <typename T>
 cv::Mat ToMat(const Image<T>& image) {
-  return cv::Mat(image.height(), image.width(), CV_MAKETYPE(cv::DataType<T>::depth, image.channels()),
+  return cv::Mat(image.height(), image.width(),
+                 CV_MAKETYPE(cv::DataType<T>::depth, image.channels()),
                  const_cast<T*>(image.row(0)), std::size_t(image.row_stride()) * sizeof(T));
 }
 

@@ -28,7 +28,8 @@ struct Ray {
   Vec3 direction = Vec3::UnitZ();
 
   Ray() = default;
-  Ray(const Vec3& origin, const Vec3& direction) : origin(origin), direction(direction.normalized()) {}
+  Ray(const Vec3& origin, const Vec3& direction)
+      : origin(origin), direction(direction.normalized()) {}
 
   double theta() const { return Theta(direction); }
   double phi() const { return Phi(direction); }

@@ -43,8 +43,8 @@ class Rayset {
   virtual nlohmann::json ToJson() const = 0;
 
   // The forward technique's enumeration: calls `visit` for every lattice sample in order.
-  void ForEachSample(const std::function<void(std::int64_t index, const Params& u, const Ray& ray)>&
-                         visit) const;
+  void ForEachSample(
+      const std::function<void(std::int64_t index, const Params& u, const Ray& ray)>& visit) const;
 };
 
 }  // namespace rayset

@@ -1,0 +1,11 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace rayset::cli {
+
+// Each subcommand lives in its own file and adds itself (options and callback) to the app.
+// The callbacks throw rayset::InputError for bad input; main() turns that into one line on
+// stderr and exit code 2.
+
+}  // namespace rayset::cli
