@@ -8,6 +8,7 @@ rayset_library(core
     rayset.cc
     taxonomy.cc
     io/image_io.cc
+    io/transforms.cc
     io/pfm.cc
   PUBLIC_DEPS
     Eigen3::Eigen
@@ -22,4 +23,5 @@ rayset_library(core
     lattice_test.cc
     io/image_io_test.cc
     io/pfm_test.cc
+    io/transforms_test.cc
 )

@@ -88,8 +88,8 @@ namespace {
 Mat4 AxisFlipYZ() { return Eigen::Vector4d(1, -1, -1, 1).asDiagonal(); }
 }  // namespace
 
-Isometry3 WorldFromCamCvFromGl(const Mat4& world_from_cam_gl) {
-  return RigidFromMatrix(world_from_cam_gl * AxisFlipYZ(), "camera-to-world matrix");
+Isometry3 WorldFromCamCvFromGl(const Mat4& world_from_cam_gl, const std::string& what) {
+  return RigidFromMatrix(world_from_cam_gl * AxisFlipYZ(), what);
 }
 
 Mat4 WorldFromCamGlFromCv(const Isometry3& world_from_cam_cv) {

@@ -70,7 +70,9 @@ class PinholeCamera {
 // Conversions between camera-to-world matrices in the OpenGL/nerfstudio convention
 // (x right, y up, looking along −z) and the OpenCV convention used everywhere inside rayset.
 // Only the I/O code calls these.
-Isometry3 WorldFromCamCvFromGl(const Mat4& world_from_cam_gl);
+// Throws InputError, naming `what`, when the matrix is not a rigid motion.
+Isometry3 WorldFromCamCvFromGl(const Mat4& world_from_cam_gl,
+                               const std::string& what = "camera-to-world matrix");
 Mat4 WorldFromCamGlFromCv(const Isometry3& world_from_cam_cv);
 
 // A rigid motion from a 4x4 matrix; throws InputError naming `what` when the matrix is not
