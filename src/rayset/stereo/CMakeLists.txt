@@ -1,0 +1,12 @@
+rayset_library(stereo
+  SRCS
+    cost_volume.cc
+    matching_cost.cc
+    reliability_dp.cc
+    scanline_optimization.cc
+  PUBLIC_DEPS
+    rayset_core
+  TESTS
+    matching_cost_test.cc
+    reliability_dp_test.cc
+)

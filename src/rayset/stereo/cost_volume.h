@@ -1,0 +1,45 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace rayset::stereo {
+
+// Index of a disparity inside a searched range [min_disparity, min_disparity + D); kNoDisparity
+// marks a pixel without a value (not in G_s, §5.1.1).
+using DisparityIndex = std::int16_t;
+inline constexpr DisparityIndex kNoDisparity = -1;
+
+// The disparity space of a rectified pair (§5.3): one cost per match <x, d> of the left image,
+// the match of left pixel x with right pixel x − d, d = min_disparity + k. Row y holds
+// width × D floats, pixel x's D costs contiguous at [x · D]. The right view reads the same cells
+// skewed: right pixel q at disparity index k is cell (q + d, k). +inf marks a forbidden match.
+class CostVolume {
+ public:
+  CostVolume() = default;
+  CostVolume(int width, int height, int min_disparity, int num_disparities, float fill = 0);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int min_disparity() const { return min_disparity_; }
+  int num_disparities() const { return num_disparities_; }
+  int max_disparity() const { return min_disparity_ + num_disparities_ - 1; }
+
+  float* row(int y) { return data_.data() + std::size_t(y) * row_size(); }
+  const float* row(int y) const { return data_.data() + std::size_t(y) * row_size(); }
+  float* cell(int x, int y) { return row(y) + std::size_t(x) * num_disparities_; }
+  const float* cell(int x, int y) const { return row(y) + std::size_t(x) * num_disparities_; }
+  float& at(int x, int y, int k) { return cell(x, y)[k]; }
+  float at(int x, int y, int k) const { return cell(x, y)[k]; }
+  std::size_t row_size() const { return std::size_t(width_) * num_disparities_; }
+
+ private:
+  int width_ = 0;
+  int height_ = 0;
+  int min_disparity_ = 0;
+  int num_disparities_ = 0;
+  std::vector<float> data_;
+};
+
+}  // namespace rayset::stereo

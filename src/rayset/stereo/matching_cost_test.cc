@@ -1,0 +1,110 @@
+#include "rayset/stereo/matching_cost.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "rayset/core/error.h"
+
+namespace rayset::stereo {
+namespace {
+
+// A random-texture right image and the left image made from it by shifting `shift` pixels, so
+// that d = shift everywhere (columns without a source keep the texture).
+void ShiftedPair(int width, int height, int channels, int shift, ImageU8& left, ImageU8& right) {
+  std::mt19937 rng(2);
+  std::uniform_int_distribution<int> value(0, 255);
+  right = ImageU8(width, height, channels);
+  left = ImageU8(width, height, channels);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      for (int c = 0; c < channels; ++c) right.at(x, y, c) = std::uint8_t(value(rng));
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      for (int c = 0; c < channels; ++c)
+        left.at(x, y, c) = x >= shift ? right.at(x - shift, y, c) : right.at(x, y, c);
+}
+
+TEST(MatchingCostTest, TrueDisparityHasZeroCostAndOthersDoNot) {
+  ImageU8 left, right;
+  ShiftedPair(40, 6, 3, 5, left, right);
+  MatchingCostOptions options;
+  options.min_disparity = 2;
+  options.max_disparity = 9;
+  for (const Dissimilarity dissimilarity :
+       {Dissimilarity::kAbsoluteDifference, Dissimilarity::kBirchfieldTomasi}) {
+    options.dissimilarity = dissimilarity;
+    for (const int radius : {0, 1}) {
+      options.window_radius = radius;
+      const CostVolume volume = ComputeMatchingCost(left, right, options);
+      ASSERT_EQ(volume.num_disparities(), 8);
+      int wrong = 0;
+      for (int y = 0; y < 6; ++y)
+        for (int x = 12; x < 40; ++x) {
+          EXPECT_EQ(volume.at(x, y, 5 - 2), 0.0f);
+          int best = 0;
+          for (int k = 1; k < 8; ++k)
+            if (volume.at(x, y, k) < volume.at(x, y, best)) best = k;
+          wrong += best != 3;
+        }
+      // Birchfield–Tomasi per pixel may tie on random texture; any window or AD may not.
+      const bool may_tie = dissimilarity == Dissimilarity::kBirchfieldTomasi && radius == 0;
+      EXPECT_LE(wrong, may_tie ? 6 * 28 / 4 : 0) << int(dissimilarity) << " radius " << radius;
+    }
+  }
+}
+
+TEST(MatchingCostTest, BirchfieldTomasiIgnoresHalfPixelShiftsOfARamp) {
+  // A linear ramp shifted by half a pixel: |ΔI| is half a step, Birchfield–Tomasi gives 0.
+  ImageU8 left(16, 1, 1), right(16, 1, 1);
+  for (int x = 0; x < 16; ++x) {
+    right.at(x, 0) = std::uint8_t(10 * x);
+    left.at(x, 0) = std::uint8_t(10 * x - 5 + (x == 0 ? 5 : 0));
+  }
+  MatchingCostOptions options;
+  options.min_disparity = 0;
+  options.max_disparity = 2;
+  options.window_radius = 0;
+  options.dissimilarity = Dissimilarity::kBirchfieldTomasi;
+  const CostVolume bt = ComputeMatchingCost(left, right, options);
+  options.dissimilarity = Dissimilarity::kAbsoluteDifference;
+  const CostVolume ad = ComputeMatchingCost(left, right, options);
+  for (int x = 2; x < 15; ++x) {
+    EXPECT_EQ(bt.at(x, 0, 0), 0.0f) << x;
+    EXPECT_EQ(ad.at(x, 0, 0), 5.0f) << x;
+  }
+}
+
+TEST(MatchingCostTest, CostsAreTruncatedAndOutsideMatchesCostTheTruncation) {
+  ImageU8 left(10, 1, 1, 200), right(10, 1, 1, 0);
+  MatchingCostOptions options;
+  options.min_disparity = 0;
+  options.max_disparity = 4;
+  options.window_radius = 0;
+  options.truncation = 30;
+  const CostVolume volume = ComputeMatchingCost(left, right, options);
+  for (int x = 0; x < 10; ++x)
+    for (int k = 0; k < 5; ++k) EXPECT_EQ(volume.at(x, 0, k), 30.0f);
+  const ImageU8 same(10, 1, 1, 7);
+  const CostVolume outside = ComputeMatchingCost(same, same, options);
+  EXPECT_EQ(outside.at(1, 0, 1), 0.0f);
+  EXPECT_EQ(outside.at(1, 0, 2), 30.0f);  // right pixel −1
+}
+
+TEST(MatchingCostTest, RejectsBadInput) {
+  const ImageU8 a(20, 10, 3), b(21, 10, 3), grey(20, 10, 1);
+  MatchingCostOptions options;
+  options.min_disparity = 0;
+  options.max_disparity = 8;
+  EXPECT_THROW(ComputeMatchingCost(a, b, options), InputError);
+  EXPECT_THROW(ComputeMatchingCost(a, grey, options), InputError);
+  EXPECT_THROW(ComputeMatchingCost(ImageU8(), a, options), InputError);
+  options.min_disparity = 8;
+  EXPECT_THROW(ComputeMatchingCost(a, a, options), InputError);
+  options.min_disparity = 0;
+  options.max_disparity = 20;
+  EXPECT_THROW(ComputeMatchingCost(a, a, options), InputError);
+}
+
+}  // namespace
+}  // namespace rayset::stereo

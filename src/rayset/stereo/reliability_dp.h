@@ -1,0 +1,43 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "rayset/stereo/cost_volume.h"
+
+namespace rayset::stereo {
+
+// The reliability thresholding process of §5.2 on one scanline: the O(L·D) dynamic programme of
+// Fig. 5-2 with a constant discontinuity cost λ, ground control points at constant cost
+// (Fig. 5-5), and the simultaneous tracing of the best and the alternate paths that gives every
+// match on the best path its approximate reliability R' (Fig. 5-4). Appendix A bounds the true
+// reliability R of Definition 3: R' − λ ≤ R ≤ R' + λ.
+//
+// One object per thread: it keeps its work arrays between scanlines.
+class ReliabilityDp {
+ public:
+  // `costs` holds `length` pixels × `num_disparities` costs, pixel p's at [p · num_disparities]
+  // (+inf: forbidden). `ground_control`, if not null, gives per pixel a fixed disparity index or
+  // kNoDisparity. Writes the minimum-cost path (a disparity index per pixel) and each pixel's
+  // R' (+inf where no alternate path exists, e.g. at ground control points). Returns the path's
+  // cost. A pixel whose costs are all +inf is crossed as if its costs were all 0 and gets
+  // R' = −inf, so that no threshold keeps it; an infinite cost at a ground control point counts
+  // as 0.
+  float Solve(const float* costs, int length, int num_disparities, float discontinuity_cost,
+              const DisparityIndex* ground_control, DisparityIndex* path, float* reliability);
+
+ private:
+  std::vector<float> s_prev_, s_cur_;
+  std::vector<std::uint8_t> jumped_;            // T[p, d] = jumped ? m[p − 1] : d
+  std::vector<DisparityIndex> best_, second_;   // m[p], m'[p] (kNoDisparity: none)
+  std::vector<float> best_cost_, second_cost_;  // S[p, m[p]], S[p, m'[p]]
+  std::vector<float> zeros_;
+  std::vector<std::uint8_t> blocked_;  // every match of the pixel is forbidden
+};
+
+// Fig. 5-4's output rule: the partial solution keeps a match of the best path where R' is at
+// least `threshold`; other pixels get kNoDisparity.
+void ThresholdPath(const DisparityIndex* path, const float* reliability, int length,
+                   float threshold, DisparityIndex* partial);
+
+}  // namespace rayset::stereo
