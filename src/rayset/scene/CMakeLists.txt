@@ -1,0 +1,19 @@
+rayset_library(scene
+  SRCS
+    light.cc
+    material.cc
+    mesh_io.cc
+    scene.cc
+    shapes.cc
+    texture.cc
+    triangle_mesh.cc
+  PUBLIC_DEPS
+    rayset_core
+  PRIVATE_DEPS
+    embree
+    assimp::assimp
+  TESTS
+    material_test.cc
+    scene_test.cc
+    texture_test.cc
+)
