@@ -1,0 +1,18 @@
+rayset_library(edit
+  SRCS
+    distortion_filter.cc
+    filter_spec.cc
+    image_warp.cc
+    light_slab_filters.cc
+    local_reshading.cc
+    reshading_filter.cc
+  PUBLIC_DEPS
+    rayset_core
+  TESTS
+    distortion_filter_test.cc
+    filter_spec_test.cc
+    image_warp_test.cc
+    light_slab_filters_test.cc
+    reshading_filter_test.cc
+    local_reshading_test.cc
+)

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "rayset/core/image.h"
+#include "rayset/core/lattice.h"
+#include "rayset/core/ray.h"
+#include "rayset/edit/distortion_filter.h"
+
+namespace rayset::edit {
+
+// Eq. 3-12, an image warp as a distortion filter of a 2D rayset: u' = u + F_x(u, v),
+// v' = v + F_y(u, v), F the warp's velocity field over the parameter plane (coordinates 0, 1).
+class ImageWarpFilter final : public DistortionFilter {
+ public:
+  using VelocityField = std::function<Vec2(double u, double v)>;
+
+  // Throws InputError when `velocity` is empty.
+  explicit ImageWarpFilter(VelocityField velocity);
+
+  // A field sampled on a 2D lattice: `field` has (at least) 2 channels, F_x and F_y, and pixel
+  // (i, j) holds F at (u_axis.Value(i), v_axis.Value(j)); between samples it is bilinear, and
+  // beyond the border it is extended. Throws InputError when the field's size does not match
+  // the axes or it has fewer than 2 channels.
+  static ImageWarpFilter FromSampledField(const ImageF& field, const LatticeAxis& u_axis,
+                                          const LatticeAxis& v_axis);
+
+  std::string name() const override { return "warp"; }
+  int min_dimension() const override { return 2; }
+  void Apply(double* points, std::int64_t count, int dimension) const override;
+
+ private:
+  VelocityField velocity_;
+};
+
+}  // namespace rayset::edit
