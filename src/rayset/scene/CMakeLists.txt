@@ -1,9 +1,16 @@
 rayset_library(scene
   SRCS
+    camera_render.cc
+    camera_rig.cc
+    default_scene.cc
     light.cc
     material.cc
     mesh_io.cc
+    mesh_placement.cc
+    rayset_sampler.cc
     scene.cc
+    scene_json.cc
+    scene_loader.cc
     shapes.cc
     texture.cc
     triangle_mesh.cc
@@ -13,7 +20,13 @@ rayset_library(scene
     embree
     assimp::assimp
   TESTS
+    camera_render_test.cc
+    camera_rig_test.cc
+    default_scene_test.cc
     material_test.cc
+    mesh_io_test.cc
+    rayset_sampler_test.cc
+    scene_json_test.cc
     scene_test.cc
     texture_test.cc
 )

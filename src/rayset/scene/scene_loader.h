@@ -1,0 +1,26 @@
+#pragma once
+
+#include <string>
+
+#include "rayset/scene/mesh_placement.h"
+#include "rayset/scene/scene_setup.h"
+#include "rayset/scene/triangle_mesh.h"
+
+namespace rayset::scene {
+
+// A mesh shown on its own: stood on a checkered floor (placement's height and position; by
+// default 1 m tall at the origin), in front of a noise-textured back wall, with a noise-textured
+// clay material, under a sun and a point light. The view target is the mesh's centre and the
+// distance frames it.
+SceneSetup MakeMeshScene(TriangleMesh mesh, const MeshPlacement& placement,
+                         const std::string& name);
+
+// The `SCENE|MESH` argument of the command line:
+//   "" or "default"      the built-in scene (default_scene.h);
+//   a path ending .json  a scene description (scene_json.h, docs/scene.md);
+//   any other path       a mesh file (PLY, OBJ, … via assimp) shown by MakeMeshScene, stood up
+//                        with `mesh_up_axis` as its up axis.
+// Throws InputError naming the file when it is missing or malformed.
+SceneSetup LoadScene(const std::string& spec, char mesh_up_axis = 'y');
+
+}  // namespace rayset::scene
