@@ -2,9 +2,11 @@
 add_executable(rayset
   main.cc
   cli_util.cc
+  stereo.cc
+  stereo_eval.cc
 )
 target_include_directories(rayset PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(rayset PRIVATE rayset_core CLI11::CLI11 spdlog::spdlog rayset_warnings)
+target_link_libraries(rayset PRIVATE rayset_core rayset_stereo CLI11::CLI11 spdlog::spdlog rayset_warnings)
 set_target_properties(rayset PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 if(RAYSET_BUILD_TESTS)
@@ -12,6 +14,8 @@ if(RAYSET_BUILD_TESTS)
   add_executable(rayset_cli_test
     cli_test_util.cc
     cli_util_test.cc
+    stereo_test.cc
+    stereo_eval_test.cc
   )
   target_include_directories(rayset_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(rayset_cli_test PRIVATE rayset_core GTest::gtest_main rayset_warnings)

@@ -15,6 +15,9 @@ int main(int argc, char** argv) {
   app.set_help_all_flag("--help-all", "Print help for every subcommand");
   app.failure_message([](const CLI::App*, const CLI::Error& e) { return std::string(e.what()); });
 
+  rayset::cli::AddStereo(app);
+  rayset::cli::AddStereoEval(app);
+
   rayset::Progress::SetEnabled(true);
   try {
     app.parse(argc, argv);

@@ -8,4 +8,7 @@ namespace rayset::cli {
 // The callbacks throw rayset::InputError for bad input; main() turns that into one line on
 // stderr and exit code 2.
 
+void AddStereo(CLI::App& app);      // stereo.cc
+void AddStereoEval(CLI::App& app);  // stereo_eval.cc
+
 }  // namespace rayset::cli

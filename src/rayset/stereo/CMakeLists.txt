@@ -2,11 +2,16 @@ rayset_library(stereo
   SRCS
     cost_volume.cc
     matching_cost.cc
+    metrics.cc
+    relaxation.cc
     reliability_dp.cc
     scanline_optimization.cc
+    unambiguous_matching.cc
   PUBLIC_DEPS
     rayset_core
   TESTS
     matching_cost_test.cc
+    metrics_test.cc
     reliability_dp_test.cc
+    unambiguous_matching_test.cc
 )

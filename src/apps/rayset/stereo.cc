@@ -1,0 +1,105 @@
+// rayset stereo: reliability-based two-view matching (chapter 5) of a rectified pair.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/rayset/cli_util.h"
+#include "apps/rayset/subcommands.h"
+#include "rayset/core/error.h"
+#include "rayset/core/io/image_io.h"
+#include "rayset/core/io/pfm.h"
+#include "rayset/core/parallel.h"
+#include "rayset/stereo/unambiguous_matching.h"
+
+namespace rayset::cli {
+namespace {
+
+struct StereoArgs {
+  std::string left, right, output, reliability, mode = "dense";
+  stereo::DenseMatchingOptions options;
+  int threads = 0;
+};
+
+void RunStereo(const StereoArgs& args) {
+  CheckNotAnInput(args.output, {args.left, args.right});
+  if (!args.reliability.empty()) {
+    CheckNotAnInput(args.reliability, {args.left, args.right});
+    CheckInput(args.reliability != args.output, "--reliability and -o name the same file {}",
+               args.output);
+  }
+  const ImageU8 left = ReadImageRgb(args.left);
+  const ImageU8 right = ReadImageRgb(args.right);
+  CheckInput(left.width() == right.width() && left.height() == right.height(),
+             "{} is {}x{} but {} is {}x{}", args.left, left.width(), left.height(), args.right,
+             right.width(), right.height());
+  args.options.Check(left.width());
+  SetNumThreads(args.threads);
+
+  const auto start = std::chrono::steady_clock::now();
+  const stereo::StereoResult result =
+      args.mode == "dense" ? stereo::MatchDense(left, right, args.options)
+                           : stereo::MatchUnambiguous(left, right, args.options.unambiguous);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  WritePfm(args.output, result.left_disparity_px);
+  if (!args.reliability.empty()) WritePfm(args.reliability, result.left_reliability);
+
+  std::int64_t given = 0;
+  for (int y = 0; y < left.height(); ++y)
+    for (int x = 0; x < left.width(); ++x)
+      given += std::isfinite(result.left_disparity_px.at(x, y));
+  for (const stereo::StageReport& stage : result.stages)
+    std::printf("stage lambda=%g: %d iterations, %lld matches\n", stage.discontinuity_cost,
+                stage.iterations, static_cast<long long>(stage.matches));
+  std::printf("%s: %.1f%% of pixels have a disparity (%s mode, %.2f s)\n", args.output.c_str(),
+              100.0 * double(given) / (double(left.width()) * left.height()), args.mode.c_str(),
+              seconds);
+}
+
+}  // namespace
+
+void AddStereo(CLI::App& app) {
+  auto args = std::make_shared<StereoArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "stereo",
+      "Reliability-based stereo matching of a rectified pair (disparity = x_left - x_right)");
+  stereo::UnambiguousMatchingOptions& u = args->options.unambiguous;
+  cmd->add_option("LEFT", args->left, "Left image")->required();
+  cmd->add_option("RIGHT", args->right, "Right image")->required();
+  cmd->add_option("-o,--output", args->output, "Left disparity map (PFM, +inf where no value)")
+      ->required();
+  cmd->add_option("--mode", args->mode,
+                  "dense: every pixel; unambiguous: only strongly consistent reliable matches")
+      ->check(CLI::IsMember({"dense", "unambiguous"}))
+      ->capture_default_str();
+  cmd->add_option("--min-disp", u.cost.min_disparity, "Smallest disparity searched (inclusive)")
+      ->capture_default_str();
+  cmd->add_option("--max-disp", u.cost.max_disparity, "Largest disparity searched (inclusive)")
+      ->capture_default_str();
+  cmd->add_option("--reliability", args->reliability,
+                  "Also write the approximate reliability R' of each value (PFM)");
+  cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")
+      ->capture_default_str();
+  cmd->add_option("--lambdas", u.discontinuity_costs,
+                  "Discontinuity cost of each relaxation stage (§5.3.1)")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--threshold", u.reliability_threshold, "Reliability threshold (Fig. 5-4)")
+      ->capture_default_str();
+  cmd->add_option("--max-iterations", u.max_iterations_per_stage, "Iterations per stage at most")
+      ->capture_default_str();
+  cmd->add_option("--occlusion-cost", u.occlusion_cost, "Cost of occluded matches (§5.3)")
+      ->capture_default_str();
+  cmd->add_option("--window-radius", u.cost.window_radius, "Radius of the cost aggregation box")
+      ->capture_default_str();
+  cmd->add_option("--fill-lambda", args->options.fill_discontinuity_cost,
+                  "Discontinuity cost of the dense mode's filling pass")
+      ->capture_default_str();
+  cmd->callback([args] { RunStereo(*args); });
+}
+
+}  // namespace rayset::cli

@@ -1,0 +1,108 @@
+#include <cmath>
+#include <fstream>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "apps/rayset/cli_test_util.h"
+#include "apps/rayset/cli_util.h"
+#include "rayset/core/io/image_io.h"
+#include "rayset/core/io/pfm.h"
+
+namespace rayset::cli {
+namespace {
+
+// A random-dot pair with disparity 6 everywhere (the right image is the left shifted by 6).
+void WriteShiftedPair(const std::string& left_path, const std::string& right_path, int width,
+                      int height) {
+  std::mt19937 rng(9);
+  std::uniform_int_distribution<int> value(0, 255);
+  ImageU8 texture(width + 6, height, 3), left(width, height, 3), right(width, height, 3);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width + 6; ++x)
+      for (int c = 0; c < 3; ++c) texture.at(x, y, c) = std::uint8_t(value(rng));
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      for (int c = 0; c < 3; ++c) {
+        left.at(x, y, c) = texture.at(x, y, c);
+        right.at(x, y, c) = texture.at(x + 6, y, c);
+      }
+  WriteImage(left_path, left);
+  WriteImage(right_path, right);
+}
+
+class StereoCliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = testing::FreshTempDir(std::string(info->test_suite_name()) + "_" + info->name());
+    left_ = JoinPath(dir_, "left.png");
+    right_ = JoinPath(dir_, "right.png");
+    WriteShiftedPair(left_, right_, 64, 24);
+  }
+  std::string Pair() const { return left_ + " " + right_; }
+  std::string dir_, left_, right_;
+};
+
+TEST_F(StereoCliTest, DenseModeRecoversTheShift) {
+  const std::string out = JoinPath(dir_, "disp.pfm");
+  const auto result = testing::RunRayset("stereo " + Pair() + " -o " + out +
+                                         " --min-disp 0 --max-disp 15 --threads 2");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const ImageF disparity = ReadPfm(out);
+  ASSERT_EQ(disparity.width(), 64);
+  int correct = 0;
+  for (int y = 0; y < 24; ++y)
+    for (int x = 15; x < 64; ++x) correct += disparity.at(x, y) == 6.0f;
+  EXPECT_GE(correct, 49 * 24 * 95 / 100);
+}
+
+TEST_F(StereoCliTest, UnambiguousModeLeavesInfinityAndWritesReliability) {
+  const std::string out = JoinPath(dir_, "disp.pfm"), rel = JoinPath(dir_, "rel.pfm");
+  const auto result = testing::RunRayset("stereo " + Pair() + " -o " + out +
+                                         " --mode unambiguous --max-disp 15 --reliability " + rel);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const ImageF disparity = ReadPfm(out), reliability = ReadPfm(rel);
+  int given = 0, wrong = 0, unknown = 0;
+  for (int y = 0; y < 24; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const float d = disparity.at(x, y);
+      if (std::isinf(d)) {
+        ++unknown;
+        continue;
+      }
+      ++given;
+      wrong += d != 6.0f;
+      EXPECT_GE(reliability.at(x, y), 2.0f);
+    }
+  EXPECT_GT(unknown, 0);  // at least the first 6 columns have no match in the right image
+  EXPECT_GE(given, 49 * 24 * 9 / 10);
+  EXPECT_LE(wrong, given / 100);
+}
+
+TEST_F(StereoCliTest, BadInputIsOneLineAndExitCodeTwo) {
+  const std::string out = JoinPath(dir_, "disp.pfm");
+  const std::string small = JoinPath(dir_, "small.png"), empty = JoinPath(dir_, "empty.png");
+  WriteImage(small, ImageU8(32, 24, 3));
+  std::ofstream(empty).close();
+  const std::vector<std::string> bad = {
+      "stereo " + left_ + " " + small + " -o " + out,                          // sizes differ
+      "stereo " + left_ + " " + empty + " -o " + out,                          // empty file
+      "stereo " + left_ + " " + JoinPath(dir_, "missing.png") + " -o " + out,  // missing
+      "stereo " + Pair() + " -o " + out + " --min-disp 8 --max-disp 8",        // min >= max
+      "stereo " + Pair() + " -o " + out + " --min-disp 0 --max-disp 64",       // wider than image
+      "stereo " + Pair() + " -o " + left_,                                     // overwrite input
+      "stereo " + Pair() + " -o " + out + " --mode fast",                      // unknown mode
+      "stereo " + Pair() + " -o " + out + " --lambdas 0,-1",                   // negative λ
+      "stereo " + Pair(),                                                      // no output
+  };
+  for (const std::string& args : bad) {
+    const auto result = testing::RunRayset(args);
+    EXPECT_EQ(result.exit_code, 2) << args << "\n" << result.output;
+    EXPECT_EQ(testing::CountLines(result.output), 1) << args << "\n" << result.output;
+  }
+  EXPECT_EQ(ReadImageRgb(left_).width(), 64);  // the input survived
+}
+
+}  // namespace
+}  // namespace rayset::cli

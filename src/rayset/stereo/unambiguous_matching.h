@@ -1,0 +1,67 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "rayset/core/image.h"
+#include "rayset/stereo/matching_cost.h"
+
+namespace rayset::stereo {
+
+// Unambiguous two-view matching (§5.3.1): relaxation (§5.3) in stages under the strong
+// consistency constraint, with a fixed high reliability threshold and a discontinuity cost that
+// grows from stage to stage, so that support from reliable matches propagates into weakly or
+// periodically textured areas without lowering the threshold.
+struct UnambiguousMatchingOptions {
+  MatchingCostOptions cost;
+  // λ of each stage, in cost units (§5.4.2: three stages, λ = 0, 1, 2).
+  std::vector<float> discontinuity_costs = {0, 1, 2};
+  // Reliability threshold on R' (Fig. 5-4), the same in every stage (§5.4.2: 2).
+  float reliability_threshold = 2;
+  // Iterations per stage at most; a stage also ends when an iteration adds no match (§5.3.1:
+  // "normally takes three to five iterations").
+  int max_iterations_per_stage = 8;
+  // Cost given to the matches in a confirmed match's occlusion zone (§5.3, disparity-space
+  // update); the thesis gives no value. Half the truncation: an occluded pixel prefers a
+  // plausible background match to a poor one but not to a good one.
+  float occlusion_cost = 10;
+
+  // Throws InputError for an empty schedule, a negative λ or occlusion cost, or no iterations.
+  void Check(int image_width) const;
+};
+
+struct StageReport {
+  float discontinuity_cost = 0;
+  int iterations = 0;
+  std::int64_t matches = 0;  // confirmed matches in the left view after the stage
+};
+
+struct StereoResult {
+  // Disparities in pixels of the left and right images, +inf where no value.
+  ImageF left_disparity_px, right_disparity_px;
+  // Approximate reliability R' of each value (+inf at values that no alternate path contests).
+  ImageF left_reliability;
+  std::vector<StageReport> stages;
+};
+
+// The partial solution of both views; every value is strongly consistent.
+StereoResult MatchUnambiguous(const ImageU8& left, const ImageU8& right,
+                              const UnambiguousMatchingOptions& options);
+
+// Dense two-view matching: the unambiguous matches, then the rest of the left view filled by the
+// reliability DP with the unambiguous matches as ground control points (§5.2.3), whose
+// minimum-cost path reaches every pixel; the disparity space then holds the occlusion costs of
+// the confirmed matches, so occluded pixels take the background disparity.
+struct DenseMatchingOptions {
+  UnambiguousMatchingOptions unambiguous;
+  // λ of the filling pass, in cost units: larger than the last stage's, so that the fill
+  // follows the confirmed matches rather than the costs of the ambiguous pixels.
+  float fill_discontinuity_cost = 8;
+  void Check(int image_width) const;
+};
+
+// A full solution of the left view (the right view keeps its unambiguous matches only).
+StereoResult MatchDense(const ImageU8& left, const ImageU8& right,
+                        const DenseMatchingOptions& options);
+
+}  // namespace rayset::stereo
