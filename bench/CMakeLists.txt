@@ -1,1 +1,10 @@
 
+
+# Reliability DP against the O(L·D²) scanline optimisation (5.2.1): BM_ReliabilityDp/641/128 …,
+# with their ratio printed.
+add_executable(stereo_bench stereo_bench.cc)
+target_link_libraries(stereo_bench PRIVATE rayset_stereo benchmark::benchmark rayset_warnings)
+
+# Aloe density–error curves of unambiguous matching and OpenCV StereoSGBM (docs/stereo.md).
+add_executable(stereo_compare stereo_compare.cc)
+target_link_libraries(stereo_compare PRIVATE rayset_stereo rayset_warnings)
