@@ -1,4 +1,5 @@
 add_subdirectory(core)
+add_subdirectory(raysets)
 add_subdirectory(stereo)
 add_subdirectory(edit)
 add_subdirectory(render)

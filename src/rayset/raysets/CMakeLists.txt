@@ -1,0 +1,31 @@
+rayset_library(raysets
+  SRCS
+    concentric_mosaic.cc
+    factory.cc
+    geometry.cc
+    json_fields.cc
+    light_slab.cc
+    object_image.cc
+    panorama.cc
+    parallel.cc
+    perspective.cc
+    rayset_file.cc
+    spiral_texture.cc
+    strip.cc
+    strip_path.cc
+  PUBLIC_DEPS
+    rayset_core
+  TESTS
+    testing.cc
+    concentric_mosaic_test.cc
+    factory_test.cc
+    geometry_test.cc
+    light_slab_test.cc
+    object_image_test.cc
+    panorama_test.cc
+    parallel_test.cc
+    perspective_test.cc
+    rayset_file_test.cc
+    spiral_texture_test.cc
+    strip_test.cc
+)
