@@ -1,0 +1,71 @@
+#pragma once
+
+#include <limits>
+#include <vector>
+
+#include "rayset/core/attributes.h"
+#include "rayset/core/camera.h"
+#include "rayset/raysets/concentric_mosaic.h"
+#include "rayset/render/backward_rendering.h"
+
+namespace rayset {
+
+// Where concentric mosaics (Shum and He 1999) stand and how densely they sample: circles about
+// `center` in its horizontal plane (z up), radii from −R to R (a negative radius is the
+// clockwise tangent ray, Eq. 3-11's convention), one turn of tangent angles, and a vertical
+// axis v = f tan φ in pixels of a slit camera with the given vertical field of view. Samples
+// are cell centres on the radial and vertical axes.
+struct ConcentricMosaicLayout {
+  // Centre of the circles (a point in front of the built-in scene, at its view height).
+  Vec3 center = Vec3(0, -3, 0.8);
+  // Radius R of the largest circle: viewpoints within it can be rendered.
+  double radius_m = 0.5;
+  // Samples across [−R, R], around the turn, and up the slit.
+  int radial_samples = 64;
+  int angular_samples = 1440;
+  int vertical_samples = 240;
+  // Vertical field of view of the slit, in degrees.
+  double vertical_fov_deg = 50;
+
+  // Throws InputError for non-positive sizes or counts, or a field of view outside (0, 180).
+  void Check() const;
+};
+
+// The mosaic of `layout`; throws InputError when the layout is invalid.
+raysets::ConcentricMosaic MakeConcentricMosaic(const ConcentricMosaicLayout& layout);
+
+struct MosaicRenderOptions {
+  // Nearest sample instead of trilinear interpolation in (r, α, v).
+  bool nearest = false;
+  // Shum and He's constant-depth correction of the vertical coordinate: the scene is assumed
+  // this far (horizontally) from the wanted viewpoint. +inf keeps the elevation angle, the plain
+  // backward lookup, whose vertical distortion grows with the viewpoint's distance from the
+  // tangent point of each column's circle.
+  double assumed_depth_m = std::numeric_limits<double>::infinity();
+  // Colour (linear RGB) of pixels whose ray leaves the sampled region.
+  Vec3 background_rgb = Vec3::Zero();
+
+  // Throws InputError for a non-positive assumed depth or a non-finite background.
+  void Check() const;
+};
+
+// Backward column lookup of concentric mosaics (3.3.1): each pixel's ray lies in a vertical
+// plane, tangent to the circle of signed radius r at angle α (its column of the mosaics); v
+// comes from its elevation (or the constant-depth correction). Attributes are repacked as one
+// contiguous vertical slit per (r, α).
+class ConcentricMosaicRenderer {
+ public:
+  // Throws InputError when `attributes` does not match the lattice or lacks colour.
+  ConcentricMosaicRenderer(const raysets::ConcentricMosaic& mosaic,
+                           const AttributeStore& attributes);
+
+  const raysets::ConcentricMosaic& mosaic() const { return mosaic_; }
+  BackwardRendering Render(const PinholeCamera& camera, const MosaicRenderOptions& options) const;
+
+ private:
+  raysets::ConcentricMosaic mosaic_;
+  // Sample (r, α, v) at ((α · nr + r) · nv + v): RGB.
+  std::vector<float> colors_;
+};
+
+}  // namespace rayset

@@ -1,0 +1,323 @@
+#include "rayset/render/light_slab_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "rayset/core/error.h"
+#include "rayset/core/parallel.h"
+
+namespace rayset {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// One axis of an interpolation: the two samples around a continuous index and the weight of
+// the second, the index clamped to the samples first.
+struct Tap {
+  int i0, i1;
+  float w;
+};
+
+inline bool InRange(double index, int count) { return index >= -0.5 && index <= count - 0.5; }
+
+inline Tap MakeTap(double index, int count) {
+  const double c = std::clamp(index, 0.0, double(count - 1));
+  const int i0 = std::min(int(c), std::max(count - 2, 0));
+  return {i0, std::min(i0 + 1, count - 1), float(c - i0)};
+}
+
+inline int NearestIndex(double index, int count) {
+  return std::min(int(std::clamp(index, 0.0, double(count - 1)) + 0.5), count - 1);
+}
+
+// Bilinear lookup on one camera's (s, t) image of RGB floats, ns samples per row.
+inline void BilinearSt(const float* image, int ns, const Tap& s, const Tap& t, float* out) {
+  const float* r0 = image + 3 * std::int64_t(t.i0) * ns;
+  const float* r1 = image + 3 * std::int64_t(t.i1) * ns;
+  for (int k = 0; k < 3; ++k) {
+    const float top = r0[3 * s.i0 + k] + s.w * (r0[3 * s.i1 + k] - r0[3 * s.i0 + k]);
+    const float bottom = r1[3 * s.i0 + k] + s.w * (r1[3 * s.i1 + k] - r1[3 * s.i0 + k]);
+    out[k] = top + t.w * (bottom - top);
+  }
+}
+
+}  // namespace
+
+const char* ToString(SlabInterpolation interpolation) {
+  switch (interpolation) {
+    case SlabInterpolation::kNearest:
+      return "nearest";
+    case SlabInterpolation::kBilinearSt:
+      return "bilinear-st";
+    case SlabInterpolation::kQuadrilinear:
+      return "quadrilinear";
+    case SlabInterpolation::kDepthCorrected:
+      return "depth";
+  }
+  return "?";
+}
+
+SlabInterpolation ParseSlabInterpolation(const std::string& name) {
+  for (SlabInterpolation mode :
+       {SlabInterpolation::kNearest, SlabInterpolation::kBilinearSt,
+        SlabInterpolation::kQuadrilinear, SlabInterpolation::kDepthCorrected})
+    if (name == ToString(mode)) return mode;
+  throw InputError("unknown light slab interpolation '" + name +
+                   "' (known: nearest, bilinear-st, quadrilinear, depth)");
+}
+
+void LightSlabRenderOptions::Check() const {
+  CheckInput(depth_iterations >= 0, "depth iterations {} must be >= 0", depth_iterations);
+  CheckInput(std::isfinite(visibility_tolerance) && visibility_tolerance >= 0,
+             "visibility tolerance {} must be >= 0", visibility_tolerance);
+  CheckInput(background_rgb.allFinite(), "the background colour must be finite");
+  if (filter) edit::CheckFilterDimension(*filter, 4);
+}
+
+LightSlabRenderer::LightSlabRenderer(const raysets::LightSlab& slab,
+                                     const AttributeStore& attributes)
+    : slab_(slab) {
+  const Lattice& lattice = slab.lattice();
+  CheckInput(attributes.num_samples() == lattice.size(),
+             "light slab: the attributes hold {} samples, the lattice has {}",
+             attributes.num_samples(), lattice.size());
+  const AttributeChannel& color = attributes.Get(channel::kColor);
+  CheckInput(color.components == 3, "light slab: the colour channel has {} components, not 3",
+             color.components);
+
+  const auto make_plane = [](const raysets::ParametricPlane& p) {
+    const Vec3 a = p.a_axis, b = p.b_axis;
+    const double aa = a.dot(a), ab = a.dot(b), bb = b.dot(b), det = aa * bb - ab * ab;
+    return Plane{p.origin, p.normal(), (bb * a - ab * b) / det, (aa * b - ab * a) / det};
+  };
+  uv_ = make_plane(slab.uv_plane());
+  st_ = make_plane(slab.st_plane());
+  // Heights and focal depths count from the UV plane towards the ST plane.
+  if (uv_.normal.dot(st_.origin - uv_.origin) < 0) uv_.normal = -uv_.normal;
+  separation_ = std::max(uv_.normal.dot(st_.origin - uv_.origin), 1e-12);
+  for (int d = 0; d < 4; ++d)
+    axes_[d] = {lattice.axis(d).count, lattice.axis(d).first, 1.0 / lattice.axis(d).step};
+
+  const int nu = axes_[0].count, nv = axes_[1].count, ns = axes_[2].count, nt = axes_[3].count;
+  st_pixels_ = std::int64_t(ns) * nt;
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i)
+      camera_centers_.push_back(
+          slab.uv_plane().At(lattice.axis(0).Value(i), lattice.axis(1).Value(j)));
+
+  colors_.resize(std::size_t(3 * lattice.size()));
+  const AttributeChannel* depth =
+      attributes.Has(channel::kDepth) ? &attributes.Get(channel::kDepth) : nullptr;
+  if (depth) heights_.resize(std::size_t(lattice.size()));
+  const std::int64_t camera_stride = std::int64_t(nu) * nv;
+  ParallelFor(0, std::int64_t(nu) * nv, [&](std::int64_t camera) {
+    const Vec3& center = camera_centers_[camera];
+    float* dst = colors_.data() + 3 * camera * st_pixels_;
+    for (int t = 0; t < nt; ++t)
+      for (int s = 0; s < ns; ++s) {
+        // The lattice's own order: u fastest, then v, s, t.
+        const std::int64_t sample = camera + camera_stride * (s + std::int64_t(ns) * t);
+        const std::int64_t packed = std::int64_t(t) * ns + s;
+        std::copy(color.at(sample), color.at(sample) + 3, dst + 3 * packed);
+        if (!depth) continue;
+        const float d = depth->at(sample)[0];
+        const Vec3 ray =
+            slab.st_plane().At(lattice.axis(2).Value(s), lattice.axis(3).Value(t)) - center;
+        heights_[camera * st_pixels_ + packed] =
+            std::isfinite(d) ? float(d / ray.norm() * uv_.normal.dot(ray)) : float(kInf);
+      }
+  });
+}
+
+template <typename Shade>
+BackwardRendering LightSlabRenderer::RenderRows(const PinholeCamera& camera,
+                                            const LightSlabRenderOptions& options,
+                                            const Shade& shade) const {
+  options.Check();
+  const int w = camera.width(), h = camera.height();
+  const Intrinsics& in = camera.intrinsics();
+  const Mat3 cam_from_world_rot = camera.world_from_cam().linear().transpose();
+  const Vec3 c = camera.center();
+  // The reverse mapping of Eq. 3-10 for the line C + λ d, d = R d_cam: per plane,
+  // λ = n·(O − C) / (n·d) and (a, b) = (a*·(C − O) + λ a*·d, b*·(C − O) + λ b*·d), with the
+  // world vectors n, a*, b* turned into the camera frame once.
+  struct PlaneInCamera {
+    Vec3 n, a, b;
+    double n_offset, a_offset, b_offset;
+  };
+  const auto in_camera = [&](const Plane& p) {
+    return PlaneInCamera{cam_from_world_rot * p.normal, cam_from_world_rot * p.a_dual,
+                         cam_from_world_rot * p.b_dual, p.normal.dot(p.origin - c),
+                         p.a_dual.dot(c - p.origin),    p.b_dual.dot(c - p.origin)};
+  };
+  const PlaneInCamera uv = in_camera(uv_), st = in_camera(st_);
+  const float background[3] = {float(options.background_rgb[0]), float(options.background_rgb[1]),
+                               float(options.background_rgb[2])};
+
+  BackwardRendering result;
+  result.color = ImageF(w, h, 3);
+  std::vector<std::int64_t> covered(h, 0);
+  ParallelFor(0, h, [&](std::int64_t row) {
+    const int y = int(row);
+    std::vector<double> params(4 * std::size_t(w));
+    for (int x = 0; x < w; ++x) {
+      const Vec3 d = in.has_distortion()
+                         ? camera.PixelDirectionCam(x + 0.5, y + 0.5)
+                         : Vec3((x + 0.5 - in.cx) / in.fx, (y + 0.5 - in.cy) / in.fy, 1.0);
+      const double nd_uv = uv.n.dot(d), nd_st = st.n.dot(d);
+      const double lambda_uv = uv.n_offset / nd_uv, lambda_st = st.n_offset / nd_st;
+      double* p = params.data() + 4 * x;
+      // The line must cross both planes, from UV to ST (the slab's own ray orientation).
+      if (!(std::isfinite(lambda_uv) && std::isfinite(lambda_st) && lambda_st > lambda_uv)) {
+        p[0] = p[1] = p[2] = p[3] = std::numeric_limits<double>::quiet_NaN();
+        continue;
+      }
+      p[0] = uv.a_offset + lambda_uv * uv.a.dot(d);
+      p[1] = uv.b_offset + lambda_uv * uv.b.dot(d);
+      p[2] = st.a_offset + lambda_st * st.a.dot(d);
+      p[3] = st.b_offset + lambda_st * st.b.dot(d);
+    }
+    if (options.filter) options.filter->Apply(params.data(), w, 4);
+    float* out = result.color.row(y);
+    for (int x = 0; x < w; ++x) {
+      const double* p = params.data() + 4 * x;
+      const double ci[4] = {axes_[0].Index(p[0]), axes_[1].Index(p[1]), axes_[2].Index(p[2]),
+                            axes_[3].Index(p[3])};
+      const bool in_slab = InRange(ci[0], axes_[0].count) && InRange(ci[1], axes_[1].count) &&
+                           InRange(ci[2], axes_[2].count) && InRange(ci[3], axes_[3].count);
+      if (in_slab && shade(p, ci, out + 3 * x)) {
+        ++covered[y];
+      } else {
+        std::copy(background, background + 3, out + 3 * x);
+      }
+    }
+  });
+  for (std::int64_t n : covered) result.covered_pixels += n;
+  return result;
+}
+
+BackwardRendering LightSlabRenderer::Render(const PinholeCamera& camera,
+                                        const LightSlabRenderOptions& options) const {
+  const int nu = axes_[0].count, nv = axes_[1].count, ns = axes_[2].count, nt = axes_[3].count;
+  switch (options.interpolation) {
+    case SlabInterpolation::kNearest:
+      return RenderRows(camera, options, [&](const double*, const double* ci, float* out) {
+        const int u = NearestIndex(ci[0], nu), v = NearestIndex(ci[1], nv);
+        const int s = NearestIndex(ci[2], ns), t = NearestIndex(ci[3], nt);
+        const float* c = CameraColors(u, v) + 3 * (std::int64_t(t) * ns + s);
+        std::copy(c, c + 3, out);
+        return true;
+      });
+    case SlabInterpolation::kBilinearSt:
+      return RenderRows(camera, options, [&](const double*, const double* ci, float* out) {
+        BilinearSt(CameraColors(NearestIndex(ci[0], nu), NearestIndex(ci[1], nv)), ns,
+                   MakeTap(ci[2], ns), MakeTap(ci[3], nt), out);
+        return true;
+      });
+    case SlabInterpolation::kQuadrilinear:
+      return RenderRows(camera, options, [&](const double*, const double* ci, float* out) {
+        const Tap u = MakeTap(ci[0], nu), v = MakeTap(ci[1], nv);
+        const Tap s = MakeTap(ci[2], ns), t = MakeTap(ci[3], nt);
+        float c00[3], c10[3], c01[3], c11[3];
+        BilinearSt(CameraColors(u.i0, v.i0), ns, s, t, c00);
+        BilinearSt(CameraColors(u.i1, v.i0), ns, s, t, c10);
+        BilinearSt(CameraColors(u.i0, v.i1), ns, s, t, c01);
+        BilinearSt(CameraColors(u.i1, v.i1), ns, s, t, c11);
+        for (int k = 0; k < 3; ++k) {
+          const float top = c00[k] + u.w * (c10[k] - c00[k]);
+          const float bottom = c01[k] + u.w * (c11[k] - c01[k]);
+          out[k] = top + v.w * (bottom - top);
+        }
+        return true;
+      });
+    case SlabInterpolation::kDepthCorrected:
+      break;
+  }
+  CheckInput(has_depth(), "depth-corrected light slab rendering needs stored depth");
+  const double tolerance_h = options.visibility_tolerance * separation_;
+  return RenderRows(camera, options, [&](const double* p, const double* ci, float* out) {
+    // The wanted ray F(u, v) → G(s, t), and the nearest camera's depth along it (Gortler et
+    // al.'s depth correction with the stored depth as the proxy).
+    const Vec3 f = slab_.uv_plane().At(p[0], p[1]);
+    const Vec3 dir = slab_.st_plane().At(p[2], p[3]) - f;
+    const double dir_h = uv_.normal.dot(dir);
+    const int ni = NearestIndex(ci[0], nu), nj = NearestIndex(ci[1], nv);
+    double h = HeightNearest(ni, nj, ci[2], ci[3]);
+    for (int step = 0; step < options.depth_iterations && std::isfinite(h); ++step) {
+      const Focus estimate{f + (h / dir_h) * dir, false};
+      double si, ti;
+      if (!ProjectToCamera(ni, nj, estimate, &si, &ti)) break;
+      const double next = HeightNearest(ni, nj, si, ti);
+      if (next == h) break;
+      h = next;
+    }
+    const Focus focus = std::isfinite(h) ? Focus{f + (h / dir_h) * dir, false} : Focus{dir, true};
+    if (BlendFocused(ci[0], ci[1], focus, 1.0, true, h, tolerance_h, out) > 0) return true;
+    return BlendFocused(ci[0], ci[1], focus, 1.0, false, h, tolerance_h, out) > 0;
+  });
+}
+
+BackwardRendering LightSlabRenderer::RenderDrlf(const PinholeCamera& camera, const DrlfOptions& drlf,
+                                            const LightSlabRenderOptions& options) const {
+  drlf.Check();
+  return RenderRows(camera, options, [&](const double* p, const double* ci, float* out) {
+    const Vec3 f = slab_.uv_plane().At(p[0], p[1]);
+    const Vec3 dir = slab_.st_plane().At(p[2], p[3]) - f;
+    const Focus focus = std::isfinite(drlf.focal_depth)
+                            ? Focus{f + (drlf.focal_depth / uv_.normal.dot(dir)) * dir, false}
+                            : Focus{dir, true};
+    return BlendFocused(ci[0], ci[1], focus, drlf.aperture, false, kInf, 0, out) > 0;
+  });
+}
+
+double LightSlabRenderer::BlendFocused(double cu, double cv, const Focus& focus, double aperture,
+                                       bool visibility, double focus_h, double tolerance_h,
+                                       float* rgb) const {
+  const int nu = axes_[0].count, nv = axes_[1].count, ns = axes_[2].count, nt = axes_[3].count;
+  const int reach = int(std::ceil(aperture));
+  const int i_base = int(std::floor(cu)), j_base = int(std::floor(cv));
+  double sum[3] = {0, 0, 0}, total = 0;
+  for (int j = std::max(j_base - reach + 1, 0); j <= std::min(j_base + reach, nv - 1); ++j)
+    for (int i = std::max(i_base - reach + 1, 0); i <= std::min(i_base + reach, nu - 1); ++i) {
+      const double weight = DrlfApertureWeight(i - cu, j - cv, aperture);
+      double si, ti;
+      if (weight <= 0 || !ProjectToCamera(i, j, focus, &si, &ti)) continue;
+      if (!InRange(si, ns) || !InRange(ti, nt)) continue;
+      if (visibility) {
+        const double stored_h = HeightNearest(i, j, si, ti);
+        const bool same = std::isfinite(focus_h) ? std::abs(stored_h - focus_h) <= tolerance_h
+                                                 : !std::isfinite(stored_h);
+        if (!same) continue;
+      }
+      float c[3];
+      BilinearSt(CameraColors(i, j), ns, MakeTap(si, ns), MakeTap(ti, nt), c);
+      for (int k = 0; k < 3; ++k) sum[k] += weight * c[k];
+      total += weight;
+    }
+  if (total > 0)
+    for (int k = 0; k < 3; ++k) rgb[k] = float(sum[k] / total);
+  return total;
+}
+
+bool LightSlabRenderer::ProjectToCamera(int i, int j, const Focus& focus, double* si,
+                                        double* ti) const {
+  const Vec3& center = camera_centers_[std::size_t(j) * axes_[0].count + i];
+  const Vec3 towards = focus.at_infinity ? focus.point : Vec3(focus.point - center);
+  const double denominator = st_.normal.dot(towards);
+  const double mu = st_.normal.dot(st_.origin - center) / denominator;
+  if (!(std::isfinite(mu) && mu > 0)) return false;
+  const Vec3 offset = center + mu * towards - st_.origin;
+  *si = axes_[2].Index(st_.a_dual.dot(offset));
+  *ti = axes_[3].Index(st_.b_dual.dot(offset));
+  return true;
+}
+
+float LightSlabRenderer::HeightNearest(int i, int j, double si, double ti) const {
+  const int ns = axes_[2].count, nt = axes_[3].count;
+  const std::int64_t camera = std::int64_t(j) * axes_[0].count + i;
+  return heights_[camera * st_pixels_ + std::int64_t(NearestIndex(ti, nt)) * ns +
+                  NearestIndex(si, ns)];
+}
+
+}  // namespace rayset
