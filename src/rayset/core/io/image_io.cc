@@ -22,8 +22,13 @@ void WriteMat(const std::string& path, const Image<T>& image) {
   CheckInput(image.channels() == 1 || image.channels() == 3,
              "{}: images are written with 1 or 3 channels, not {}", path, image.channels());
   CheckInput(!image.empty(), "{}: cannot write an empty image", path);
+  // ToMat shares the caller's pixels: convert into a new buffer, never in place.
   cv::Mat mat = ToMat(image);
-  if (image.channels() == 3) cv::cvtColor(mat, mat, cv::COLOR_RGB2BGR);
+  if (image.channels() == 3) {
+    cv::Mat bgr;
+    cv::cvtColor(mat, bgr, cv::COLOR_RGB2BGR);
+    mat = bgr;
+  }
   bool written = false;
   try {
     written = cv::imwrite(path, mat);

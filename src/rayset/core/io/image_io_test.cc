@@ -22,6 +22,14 @@ TEST(ImageIoTest, PngRoundTripKeepsRgbOrder) {
   EXPECT_EQ(back.at(1, 0, 2), 0);
 }
 
+TEST(ImageIoTest, WritingLeavesTheImageUntouched) {
+  ImageU8 image(2, 1, 3);
+  image.at(0, 0, 0) = 200;  // red
+  WriteImage(TempPath("untouched.png"), image);
+  EXPECT_EQ(image.at(0, 0, 0), 200);
+  EXPECT_EQ(image.at(0, 0, 2), 0);
+}
+
 TEST(ImageIoTest, SrgbConversionRoundTrips) {
   ImageU8 image(256, 1, 1);
   for (int v = 0; v < 256; ++v) image.at(v, 0) = std::uint8_t(v);
