@@ -1,0 +1,19 @@
+# Spiral texture mapping (4.2): creation from a mesh and photos, rendering, compression, files.
+rayset_library(spiral
+  SRCS
+    spiral_build.cc
+    spiral_compress.cc
+    spiral_file.cc
+    spiral_object.cc
+    spiral_render.cc
+  PUBLIC_DEPS
+    rayset_core
+    rayset_raysets
+    rayset_scene
+  TESTS
+    spiral_test_scene.cc
+    spiral_build_test.cc
+    spiral_compress_test.cc
+    spiral_file_test.cc
+    spiral_render_test.cc
+)

@@ -1,0 +1,148 @@
+#include "rayset/render/spiral/spiral_render.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "rayset/core/io/image_io.h"
+#include "rayset/render/spiral/spiral_build.h"
+#include "rayset/render/spiral/spiral_compress.h"
+#include "rayset/render/spiral/spiral_test_scene.h"
+#include "rayset/scene/camera_render.h"
+
+namespace rayset::spiral {
+namespace {
+
+// PSNR over the pixels where the truth sees the object.
+double ObjectPsnr(const ImageU8& image, const ImageU8& truth, const Image<std::int32_t>& ids) {
+  double sum = 0;
+  std::int64_t count = 0;
+  for (int y = 0; y < truth.height(); ++y)
+    for (int x = 0; x < truth.width(); ++x) {
+      if (ids.at(x, y) < 0) continue;
+      for (int c = 0; c < 3; ++c) {
+        const double d = double(image.at(x, y, c)) - truth.at(x, y, c);
+        sum += d * d;
+      }
+      count += 3;
+    }
+  return 10 * std::log10(255.0 * 255.0 / std::max(1e-9, sum / double(count)));
+}
+
+class SpiralRenderTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scene_ = new scene::Scene(testing::MakeTestSphereScene(0.5));
+    PhotoRigOptions rig;
+    rig.count = 60;
+    rig.width = rig.height = 128;
+    const std::vector<Photo> photos = RenderPhotosAround(*scene_, rig);
+    BuildOptions options;
+    options.k = 1.0 / 16;
+    object_ = new SpiralObject(
+        BuildSpiralObject(*scene_, BoxSupportRects(scene_->bounds(), 0.02, 48), photos, options));
+  }
+  static void TearDownTestSuite() {
+    delete object_;
+    delete scene_;
+  }
+
+  // Held-out views, between the photos' directions.
+  static std::vector<PinholeCamera> Views() {
+    Intrinsics intrinsics;
+    intrinsics.width = intrinsics.height = 160;
+    intrinsics.fx = intrinsics.fy = 300;
+    intrinsics.cx = intrinsics.cy = 80;
+    std::vector<PinholeCamera> views;
+    for (const Vec3& direction :
+         {Vec3(0.3, -0.8, 0.5), Vec3(-0.7, -0.2, 0.1), Vec3(0.2, 0.6, -0.7)})
+      views.emplace_back(intrinsics,
+                         LookAt(2.2 * direction.normalized(), Vec3::Zero(), Vec3::UnitZ()));
+    return views;
+  }
+
+  static scene::Scene* scene_;
+  static SpiralObject* object_;
+};
+scene::Scene* SpiralRenderTest::scene_ = nullptr;
+SpiralObject* SpiralRenderTest::object_ = nullptr;
+
+TEST_F(SpiralRenderTest, SilhouetteMatchesRayTracedTruth) {
+  const SpiralRenderer renderer(*object_);
+  for (const PinholeCamera& view : Views()) {
+    const scene::RenderedView truth = scene::RenderPinhole(*scene_, view, {});
+    ImageU8 rgb, mask;
+    renderer.Render(view, {}, &rgb, &mask);
+    int both = 0, either = 0;
+    for (int y = 0; y < view.height(); ++y)
+      for (int x = 0; x < view.width(); ++x) {
+        const bool a = truth.object_id.at(x, y) >= 0, b = mask.at(x, y) != 0;
+        both += a && b;
+        either += a || b;
+      }
+    // The layered depth images' pitch (about 2 cm, 2.7 pixels of these views) bounds the
+    // silhouette's accuracy: a one-pitch band around the sphere's outline is about 8 % of it.
+    EXPECT_GT(double(both) / either, 0.9);
+  }
+}
+
+TEST_F(SpiralRenderTest, ViewDependentPartAddsHighlights) {
+  const SpiralRenderer renderer(*object_);
+  SpiralRenderOptions vi_only;
+  vi_only.view_dependent = false;
+  for (const PinholeCamera& view : Views()) {
+    const scene::RenderedView truth = scene::RenderPinhole(*scene_, view, {});
+    const ImageU8 truth_rgb = LinearToSrgb8(truth.color);
+    ImageU8 full, diffuse;
+    renderer.Render(view, {}, &full);
+    renderer.Render(view, vi_only, &diffuse);
+    const double psnr_full = ObjectPsnr(full, truth_rgb, truth.object_id);
+    const double psnr_vi = ObjectPsnr(diffuse, truth_rgb, truth.object_id);
+    EXPECT_GT(psnr_full, psnr_vi + 1.0) << "full " << psnr_full << " vi-only " << psnr_vi;
+    EXPECT_GT(psnr_full, 26.0);
+  }
+}
+
+TEST_F(SpiralRenderTest, CompressedImagesRenderCloseToUncompressed) {
+  SpiralObject palette = *object_, vq = *object_;
+  CompressionOptions options;
+  options.max_training_vectors = 20000;
+  options.iterations = 10;
+  std::int64_t pixels = 0, blocks = 0;
+  for (const SpiralTextureData& texture : object_->textures) {
+    for (const ImageU8& image : texture.vd) {
+      pixels += std::int64_t(image.width()) * image.height();
+      blocks += std::int64_t((image.width() + 1) / 2) * ((image.height() + 1) / 2);
+    }
+  }
+  for (SpiralObject* compressed : {&palette, &vq}) {
+    for (SpiralTextureData& texture : compressed->textures) {
+      texture.code = compressed == &palette ? EncodePalette(texture.vd, options)
+                                            : EncodeVq(texture.vd, options);
+      std::vector<int> widths, heights;
+      for (const ImageU8& image : texture.vd) {
+        widths.push_back(image.width());
+        heights.push_back(image.height());
+      }
+      texture.vd = Decode(texture.code, widths, heights);
+    }
+  }
+  // One byte per pixel or per 2 × 2 block, plus a codebook of 256 entries per texture.
+  const std::int64_t textures = std::int64_t(object_->textures.size());
+  EXPECT_EQ(object_->ViewDependentBytes(), 3 * pixels);
+  EXPECT_EQ(palette.ViewDependentBytes(), pixels + textures * 256 * 3);
+  EXPECT_EQ(vq.ViewDependentBytes(), blocks + textures * 256 * 12);
+  const PinholeCamera view = Views()[0];
+  const scene::RenderedView truth = scene::RenderPinhole(*scene_, view, {});
+  const ImageU8 truth_rgb = LinearToSrgb8(truth.color);
+  ImageU8 raw_rgb, palette_rgb, vq_rgb;
+  SpiralRenderer(*object_).Render(view, {}, &raw_rgb);
+  SpiralRenderer(palette).Render(view, {}, &palette_rgb);
+  SpiralRenderer(vq).Render(view, {}, &vq_rgb);
+  const double raw = ObjectPsnr(raw_rgb, truth_rgb, truth.object_id);
+  EXPECT_GT(ObjectPsnr(palette_rgb, truth_rgb, truth.object_id), raw - 1.0);
+  EXPECT_GT(ObjectPsnr(vq_rgb, truth_rgb, truth.object_id), raw - 3.0);
+}
+
+}  // namespace
+}  // namespace rayset::spiral
