@@ -1,0 +1,150 @@
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "apps/rayset/cli_test_util.h"
+#include "rayset/core/io/image_io.h"
+#include "rayset/core/io/transforms.h"
+#include "rayset/raysets/rayset_file.h"
+
+namespace rayset::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::CommandResult;
+using testing::CountLines;
+using testing::FreshTempDir;
+using testing::RunRayset;
+
+void ExpectOneLineError(const CommandResult& result, const std::string& needle) {
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_EQ(CountLines(result.output), 1) << result.output;
+  EXPECT_NE(result.output.find(needle), std::string::npos) << result.output;
+}
+
+// A small slab of the built-in scene, built once for the tests of this file.
+const std::string& SmallSlab() {
+  static const std::string path = [] {
+    const std::string dir = FreshTempDir("lightfield_slab");
+    const std::string slab = dir + "/small.slab";
+    const CommandResult result =
+        RunRayset("lightfield build -o " + slab + " --uv-samples 4 --st-samples 32 --normals");
+    EXPECT_EQ(result.exit_code, 0) << result.output;
+    return slab;
+  }();
+  return path;
+}
+
+double MeanAbsDifference(const ImageU8& a, const ImageU8& b) {
+  double sum = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x)
+      for (int k = 0; k < 3; ++k) sum += std::abs(int(a.at(x, y, k)) - int(b.at(x, y, k)));
+  return sum / (3.0 * a.width() * a.height());
+}
+
+TEST(LightfieldCliTest, BuildWritesALightSlabWithColourDepthAndNormals) {
+  const raysets::RaysetFileInfo info = raysets::ReadRaysetFileInfo(SmallSlab());
+  EXPECT_EQ(info.rayset->type(), "light_slab");
+  EXPECT_EQ(info.num_samples, 4 * 4 * 32 * 32);
+  ASSERT_EQ(info.channels.size(), 3u);
+  EXPECT_EQ(info.channels[0].name, "color");
+  EXPECT_EQ(info.channels[1].name, "depth");
+  EXPECT_EQ(info.channels[2].name, "normal");
+}
+
+TEST(LightfieldCliTest, RenderWritesOneViewPerCameraAndFiltersChangeIt) {
+  const std::string dir = FreshTempDir("lightfield_render");
+  const CommandResult plain =
+      RunRayset("lightfield render " + SmallSlab() + " -o " + dir + "/plain --size 64x48");
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  const ImageU8 a = ReadImageRgb(dir + "/plain/0000.png");
+  EXPECT_EQ(a.width(), 64);
+  EXPECT_EQ(a.height(), 48);
+
+  const CommandResult filtered = RunRayset(
+      "lightfield render " + SmallSlab() + " -o " + dir +
+      "/filtered --size 64x48 --filter ripple-h:k=0.1,lambda=0.05 --filter random --gallery");
+  ASSERT_EQ(filtered.exit_code, 0) << filtered.output;
+  EXPECT_GT(MeanAbsDifference(a, ReadImageRgb(dir + "/filtered/0000.png")), 1.0);
+  EXPECT_TRUE(fs::exists(dir + "/filtered/gallery.png"));
+
+  const CommandResult reshaded =
+      RunRayset("lightfield render " + SmallSlab() + " -o " + dir +
+                "/reshaded --size 64x48 --reshade 'brightness-contrast:brightness=0.2' "
+                "--reshade 'relight:position=0 -2 2,color=4 4 4' --interpolation depth");
+  ASSERT_EQ(reshaded.exit_code, 0) << reshaded.output;
+  EXPECT_GT(MeanAbsDifference(a, ReadImageRgb(dir + "/reshaded/0000.png")), 1.0);
+}
+
+TEST(LightfieldCliTest, RendersTheCamerasOfACamsFile) {
+  const std::string dir = FreshTempDir("lightfield_cams");
+  CameraSet cams;
+  cams.base_dir = dir;
+  cams.intrinsics = {32, 24, 30, 30, 16, 12};
+  for (double x : {-0.1, 0.1}) {
+    CameraFrame frame;
+    frame.camera =
+        PinholeCamera(cams.intrinsics, LookAt(Vec3(x, -4, 0.8), Vec3(0, 0, 0.8), Vec3::UnitZ()));
+    cams.frames.push_back(frame);
+  }
+  WriteTransforms(dir + "/cams.json", cams);
+  const CommandResult result =
+      RunRayset("lightfield render " + SmallSlab() + " --cameras " + dir + "/cams.json -o " + dir +
+                "/out --focal-depth 4.5 "
+                "--aperture 2");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_EQ(ReadImageRgb(dir + "/out/0001.png").width(), 32);
+}
+
+TEST(LightfieldCliTest, BadInputGivesOneLine) {
+  const std::string dir = FreshTempDir("lightfield_bad");
+  ExpectOneLineError(
+      RunRayset("lightfield render " + SmallSlab() + " -o " + dir + "/a --filter swirl"),
+      "unknown distortion filter 'swirl'");
+  ExpectOneLineError(
+      RunRayset("lightfield render " + SmallSlab() + " -o " + dir + "/a --filter ripple-v:phase=1"),
+      "no parameter 'phase'");
+  ExpectOneLineError(RunRayset("lightfield render " + SmallSlab() + " -o " + dir +
+                               "/a --filter ripple-h:lambda=-1"),
+                     "lambda");
+  ExpectOneLineError(
+      RunRayset("lightfield render " + SmallSlab() + " -o " + dir + "/a --reshade sepia"),
+      "unknown re-shading filter 'sepia'");
+  ExpectOneLineError(
+      RunRayset("lightfield render " + SmallSlab() + " -o " + dir + "/a --interpolation cubic"),
+      "cubic");
+
+  // A camera looking away from the slab.
+  CameraSet cams;
+  cams.base_dir = dir;
+  cams.intrinsics = {16, 12, 15, 15, 8, 6};
+  CameraFrame frame;
+  frame.camera =
+      PinholeCamera(cams.intrinsics, LookAt(Vec3(0, -4, 0.8), Vec3(0, -8, 0.8), Vec3::UnitZ()));
+  cams.frames.push_back(frame);
+  WriteTransforms(dir + "/away.json", cams);
+  ExpectOneLineError(RunRayset("lightfield render " + SmallSlab() + " --cameras " + dir +
+                               "/away.json -o " + dir + "/b"),
+                     "sees nothing of the light slab");
+
+  // Corrupt and truncated slab files.
+  { std::ofstream(dir + "/junk.slab") << "not a rayset"; }
+  ExpectOneLineError(RunRayset("lightfield render " + dir + "/junk.slab -o " + dir + "/c"),
+                     "junk.slab");
+  fs::copy_file(SmallSlab(), dir + "/cut.slab");
+  fs::resize_file(dir + "/cut.slab", fs::file_size(dir + "/cut.slab") / 2);
+  ExpectOneLineError(RunRayset("lightfield render " + dir + "/cut.slab -o " + dir + "/d"),
+                     "cut.slab");
+  ExpectOneLineError(RunRayset("lightfield render " + dir + "/missing.slab -o " + dir + "/e"),
+                     "missing.slab");
+
+  // Never overwrite an input.
+  ExpectOneLineError(RunRayset("lightfield build " + dir + "/cut.slab -o " + dir + "/cut.slab"),
+                     "input");
+  ExpectOneLineError(RunRayset("lightfield build -o " + dir + "/x.slab --uv-samples 0"), "samples");
+}
+
+}  // namespace
+}  // namespace rayset::cli

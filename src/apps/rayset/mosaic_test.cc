@@ -1,0 +1,72 @@
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "apps/rayset/cli_test_util.h"
+#include "rayset/core/io/image_io.h"
+#include "rayset/core/io/transforms.h"
+#include "rayset/raysets/rayset_file.h"
+
+namespace rayset::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::CommandResult;
+using testing::CountLines;
+using testing::FreshTempDir;
+using testing::RunRayset;
+
+void ExpectOneLineError(const CommandResult& result, const std::string& needle) {
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_EQ(CountLines(result.output), 1) << result.output;
+  EXPECT_NE(result.output.find(needle), std::string::npos) << result.output;
+}
+
+TEST(MosaicCliTest, BuildsAndRendersInsideTheCircle) {
+  const std::string dir = FreshTempDir("mosaic");
+  const std::string file = dir + "/small.cmos";
+  const CommandResult build = RunRayset("mosaic build -o " + file +
+                                        " --radial-samples 16 --angular-samples 360 "
+                                        "--vertical-samples 48");
+  ASSERT_EQ(build.exit_code, 0) << build.output;
+  EXPECT_EQ(raysets::ReadRaysetFileInfo(file).rayset->type(), "concentric_mosaic");
+
+  const CommandResult render =
+      RunRayset("mosaic render " + file + " -o " + dir + "/out --size 40x30 --assumed-depth 3");
+  ASSERT_EQ(render.exit_code, 0) << render.output;
+  const ImageU8 image = ReadImageRgb(dir + "/out/0000.png");
+  EXPECT_EQ(image.width(), 40);
+  // The built-in scene fills the view: not all black.
+  int lit = 0;
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 40; ++x) lit += image.at(x, y, 0) + image.at(x, y, 1) > 20;
+  EXPECT_GT(lit, 600);
+
+  // A camera outside the circle.
+  CameraSet cams;
+  cams.base_dir = dir;
+  cams.intrinsics = {16, 12, 15, 15, 8, 6};
+  CameraFrame frame;
+  frame.camera =
+      PinholeCamera(cams.intrinsics, LookAt(Vec3(2, -3, 0.8), Vec3(2, 0, 0.8), Vec3::UnitZ()));
+  cams.frames.push_back(frame);
+  WriteTransforms(dir + "/outside.json", cams);
+  ExpectOneLineError(
+      RunRayset("mosaic render " + file + " --cameras " + dir + "/outside.json -o " + dir + "/b"),
+      "outside their circle");
+  ExpectOneLineError(RunRayset("mosaic render " + dir + "/nothing.cmos -o " + dir + "/c"),
+                     "nothing.cmos");
+  ExpectOneLineError(RunRayset("mosaic build -o " + dir + "/x.cmos --radius -1"), "radius");
+}
+
+TEST(MosaicCliTest, RefusesALightSlab) {
+  const std::string dir = FreshTempDir("mosaic_slab");
+  ASSERT_EQ(
+      RunRayset("lightfield build -o " + dir + "/s.slab --uv-samples 2 --st-samples 8").exit_code,
+      0);
+  ExpectOneLineError(RunRayset("mosaic render " + dir + "/s.slab -o " + dir + "/out"),
+                     "not concentric mosaics");
+}
+
+}  // namespace
+}  // namespace rayset::cli
