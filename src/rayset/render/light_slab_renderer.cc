@@ -132,8 +132,8 @@ LightSlabRenderer::LightSlabRenderer(const raysets::LightSlab& slab,
 
 template <typename Shade>
 BackwardRendering LightSlabRenderer::RenderRows(const PinholeCamera& camera,
-                                            const LightSlabRenderOptions& options,
-                                            const Shade& shade) const {
+                                                const LightSlabRenderOptions& options,
+                                                const Shade& shade) const {
   options.Check();
   const int w = camera.width(), h = camera.height();
   const Intrinsics& in = camera.intrinsics();
@@ -198,7 +198,7 @@ BackwardRendering LightSlabRenderer::RenderRows(const PinholeCamera& camera,
 }
 
 BackwardRendering LightSlabRenderer::Render(const PinholeCamera& camera,
-                                        const LightSlabRenderOptions& options) const {
+                                            const LightSlabRenderOptions& options) const {
   const int nu = axes_[0].count, nv = axes_[1].count, ns = axes_[2].count, nt = axes_[3].count;
   switch (options.interpolation) {
     case SlabInterpolation::kNearest:
@@ -258,8 +258,9 @@ BackwardRendering LightSlabRenderer::Render(const PinholeCamera& camera,
   });
 }
 
-BackwardRendering LightSlabRenderer::RenderDrlf(const PinholeCamera& camera, const DrlfOptions& drlf,
-                                            const LightSlabRenderOptions& options) const {
+BackwardRendering LightSlabRenderer::RenderDrlf(const PinholeCamera& camera,
+                                                const DrlfOptions& drlf,
+                                                const LightSlabRenderOptions& options) const {
   drlf.Check();
   return RenderRows(camera, options, [&](const double* p, const double* ci, float* out) {
     const Vec3 f = slab_.uv_plane().At(p[0], p[1]);

@@ -207,7 +207,8 @@ TEST(LightSlabRendererTest, RaysMissingTheSlabGetTheBackground) {
   pose.linear() = pose.linear() * Eigen::AngleAxisd(M_PI, Vec3::UnitY()).toRotationMatrix();
   LightSlabRenderOptions options;
   options.background_rgb = Vec3(0.1, 0.2, 0.3);
-  const BackwardRendering away = renderer.Render(PinholeCamera(forward.intrinsics(), pose), options);
+  const BackwardRendering away =
+      renderer.Render(PinholeCamera(forward.intrinsics(), pose), options);
   EXPECT_EQ(away.covered_pixels, 0);
   EXPECT_FLOAT_EQ(away.color.at(7, 5, 2), 0.3f);
   EXPECT_EQ(renderer.Render(forward, options).covered_pixels, 16 * 12);
