@@ -1,18 +1,22 @@
 # The `rayset` binary: main.cc plus one file per subcommand.
 add_executable(rayset
   main.cc
+  morph.cc
+  morph_eval.cc
   cli_util.cc
   stereo.cc
   stereo_eval.cc
 )
 target_include_directories(rayset PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rayset PRIVATE rayset_core rayset_stereo CLI11::CLI11 spdlog::spdlog rayset_warnings)
+target_link_libraries(rayset PRIVATE rayset_morph)
 set_target_properties(rayset PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 if(RAYSET_BUILD_TESTS)
   # Command-line tests run the built binary: one _test.cc per subcommand file.
   add_executable(rayset_cli_test
     cli_test_util.cc
+    morph_test.cc
     cli_util_test.cc
     stereo_test.cc
     stereo_eval_test.cc
@@ -20,6 +24,7 @@ if(RAYSET_BUILD_TESTS)
   target_include_directories(rayset_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(rayset_cli_test PRIVATE rayset_core GTest::gtest_main rayset_warnings)
   target_sources(rayset_cli_test PRIVATE cli_util.cc)
+  target_link_libraries(rayset_cli_test PRIVATE rayset_morph)
   target_compile_definitions(rayset_cli_test PRIVATE RAYSET_BINARY="$<TARGET_FILE:rayset>"
                                                      RAYSET_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   add_dependencies(rayset_cli_test rayset)

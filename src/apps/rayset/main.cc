@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
 
   rayset::cli::AddStereo(app);
   rayset::cli::AddStereoEval(app);
+  rayset::cli::AddMorph(app);
+  rayset::cli::AddMorphEval(app);
 
   rayset::Progress::SetEnabled(true);
   try {
