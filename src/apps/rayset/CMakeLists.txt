@@ -1,6 +1,7 @@
 # The `rayset` binary: main.cc plus one file per subcommand.
 add_executable(rayset
   main.cc
+  scene.cc
   morph.cc
   morph_eval.cc
   cli_util.cc
@@ -8,7 +9,7 @@ add_executable(rayset
   stereo_eval.cc
 )
 target_include_directories(rayset PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(rayset PRIVATE rayset_core rayset_stereo CLI11::CLI11 spdlog::spdlog rayset_warnings)
+target_link_libraries(rayset PRIVATE rayset_core rayset_scene rayset_stereo CLI11::CLI11 spdlog::spdlog rayset_warnings)
 target_link_libraries(rayset PRIVATE rayset_morph)
 set_target_properties(rayset PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
@@ -16,6 +17,7 @@ if(RAYSET_BUILD_TESTS)
   # Command-line tests run the built binary: one _test.cc per subcommand file.
   add_executable(rayset_cli_test
     cli_test_util.cc
+    scene_test.cc
     morph_test.cc
     cli_util_test.cc
     stereo_test.cc

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
 
   rayset::cli::AddStereo(app);
   rayset::cli::AddStereoEval(app);
+  rayset::cli::AddScene(app);
   rayset::cli::AddMorph(app);
   rayset::cli::AddMorphEval(app);
 

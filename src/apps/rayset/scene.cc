@@ -1,0 +1,245 @@
+// rayset scene: ground truth by ray tracing (scene/): render given cameras, or make a camera
+// field (section 6.1) with its depth and disparity maps and held-out views.
+#include <array>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+
+#include "apps/rayset/cli_util.h"
+#include "apps/rayset/subcommands.h"
+#include "rayset/core/disparity.h"
+#include "rayset/core/error.h"
+#include "rayset/core/io/image_io.h"
+#include "rayset/core/io/pfm.h"
+#include "rayset/core/io/transforms.h"
+#include "rayset/core/parallel.h"
+#include "rayset/core/progress.h"
+#include "rayset/scene/camera_render.h"
+#include "rayset/scene/camera_rig.h"
+#include "rayset/scene/scene_loader.h"
+
+namespace rayset::cli {
+namespace {
+
+struct SceneArgs {
+  std::string scene = "default";
+  std::string output_dir;
+  std::string mesh_up = "y";
+  bool no_shadows = false;
+  int threads = 0;
+};
+
+struct RenderArgs : SceneArgs {
+  std::string cameras;
+};
+
+struct FieldArgs : SceneArgs {
+  std::string grid = "4x4";
+  std::string size = "320x240";
+  double spacing_m = 0.1;
+  double focal_px = 280;
+  double distance_m = 0;
+  double radius_m = 0;
+  bool cylinder = false;
+  bool outward = false;
+};
+
+// "WxH" → {W, H}, both positive.
+std::array<int, 2> ParseSize(const std::string& text, const char* what) {
+  int a = 0, b = 0;
+  char x = 0, rest = 0;
+  const int n = std::sscanf(text.c_str(), "%d%c%d%c", &a, &x, &b, &rest);
+  CheckInput(n == 3 && (x == 'x' || x == 'X') && a > 0 && b > 0,
+             "{} '{}' must look like 4x4 (two positive integers)", what, text);
+  return {a, b};
+}
+
+scene::SceneSetup LoadSceneArg(const SceneArgs& args) {
+  CheckInput(args.mesh_up.size() == 1, "--mesh-up '{}' must be x, y or z", args.mesh_up);
+  SetNumThreads(args.threads);
+  return scene::LoadScene(args.scene, args.mesh_up[0]);
+}
+
+std::vector<std::string> InputsOf(const SceneArgs& args) {
+  std::vector<std::string> inputs;
+  if (args.scene != "default" && !args.scene.empty()) inputs.push_back(args.scene);
+  return inputs;
+}
+
+std::string FrameName(std::size_t index, const char* suffix) {
+  return fmt::format("{:04d}{}", index, suffix);
+}
+
+// Renders one camera and writes its colour (sRGB PNG) and z-depth (PFM); returns the view.
+scene::RenderedView WriteView(const scene::SceneSetup& setup, const PinholeCamera& camera,
+                              const scene::ShadingOptions& shading, const std::string& dir,
+                              std::size_t index, const std::vector<std::string>& inputs) {
+  const std::string png = JoinPath(dir, FrameName(index, ".png"));
+  const std::string depth = JoinPath(dir, FrameName(index, "_depth.pfm"));
+  CheckNotAnInput(png, inputs);
+  CheckNotAnInput(depth, inputs);
+  scene::RenderedView view = scene::RenderPinhole(setup.scene, camera, shading);
+  WriteImage(png, LinearToSrgb8(view.color));
+  WritePfm(depth, view.depth_z);
+  return view;
+}
+
+scene::ShadingOptions Shading(const SceneArgs& args) {
+  scene::ShadingOptions shading;
+  shading.shadows = !args.no_shadows;
+  shading.background = Vec3(0.03, 0.03, 0.05);
+  return shading;
+}
+
+void RunRender(const RenderArgs& args) {
+  std::vector<std::string> inputs = InputsOf(args);
+  inputs.push_back(args.cameras);
+  PrepareOutputDir(args.output_dir, inputs);
+  const CameraSet cameras = ReadTransforms(args.cameras);
+  CheckInput(!cameras.frames.empty(), "{}: no frames", args.cameras);
+  const scene::SceneSetup setup = LoadSceneArg(args);
+  const scene::ShadingOptions shading = Shading(args);
+  Progress progress("scene render", std::int64_t(cameras.frames.size()));
+  for (std::size_t i = 0; i < cameras.frames.size(); ++i) {
+    WriteView(setup, cameras.frames[i].camera, shading, args.output_dir, i, inputs);
+    progress.Advance();
+  }
+  std::printf("%s: %zu views of the %s (colour PNG, z-depth PFM)\n", args.output_dir.c_str(),
+              cameras.frames.size(), setup.description.c_str());
+}
+
+void RunField(const FieldArgs& args) {
+  const std::vector<std::string> inputs = InputsOf(args);
+  const auto [cols, rows] = ParseSize(args.grid, "--grid");
+  const auto [width, height] = ParseSize(args.size, "--size");
+  CheckInput(!(args.outward && !args.cylinder), "--outward needs --cylinder");
+  PrepareOutputDir(args.output_dir, inputs);
+  const scene::SceneSetup setup = LoadSceneArg(args);
+
+  scene::CameraRigOptions options;
+  options.surface = args.cylinder ? scene::CameraRigOptions::Surface::kCylinder
+                                  : scene::CameraRigOptions::Surface::kPlane;
+  options.inward = !args.outward;
+  options.radius_m = args.radius_m;
+  options.cols = cols;
+  options.rows = rows;
+  options.spacing_m = args.spacing_m;
+  options.width = width;
+  options.height = height;
+  options.focal_px = args.focal_px;
+  options.target = setup.view_target;
+  options.distance_m = args.distance_m > 0 ? args.distance_m : setup.view_distance_m;
+  const scene::CameraRig rig = scene::MakeCameraRig(options);
+  const scene::ShadingOptions shading = Shading(args);
+
+  CameraSet field;
+  field.base_dir = args.output_dir;
+  field.intrinsics = rig.cameras.front().intrinsics();
+  field.field = rig.surface;
+  CameraSet heldout;
+  const std::string heldout_dir = JoinPath(args.output_dir, "heldout");
+  heldout.base_dir = heldout_dir;
+  heldout.intrinsics = field.intrinsics;
+  if (!rig.heldout.empty()) PrepareOutputDir(heldout_dir, inputs);
+
+  Progress progress("scene field", std::int64_t(rig.cameras.size() + rig.heldout.size()));
+  for (std::size_t i = 0; i < rig.cameras.size(); ++i) {
+    const scene::RenderedView view =
+        WriteView(setup, rig.cameras[i], shading, args.output_dir, i, inputs);
+    // Stereo disparity towards the horizontal neighbours, d = f_px · baseline / z.
+    ImageF disparity(width, height, 1);
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x)
+        disparity.at(x, y) =
+            float(StereoDisparityFromDepth(view.depth_z.at(x, y), args.focal_px, rig.baseline_m));
+    const std::string disparity_path = JoinPath(args.output_dir, FrameName(i, "_disparity.pfm"));
+    CheckNotAnInput(disparity_path, inputs);
+    WritePfm(disparity_path, disparity);
+    CameraFrame frame;
+    frame.image_path = JoinPath(args.output_dir, FrameName(i, ".png"));
+    frame.camera = rig.cameras[i];
+    frame.grid = rig.grid[i];
+    frame.disparity_path = disparity_path;
+    field.frames.push_back(frame);
+    progress.Advance();
+  }
+  for (std::size_t i = 0; i < rig.heldout.size(); ++i) {
+    WriteView(setup, rig.heldout[i], shading, heldout_dir, i, inputs);
+    CameraFrame frame;
+    frame.image_path = JoinPath(heldout_dir, FrameName(i, ".png"));
+    frame.camera = rig.heldout[i];
+    heldout.frames.push_back(frame);
+    progress.Advance();
+  }
+  const std::string transforms = JoinPath(args.output_dir, "transforms.json");
+  CheckNotAnInput(transforms, inputs);
+  WriteTransforms(transforms, field);
+  if (!heldout.frames.empty()) WriteTransforms(JoinPath(heldout_dir, "transforms.json"), heldout);
+  std::printf(
+      "%s: %dx%d %s camera field of the %s (baseline %.4g m, f %.4g px), %zu held-out "
+      "views in %s\n",
+      args.output_dir.c_str(), cols, rows, args.cylinder ? "cylindrical" : "planar",
+      setup.description.c_str(), rig.baseline_m, args.focal_px, heldout.frames.size(),
+      heldout_dir.c_str());
+}
+
+void AddSceneOptions(CLI::App* cmd, SceneArgs* args) {
+  cmd->add_option("-o,--output", args->output_dir, "Output folder")->required();
+  cmd->add_option("--mesh-up", args->mesh_up, "Up axis of a mesh file: x, y or z")
+      ->check(CLI::IsMember({"x", "y", "z"}))
+      ->capture_default_str();
+  cmd->add_flag("--no-shadows", args->no_shadows, "Do not trace shadow rays");
+  cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")
+      ->capture_default_str();
+}
+
+}  // namespace
+
+void AddScene(CLI::App& app) {
+  CLI::App* scene = app.add_subcommand(
+      "scene", "Ground truth by ray tracing: the built-in scene, a mesh, or a JSON scene");
+  scene->require_subcommand(1);
+
+  auto render = std::make_shared<RenderArgs>();
+  CLI::App* render_cmd = scene->add_subcommand(
+      "render",
+      "Render the cameras of CAMS.json: DIR/0000.png (sRGB), DIR/0000_depth.pfm "
+      "(z-depth, +inf where nothing is hit), ...");
+  render_cmd->add_option("SCENE", render->scene, "'default', a mesh (.ply, .obj, ...) or a .json")
+      ->required();
+  render_cmd->add_option("--cameras", render->cameras, "Cameras (transforms.json)")->required();
+  AddSceneOptions(render_cmd, render.get());
+  render_cmd->callback([render] { RunRender(*render); });
+
+  auto field = std::make_shared<FieldArgs>();
+  CLI::App* field_cmd = scene->add_subcommand(
+      "field",
+      "Make a camera field: DIR/transforms.json, views, GT depth and stereo disparity "
+      "(d = f_px * baseline / z), and held-out views in DIR/heldout/");
+  field_cmd->add_option("SCENE", field->scene, "'default', a mesh (.ply, .obj, ...) or a .json")
+      ->capture_default_str();
+  AddSceneOptions(field_cmd, field.get());
+  field_cmd->add_option("--grid", field->grid, "Cameras COLSxROWS")->capture_default_str();
+  field_cmd->add_option("--size", field->size, "Image size WxH in pixels")->capture_default_str();
+  field_cmd->add_option("--spacing", field->spacing_m, "Distance between neighbours (m)")
+      ->capture_default_str();
+  field_cmd->add_option("--focal", field->focal_px, "Focal length (pixels)")->capture_default_str();
+  field_cmd
+      ->add_option("--distance", field->distance_m,
+                   "Distance of the grid in front of the scene's view target (m; 0: the "
+                   "scene's suggestion)")
+      ->capture_default_str();
+  field_cmd->add_flag("--cylinder", field->cylinder, "Cameras on a vertical cylinder (Eq. 6-3)");
+  field_cmd->add_flag("--outward,!--inward", field->outward,
+                      "Cylinder cameras face away from the axis (--outward) or towards it "
+                      "(--inward, the default)");
+  field_cmd->add_option("--radius", field->radius_m, "Cylinder radius (m; 0: the distance)")
+      ->capture_default_str();
+  field_cmd->callback([field] { RunField(*field); });
+}
+
+}  // namespace rayset::cli

@@ -1,0 +1,128 @@
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "apps/rayset/cli_test_util.h"
+#include "rayset/core/io/image_io.h"
+#include "rayset/core/io/pfm.h"
+#include "rayset/core/io/transforms.h"
+
+namespace rayset::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::CommandResult;
+using testing::CountLines;
+using testing::FreshTempDir;
+using testing::RunRayset;
+
+void ExpectOneLineError(const CommandResult& result, const std::string& needle) {
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_EQ(CountLines(result.output), 1) << result.output;
+  EXPECT_NE(result.output.find(needle), std::string::npos) << result.output;
+}
+
+TEST(SceneCliTest, FieldWritesViewsDepthDisparityAndHeldOutCameras) {
+  const std::string dir = FreshTempDir("scene_field");
+  const CommandResult result =
+      RunRayset("scene field -o " + dir + " --grid 3x2 --size 64x48 --focal 56 --spacing 0.2");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const CameraSet field = ReadTransforms(dir + "/transforms.json");
+  ASSERT_EQ(field.frames.size(), 6u);
+  ASSERT_TRUE(field.field.has_value());
+  EXPECT_EQ(field.field->kind, FieldSurfaceSpec::Kind::kPlane);
+  EXPECT_EQ(field.intrinsics.width, 64);
+  const CameraFrame& frame = field.frames[4];
+  ASSERT_TRUE(frame.grid.has_value());
+  EXPECT_EQ((*frame.grid)[0], 1);
+  EXPECT_EQ((*frame.grid)[1], 1);
+  EXPECT_EQ(ReadImageRgb(frame.image_path).width(), 64);
+  // d = f_px · baseline / z wherever the depth is known.
+  const ImageF depth = ReadPfm(dir + "/0004_depth.pfm");
+  const ImageF disparity = ReadPfm(frame.disparity_path);
+  int known = 0;
+  for (int y = 0; y < 48; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      if (!std::isfinite(depth.at(x, y))) {
+        EXPECT_TRUE(std::isinf(disparity.at(x, y)));
+        continue;
+      }
+      ++known;
+      EXPECT_NEAR(disparity.at(x, y), 56 * 0.2 / depth.at(x, y), 1e-4);
+    }
+  }
+  EXPECT_GT(known, 64 * 40);
+  const CameraSet heldout = ReadTransforms(dir + "/heldout/transforms.json");
+  ASSERT_EQ(heldout.frames.size(), 2u);
+  EXPECT_TRUE(fs::exists(dir + "/heldout/0001.png"));
+  EXPECT_TRUE(fs::exists(dir + "/heldout/0001_depth.pfm"));
+}
+
+TEST(SceneCliTest, RenderReproducesTheFieldsViews) {
+  const std::string dir = FreshTempDir("scene_render");
+  ASSERT_EQ(
+      RunRayset("scene field -o " + dir + "/field --grid 2x1 --size 40x30 --focal 35").exit_code,
+      0);
+  const CommandResult result = RunRayset("scene render default --cameras " + dir +
+                                         "/field/transforms.json -o " + dir + "/render");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const ImageU8 field_view = ReadImageRgb(dir + "/field/0001.png");
+  const ImageU8 rendered = ReadImageRgb(dir + "/render/0001.png");
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 40; ++x)
+      for (int c = 0; c < 3; ++c) ASSERT_EQ(field_view.at(x, y, c), rendered.at(x, y, c));
+  EXPECT_TRUE(fs::exists(dir + "/render/0001_depth.pfm"));
+}
+
+TEST(SceneCliTest, CylindricalFieldDeclaresItsSurface) {
+  const std::string dir = FreshTempDir("scene_cylinder");
+  const CommandResult result = RunRayset("scene field default -o " + dir +
+                                         " --cylinder --inward --grid 3x1 --size 32x24 "
+                                         "--focal 28 --spacing 0.3");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const CameraSet field = ReadTransforms(dir + "/transforms.json");
+  ASSERT_TRUE(field.field.has_value());
+  EXPECT_EQ(field.field->kind, FieldSurfaceSpec::Kind::kCylinder);
+  EXPECT_TRUE(field.field->facing_inward);
+  EXPECT_NEAR(field.field->radius, 4, 1e-9);
+}
+
+TEST(SceneCliTest, RendersAMeshFile) {
+  const std::string dir = FreshTempDir("scene_mesh");
+  std::ofstream(dir + "/tri.obj") << "v -1 0 0\nv 1 0 0\nv 0 2 0\nf 1 2 3\n";
+  const CommandResult result =
+      RunRayset("scene field " + dir + "/tri.obj -o " + dir + "/out --grid 1x1 --size 32x24");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_TRUE(fs::exists(dir + "/out/0000.png"));
+}
+
+TEST(SceneCliTest, BadInputIsOneLineAndExitCodeTwo) {
+  const std::string dir = FreshTempDir("scene_bad");
+  ExpectOneLineError(RunRayset("scene render " + dir + "/missing.ply --cameras " + dir +
+                               "/cams.json -o " + dir + "/out"),
+                     "cams.json");
+  std::ofstream(dir + "/cams.json") << "{\"frames\": [";
+  ExpectOneLineError(
+      RunRayset("scene render default --cameras " + dir + "/cams.json -o " + dir + "/out"),
+      "cams.json");
+  ASSERT_EQ(RunRayset("scene field -o " + dir + "/f --grid 1x1 --size 16x12").exit_code, 0);
+  ExpectOneLineError(RunRayset("scene render " + dir + "/missing.ply --cameras " + dir +
+                               "/f/transforms.json -o " + dir + "/out"),
+                     "missing.ply");
+  std::ofstream(dir + "/corrupt.ply") << "ply\nformat ascii 1.0\nelement vertex 1\nend_header\n";
+  ExpectOneLineError(RunRayset("scene field " + dir + "/corrupt.ply -o " + dir + "/out"),
+                     "corrupt.ply");
+  ExpectOneLineError(RunRayset("scene field -o " + dir + "/out --grid 4by4"), "--grid");
+  ExpectOneLineError(RunRayset("scene field -o " + dir + "/out --spacing -1"), "spacing");
+  ExpectOneLineError(RunRayset("scene field -o " + dir + "/out --outward"), "--cylinder");
+  ExpectOneLineError(RunRayset("scene field -o " + dir + "/out --mesh-up w"), "mesh-up");
+  // The output folder must not be an input.
+  ExpectOneLineError(RunRayset("scene render default --cameras " + dir + "/f/transforms.json -o " +
+                               dir + "/f/transforms.json"),
+                     "transforms.json");
+}
+
+}  // namespace
+}  // namespace rayset::cli
