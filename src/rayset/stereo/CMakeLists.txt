@@ -3,15 +3,21 @@ rayset_library(stereo
     cost_volume.cc
     matching_cost.cc
     metrics.cc
+    multiview_matching.cc
     relaxation.cc
     reliability_dp.cc
     scanline_optimization.cc
     unambiguous_matching.cc
+    view_warps.cc
+    weak_consistency.cc
   PUBLIC_DEPS
     rayset_core
   TESTS
     matching_cost_test.cc
     metrics_test.cc
+    multiview_matching_test.cc
     reliability_dp_test.cc
     unambiguous_matching_test.cc
+    view_warps_test.cc
+    weak_consistency_test.cc
 )

@@ -1,0 +1,71 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "rayset/core/image.h"
+#include "rayset/stereo/matching_cost.h"
+#include "rayset/stereo/unambiguous_matching.h"
+#include "rayset/stereo/view_warps.h"
+
+namespace rayset::stereo {
+
+// Multi-view stereo matching (§5.3.2) on views that share an image plane on a square lattice
+// (a planar camera field, see view_warps.h). Every pair of adjacent views <s, t> (t right of or
+// below s) has its own disparity space S_st, initialised with the pair's matching cost; each
+// view thus takes part in N ≤ 4 pairs. Each iteration of the relaxation (§5.3):
+//  1. suggestion: the reliability thresholding process (§5.2) on S_st for both views of every
+//     pair, each view's matches serving as ground control points;
+//  2. validation: a match H suggested for pixel p of s through <s, t> is confirmed when t
+//     suggests it too (strong consistency per pair, Eq. 5-1) and H occludes no existing or
+//     suggested match of any view (weak consistency across all views, Eq. 5-2); H may be
+//     occluded in other views;
+//  3. projection: a confirmed H is added to every view u whose pixel q = w^{s,u}(p, d) has no
+//     value yet, unless a match nearer than H is suggested at q (H is occluded there);
+//  4. disparity-space update: for every match added to view u, in every pair of u, the matches
+//     of the same pixel at larger disparities (its inhibition zone) become +inf, those at
+//     smaller disparities (its occlusion zone) cost the occlusion cost.
+// Stages with growing λ follow §5.3.1. Finally the pixels without a value are filled by median
+// filtering under weak consistency: each takes the median of the values around it, or the
+// largest smaller one that occludes no match of another view.
+struct MultiviewMatchingOptions {
+  // The matching cost of every pair; the disparity range is in pixels between horizontally
+  // adjacent views (vertical pairs use the same range: the lattice is square).
+  MatchingCostOptions cost;
+  // λ of each stage, in cost units (§5.4.2: three stages, λ = 0, 1, 2).
+  std::vector<float> discontinuity_costs = {0, 1, 2};
+  // Reliability threshold on R' (Fig. 5-4), the same in every stage (§5.4.2: 2).
+  float reliability_threshold = 2;
+  // Iterations per stage at most; a stage also ends when an iteration confirms no match.
+  int max_iterations_per_stage = 8;
+  // Cost of the matches in an occlusion zone (§5.3); as in two-view matching.
+  float occlusion_cost = 10;
+  // Pairs with the views above and below as well as those left and right (§5.4.3 uses the four
+  // neighbours of the centre view).
+  bool vertical_pairs = true;
+  // Fill the pixels without a value (§5.3.2, median filtering under weak consistency).
+  bool fill = true;
+  // Radius of the median filter's square window.
+  int fill_radius = 2;
+
+  // Throws InputError for an empty schedule, negative λ or occlusion cost, no iterations, a
+  // negative fill radius, or a disparity range the views cannot hold.
+  void Check(int width, int height) const;
+};
+
+struct MultiviewResult {
+  // Per view, in pixels (+inf: no value): the matches of the relaxation (G_s), and the output
+  // (the matches, filled when `fill` is set).
+  std::vector<ImageF> matched_px;
+  std::vector<ImageF> disparity_px;
+  // `matches` counts the matches of all views after each stage.
+  std::vector<StageReport> stages;
+  int num_pairs = 0;
+};
+
+// `images` are the views in the order of `warps`, all of its size and of one channel count.
+// Throws InputError for mismatched images or when no two views are adjacent.
+MultiviewResult MatchMultiview(const std::vector<ImageU8>& images, const ViewWarps& warps,
+                               const MultiviewMatchingOptions& options);
+
+}  // namespace rayset::stereo
