@@ -124,7 +124,9 @@ TEST(SpiralDirections, TabulatedParametersAreEquallySpacedAlongTheSpiral) {
       EXPECT_NEAR(spiral.Length(spiral.alpha_rad(q)), q * 2 * k * kPi, 1e-11);
       EXPECT_NEAR(spiral.direction(q).norm(), 1, 1e-15);
       EXPECT_GE(spiral.direction(q).z(), 0);
-      if (q > 0) EXPECT_GT(spiral.alpha_rad(q), spiral.alpha_rad(q - 1));
+      if (q > 0) {
+        EXPECT_GT(spiral.alpha_rad(q), spiral.alpha_rad(q - 1));
+      }
     }
   }
 }
@@ -216,8 +218,12 @@ TEST(AdaptiveScale, ProductIsTheProjectedArea) {
     // Second: R_x = 1 ⇔ x = 0 (and R_x < 1 otherwise), likewise for y.
     EXPECT_LE(r.x, 1 + 1e-12);
     EXPECT_LE(r.y, 1 + 1e-12);
-    if (std::abs(d.x()) > 1e-3) EXPECT_LT(r.x, 1 - 1e-9);
-    if (std::abs(d.y()) > 1e-3) EXPECT_LT(r.y, 1 - 1e-9);
+    if (std::abs(d.x()) > 1e-3) {
+      EXPECT_LT(r.x, 1 - 1e-9);
+    }
+    if (std::abs(d.y()) > 1e-3) {
+      EXPECT_LT(r.y, 1 - 1e-9);
+    }
   }
 }
 

@@ -84,7 +84,9 @@ TEST_F(SpiralBuildTest, LayeredDepthImagesHoldTheSphereSurface) {
         const int layers = int(ldi.offsets[index + 1] - ldi.offsets[index]);
         // A convex object faces each rectangle once: at most one front-facing layer.
         EXPECT_LE(layers, 1);
-        if (disc < -0.01) EXPECT_EQ(layers, 0);
+        if (disc < -0.01) {
+          EXPECT_EQ(layers, 0);
+        }
         if (disc > 0.01) {
           ASSERT_EQ(layers, 1) << "pixel " << x << "," << y;
           const double truth = -b - std::sqrt(disc);

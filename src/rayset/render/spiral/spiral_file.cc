@@ -25,9 +25,7 @@ std::uint64_t Fnv1a(const std::vector<std::uint8_t>& bytes) {
 
 template <typename T>
 void Append(std::vector<std::uint8_t>* out, T value) {
-  std::uint8_t bytes[sizeof(T)];
-  for (std::size_t i = 0; i < sizeof(T); ++i) bytes[i] = std::uint8_t(value >> (8 * i));
-  out->insert(out->end(), bytes, bytes + sizeof(T));
+  for (std::size_t i = 0; i < sizeof(T); ++i) out->push_back(std::uint8_t(value >> (8 * i)));
 }
 
 template <typename T>
