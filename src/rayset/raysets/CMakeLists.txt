@@ -1,5 +1,7 @@
 rayset_library(raysets
   SRCS
+    camera_field.cc
+    camera_field_fit.cc
     concentric_mosaic.cc
     factory.cc
     geometry.cc
@@ -17,6 +19,7 @@ rayset_library(raysets
     rayset_core
   TESTS
     testing.cc
+    camera_field_test.cc
     concentric_mosaic_test.cc
     factory_test.cc
     geometry_test.cc
