@@ -1,0 +1,388 @@
+#include "rayset/render/occm_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "rayset/core/error.h"
+#include "rayset/core/parallel.h"
+
+namespace rayset::render {
+
+// The intermediate camera of Section 4.1.3 for one view, in the cylinder's frame: centre C, a
+// horizontal optical axis `forward` towards the cylinder's axis, image y down the axis, focal
+// length `focal_px`; its image covers the virtual pixel coordinates [x0, x0 + width) ×
+// [y0, y0 + height) (0 on the optical axis).
+struct IntermediateGeometry {
+  Vec3 center = Vec3::Zero();
+  Vec3 forward = Vec3::UnitX();
+  Vec3 right = Vec3::UnitY();
+  double focal_px = 1;
+  double x0 = 0;
+  double y0 = 0;
+  int width = 0;
+  int height = 0;
+  // Rotation from the output camera's frame to the intermediate camera's frame.
+  Mat3 intermediate_from_camera = Mat3::Identity();
+};
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+std::uint32_t PackRgba(const std::uint8_t* rgb, std::uint8_t alpha) {
+  return std::uint32_t(rgb[0]) | (std::uint32_t(rgb[1]) << 8) | (std::uint32_t(rgb[2]) << 16) |
+         (std::uint32_t(alpha) << 24);
+}
+
+// The bounding box [min, max) of a set of intermediate image points, in virtual pixels.
+struct Box2 {
+  double x_min = INFINITY, y_min = INFINITY, x_max = -INFINITY, y_max = -INFINITY;
+  void Add(double x, double y) {
+    x_min = std::min(x_min, x);
+    x_max = std::max(x_max, x);
+    y_min = std::min(y_min, y);
+    y_max = std::max(y_max, y);
+  }
+  Box2 Intersect(const Box2& other) const {
+    return {std::max(x_min, other.x_min), std::max(y_min, other.y_min),
+            std::min(x_max, other.x_max), std::min(y_max, other.y_max)};
+  }
+  bool empty() const { return !(x_min < x_max && y_min < y_max); }
+};
+
+}  // namespace
+
+void OccmRenderOptions::Check() const {
+  CheckInput(std::isfinite(max_depth_slope) && max_depth_slope >= 0,
+             "OCCM max_depth_slope {} is negative", max_depth_slope);
+  CheckInput(std::isfinite(intermediate_scale) && intermediate_scale > 0,
+             "OCCM intermediate_scale {} is not positive", intermediate_scale);
+  CheckInput(max_intermediate_size >= 16, "OCCM max_intermediate_size {} is below 16",
+             max_intermediate_size);
+}
+
+std::string OccmViewpointProblem(const raysets::OccmCylinder& cylinder, const Vec3& center_world) {
+  const Vec3 local = cylinder.world_from_cylinder.inverse() * center_world;
+  const double distance = std::hypot(local.x(), local.y());
+  if (!center_world.allFinite()) return "the viewpoint is not finite";
+  if (distance <= cylinder.radius_m) {
+    return fmt::format(
+        "viewpoint ({:.4g}, {:.4g}, {:.4g}) is inside the bounding cylinder: {:.4g} m from its "
+        "axis, not beyond its radius {:.4g} m",
+        center_world.x(), center_world.y(), center_world.z(), distance, cylinder.radius_m);
+  }
+  if (std::abs(local.z()) > cylinder.height_m / 2) {
+    return fmt::format(
+        "viewpoint ({:.4g}, {:.4g}, {:.4g}) is beyond the cylinder's height range: {:.4g} m from "
+        "its mid-height, outside ±{:.4g} m",
+        center_world.x(), center_world.y(), center_world.z(), local.z(), cylinder.height_m / 2);
+  }
+  return "";
+}
+
+OccmRenderer::OccmRenderer(const raysets::Occm& occm, const OccmRenderOptions& options)
+    : occm_(occm), options_(options) {
+  options_.Check();
+  const raysets::OccmRayset& rayset = occm.rayset();
+  const raysets::OccmSize& size = rayset.size();
+  const double levels = double((1 << occm.depth_bits()) - 1);
+  for (int i = 0; i < size.mosaics; ++i) {
+    radius_m_.push_back(rayset.Radius(i));
+    depth_step_m_.push_back(rayset.ChordLength(rayset.Radius(i)) / (levels - 1));
+  }
+  for (int k = 0; k < size.rows; ++k) height_m_.push_back(rayset.Height(k));
+}
+
+OccmView OccmRenderer::Render(const PinholeCamera& camera) {
+  OccmView view;
+  Render(camera, &view);
+  return view;
+}
+
+void OccmRenderer::Render(const PinholeCamera& camera, OccmView* view) {
+  const raysets::OccmCylinder& cylinder = occm_.rayset().cylinder();
+  const std::string problem = OccmViewpointProblem(cylinder, camera.center());
+  CheckInput(problem.empty(), "{}", problem);
+  const Intrinsics& k = camera.intrinsics();
+  if (view->color.width() != k.width || view->color.height() != k.height ||
+      view->color.channels() != 3) {
+    view->color = ImageU8(k.width, k.height, 3);
+  }
+  if (view->mask.width() != k.width || view->mask.height() != k.height) {
+    view->mask = ImageU8(k.width, k.height, 1);
+  }
+
+  // The intermediate camera: same centre, optical axis horizontal towards the cylinder's axis.
+  // Every ray that can meet the cylinder from outside has a positive depth along it.
+  IntermediateGeometry g;
+  const Isometry3 cylinder_from_world = cylinder.world_from_cylinder.inverse();
+  g.center = cylinder_from_world * camera.center();
+  const double distance = std::hypot(g.center.x(), g.center.y());
+  g.forward = Vec3(-g.center.x(), -g.center.y(), 0) / distance;
+  g.right = Vec3(g.forward.y(), -g.forward.x(), 0);
+  Mat3 cylinder_from_intermediate;
+  cylinder_from_intermediate.col(0) = g.right;
+  cylinder_from_intermediate.col(1) = -Vec3::UnitZ();
+  cylinder_from_intermediate.col(2) = g.forward;
+  g.intermediate_from_camera = cylinder_from_intermediate.transpose() *
+                               cylinder_from_world.linear() * camera.world_from_cam().linear();
+  const double radius = cylinder.radius_m, half_height = cylinder.height_m / 2;
+  g.focal_px = options_.intermediate_scale * std::max(k.fx, k.fy);
+
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    // Where the cylinder can appear: within ±asin(R / distance) of the axis, and between the
+    // projections of its top and bottom rims at the nearest depth, distance − R.
+    Box2 cylinder_box;
+    const double half_width =
+        g.focal_px * radius / std::sqrt(distance * distance - radius * radius);
+    const double nearest = distance - radius;
+    cylinder_box.Add(-half_width, g.focal_px * (g.center.z() - half_height) / nearest);
+    cylinder_box.Add(half_width, g.focal_px * (g.center.z() + half_height) / nearest);
+    // Where the output view looks: the image of its corners (a projective map takes the image
+    // rectangle to a quadrilateral when every corner lies in front; otherwise the region is
+    // unbounded and the cylinder's box alone bounds it). Distortion bends the edges, so it uses
+    // the cylinder's box too.
+    Box2 view_box = cylinder_box;
+    if (!k.has_distortion()) {
+      Box2 corners;
+      bool all_in_front = true;
+      for (const auto& [x, y] :
+           {std::pair{0.0, 0.0}, std::pair{double(k.width), 0.0}, std::pair{0.0, double(k.height)},
+            std::pair{double(k.width), double(k.height)}}) {
+        const Vec3 ray =
+            g.intermediate_from_camera * Vec3((x - k.cx) / k.fx, (y - k.cy) / k.fy, 1.0);
+        if (ray.z() <= 1e-9 * ray.norm()) {
+          all_in_front = false;
+          break;
+        }
+        corners.Add(g.focal_px * ray.x() / ray.z(), g.focal_px * ray.y() / ray.z());
+      }
+      if (all_in_front) view_box = corners;
+    }
+    const Box2 box = cylinder_box.Intersect(view_box);
+    if (box.empty()) {
+      g.width = g.height = 0;
+      break;
+    }
+    g.x0 = std::floor(box.x_min) - 1;
+    g.y0 = std::floor(box.y_min) - 1;
+    const double width = std::ceil(box.x_max) + 1 - g.x0, height = std::ceil(box.y_max) + 1 - g.y0;
+    const double limit = options_.max_intermediate_size;
+    if (width <= limit && height <= limit) {
+      g.width = int(width);
+      g.height = int(height);
+      break;
+    }
+    // Too large (a wide-angle view close to the cylinder): lower the intermediate resolution.
+    g.focal_px *= 0.999 * limit / std::max(width, height);
+    g.width = g.height = 0;
+  }
+
+  intermediate_width_ = g.width;
+  intermediate_height_ = g.height;
+  intermediate_.resize(std::size_t(g.width) * g.height);
+  if (g.width > 0) {
+    if (occm_.depth_bits() == 8) {
+      WarpColumns(g, occm_.depth8_bytes().data());
+    } else {
+      WarpColumns(g, occm_.depth16_values().data());
+    }
+  }
+  PostWarp(camera, g, view);
+}
+
+template <typename DepthCode>
+void OccmRenderer::WarpColumns(const IntermediateGeometry& g, const DepthCode* depth_codes) {
+  const raysets::OccmRayset& rayset = occm_.rayset();
+  const raysets::OccmSize& size = rayset.size();
+  const int rows = size.rows;
+  const double radius = rayset.cylinder().radius_m;
+  const double radius_step = rayset.radius_step_m(), angle_step = rayset.angle_step_rad();
+  const double row_step = rayset.row_step_m();
+  const double levels = double((1 << occm_.depth_bits()) - 1);
+  const double max_step = options_.max_depth_slope * row_step;
+  const std::uint8_t* bg = options_.background.data();
+  const std::uint32_t background = PackRgba(bg, 0);
+  const std::uint8_t* colors = occm_.color_bytes().data();
+  // The continuous row index of the viewer's height: rows above it are warped top down, rows
+  // below it bottom up, each half towards the viewer's height (occlusion-compatible order).
+  const double eye_row = (rayset.cylinder().height_m / 2 - g.center.z()) / row_step - 0.5;
+  const int last_upper = std::clamp(int(std::floor(eye_row)), -1, rows - 1);
+  const double eye_z = g.center.z(), focal = g.focal_px, y0 = g.y0;
+  const double* heights = height_m_.data();
+  const int height = g.height;
+
+  // Step 2, forward 1D warping of the stored column (i, j) into `column`: each sample, placed in
+  // 3D by its depth along the stored ray, covers the rows between its edges, which are the
+  // midpoints to its neighbours where they are the same surface, else half a row away.
+  auto warp = [&](int i, int j, std::uint32_t* column) {
+    std::fill(column, column + height, background);
+    // The stored ray (Eq. 4-1): a point at depth t along it has intermediate depth a + b · t.
+    const double r_i = radius_m_[i], alpha_j = rayset.Angle(j);
+    const double start_angle = alpha_j + std::acos(std::clamp(r_i / radius, -1.0, 1.0));
+    const Vec3 start(radius * std::cos(start_angle), radius * std::sin(start_angle), 0);
+    const Vec3 direction(std::sin(alpha_j), -std::cos(alpha_j), 0);
+    const double a = (start - Vec3(g.center.x(), g.center.y(), 0)).dot(g.forward);
+    const double b = direction.dot(g.forward);
+    const double depth_step = depth_step_m_[i];
+    const std::int64_t offset = (std::int64_t(j) * size.mosaics + i) * rows;
+    const DepthCode* codes = depth_codes + offset;
+    const std::uint8_t* rgb = colors + offset * 3;
+    auto depth_of = [&](int k) { return (levels - double(codes[k])) * depth_step; };
+    // Intermediate row coordinate of the point at height z and intermediate depth `zc`.
+    auto project = [&](double z, double zc) { return focal * (eye_z - z) / zc - y0; };
+    auto splat = [&](int k) {
+      if (codes[k] == 0) return;
+      const double t = depth_of(k);
+      const double zc = a + b * t;
+      double top, bottom;
+      if (k > 0 && codes[k - 1] != 0 && std::abs(depth_of(k - 1) - t) <= max_step) {
+        top = project((heights[k] + heights[k - 1]) / 2, zc + b * (depth_of(k - 1) - t) / 2);
+      } else {
+        top = project(heights[k] + row_step / 2, zc);
+      }
+      if (k + 1 < rows && codes[k + 1] != 0 && std::abs(depth_of(k + 1) - t) <= max_step) {
+        bottom = project((heights[k] + heights[k + 1]) / 2, zc + b * (depth_of(k + 1) - t) / 2);
+      } else {
+        bottom = project(heights[k] - row_step / 2, zc);
+      }
+      const int first = std::max(0, int(std::ceil(top - 0.5)));
+      const int end = std::min(height, int(std::ceil(bottom - 0.5)));
+      if (first < end) std::fill(column + first, column + end, PackRgba(rgb + 3 * k, 255));
+    };
+    for (int k = 0; k <= last_upper; ++k) splat(k);
+    for (int k = rows - 1; k > last_upper; --k) splat(k);
+  };
+
+  ParallelFor(0, g.width, [&](std::int64_t c) {
+    std::uint32_t* column = intermediate_.data() + c * g.height;
+    // Step 1, backward mapping: the column's horizontal direction d' and its (r, α) by Eq. 4-3
+    // (O' = 0: r is the signed distance of the line from the axis).
+    const double slope = (g.x0 + double(c) + 0.5) / g.focal_px;
+    const Vec3 d = (g.forward + slope * g.right).normalized();
+    const double r = d.x() * g.center.y() - d.y() * g.center.x();
+    if (std::abs(r) >= radius) {
+      std::fill(column, column + height, background);
+      return;
+    }
+    const double alpha = std::atan2(d.y(), d.x()) + kPi / 2;
+    // The four stored columns around (r, α), blended bilinearly after warping each, so that
+    // colours and silhouettes move smoothly between mosaics and angles.
+    const double fi = std::clamp((r + radius) / radius_step - 0.5, 0.0, double(size.mosaics - 1));
+    const int i0 = std::min(int(fi), std::max(size.mosaics - 2, 0));
+    const double wi = size.mosaics > 1 ? fi - i0 : 0;
+    const double fj = alpha / angle_step;
+    const double j_floor = std::floor(fj);
+    const double wj = fj - j_floor;
+    const int j0 = int(((std::int64_t(j_floor) % size.angles) + size.angles) % size.angles);
+    const int j1 = (j0 + 1) % size.angles;
+    thread_local std::vector<std::uint32_t> scratch;
+    scratch.resize(std::size_t(4) * height);
+    const int is[4] = {i0, std::min(i0 + 1, size.mosaics - 1), i0,
+                       std::min(i0 + 1, size.mosaics - 1)};
+    const int js[4] = {j0, j0, j1, j1};
+    const float weights[4] = {float((1 - wi) * (1 - wj)), float(wi * (1 - wj)),
+                              float((1 - wi) * wj), float(wi * wj)};
+    for (int n = 0; n < 4; ++n) warp(is[n], js[n], scratch.data() + std::size_t(n) * height);
+    for (int y = 0; y < height; ++y) {
+      float sum[3] = {0, 0, 0}, coverage = 0;
+      for (int n = 0; n < 4; ++n) {
+        const std::uint32_t texel = scratch[std::size_t(n) * height + y];
+        if ((texel >> 24) == 0) continue;
+        coverage += weights[n];
+        sum[0] += weights[n] * float(texel & 0xff);
+        sum[1] += weights[n] * float((texel >> 8) & 0xff);
+        sum[2] += weights[n] * float((texel >> 16) & 0xff);
+      }
+      if (coverage <= 0) {
+        column[y] = background;
+        continue;
+      }
+      const float scale = 1 / coverage;
+      const std::uint8_t rgb[3] = {std::uint8_t(sum[0] * scale + 0.5f),
+                                   std::uint8_t(sum[1] * scale + 0.5f),
+                                   std::uint8_t(sum[2] * scale + 0.5f)};
+      column[y] = PackRgba(rgb, std::uint8_t(std::lround(255 * std::min(coverage, 1.f))));
+    }
+  });
+}
+
+void OccmRenderer::PostWarp(const PinholeCamera& camera, const IntermediateGeometry& g,
+                            OccmView* view) const {
+  const Intrinsics& k = camera.intrinsics();
+  const std::uint8_t* bg = options_.background.data();
+  const int width = g.width, height = g.height;
+  const std::uint32_t* image = intermediate_.data();
+  // Step 3: output pixel → intermediate pixel, h = F · R_ic · K⁻¹ · (x, y, 1) (a projective map),
+  // for ideal pinholes incrementally along each scanline.
+  Eigen::Matrix3d map = Eigen::Matrix3d::Identity();
+  map(0, 0) = map(1, 1) = g.focal_px;
+  map(0, 2) = -g.x0;
+  map(1, 2) = -g.y0;
+  map = map * g.intermediate_from_camera;
+  Eigen::Matrix3d inverse_k = Eigen::Matrix3d::Identity();
+  inverse_k(0, 0) = 1 / k.fx;
+  inverse_k(1, 1) = 1 / k.fy;
+  inverse_k(0, 2) = -k.cx / k.fx;
+  inverse_k(1, 2) = -k.cy / k.fy;
+  const Eigen::Matrix3d homography = map * inverse_k;
+  const bool distorted = k.has_distortion();
+
+  ParallelFor(0, k.height, [&](std::int64_t y) {
+    std::uint8_t* out = view->color.row(int(y));
+    std::uint8_t* mask = view->mask.row(int(y));
+    const Vec3 step = homography.col(0);
+    Vec3 h = homography * Vec3(0.5, double(y) + 0.5, 1.0);
+    for (int x = 0; x < k.width; ++x, h += step) {
+      Vec3 p = h;
+      if (distorted) p = map * camera.PixelDirectionCam(x + 0.5, double(y) + 0.5);
+      out[3 * x] = bg[0];
+      out[3 * x + 1] = bg[1];
+      out[3 * x + 2] = bg[2];
+      mask[x] = 0;
+      if (p.z() <= 0 || width == 0) continue;
+      // Bilinear interpolation weighted by coverage, so colours do not bleed the background in.
+      const double u = p.x() / p.z() - 0.5, v = p.y() / p.z() - 0.5;
+      if (!(u > -1 && v > -1 && u < width && v < height)) continue;
+      const int u0 = int(std::floor(u)), v0 = int(std::floor(v));
+      const float fu = float(u - u0), fv = float(v - v0);
+      float sum[3] = {0, 0, 0}, coverage = 0;
+      for (int corner = 0; corner < 4; ++corner) {
+        const int cu = u0 + (corner & 1), cv = v0 + (corner >> 1);
+        if (cu < 0 || cv < 0 || cu >= width || cv >= height) continue;
+        const std::uint32_t texel = image[std::size_t(cu) * height + cv];
+        if ((texel >> 24) == 0) continue;
+        const float weight = ((corner & 1) ? fu : 1 - fu) * ((corner >> 1) ? fv : 1 - fv) *
+                             float(texel >> 24) / 255.f;
+        coverage += weight;
+        sum[0] += weight * float(texel & 0xff);
+        sum[1] += weight * float((texel >> 8) & 0xff);
+        sum[2] += weight * float((texel >> 16) & 0xff);
+      }
+      if (coverage < 0.5f) continue;
+      const float scale = 1 / coverage;
+      for (int ch = 0; ch < 3; ++ch) out[3 * x + ch] = std::uint8_t(sum[ch] * scale + 0.5f);
+      mask[x] = 255;
+    }
+  });
+}
+
+ImageU8 OccmRenderer::IntermediateImage() const {
+  ImageU8 image(intermediate_width_, intermediate_height_, 3);
+  for (int c = 0; c < intermediate_width_; ++c) {
+    for (int r = 0; r < intermediate_height_; ++r) {
+      const std::uint32_t texel = intermediate_[std::size_t(c) * intermediate_height_ + r];
+      std::uint8_t* p = image.pixel(c, r);
+      p[0] = std::uint8_t(texel & 0xff);
+      p[1] = std::uint8_t((texel >> 8) & 0xff);
+      p[2] = std::uint8_t((texel >> 16) & 0xff);
+    }
+  }
+  return image;
+}
+
+}  // namespace rayset::render
