@@ -1,6 +1,7 @@
 # The `rayset` binary: main.cc plus one file per subcommand.
 add_executable(rayset
   main.cc
+  info.cc
   scene.cc
   morph.cc
   morph_eval.cc
@@ -11,12 +12,14 @@ add_executable(rayset
 target_include_directories(rayset PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rayset PRIVATE rayset_core rayset_scene rayset_stereo CLI11::CLI11 spdlog::spdlog rayset_warnings)
 target_link_libraries(rayset PRIVATE rayset_morph)
+target_link_libraries(rayset PRIVATE rayset_raysets)
 set_target_properties(rayset PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 if(RAYSET_BUILD_TESTS)
   # Command-line tests run the built binary: one _test.cc per subcommand file.
   add_executable(rayset_cli_test
     cli_test_util.cc
+    info_test.cc
     scene_test.cc
     morph_test.cc
     cli_util_test.cc
@@ -27,6 +30,7 @@ if(RAYSET_BUILD_TESTS)
   target_link_libraries(rayset_cli_test PRIVATE rayset_core GTest::gtest_main rayset_warnings)
   target_sources(rayset_cli_test PRIVATE cli_util.cc)
   target_link_libraries(rayset_cli_test PRIVATE rayset_morph)
+  target_link_libraries(rayset_cli_test PRIVATE rayset_raysets)
   target_compile_definitions(rayset_cli_test PRIVATE RAYSET_BINARY="$<TARGET_FILE:rayset>"
                                                      RAYSET_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   add_dependencies(rayset_cli_test rayset)

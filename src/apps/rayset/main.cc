@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   app.failure_message([](const CLI::App*, const CLI::Error& e) { return std::string(e.what()); });
 
   rayset::cli::AddStereo(app);
+  rayset::cli::AddInfo(app);
   rayset::cli::AddStereoEval(app);
   rayset::cli::AddScene(app);
   rayset::cli::AddMorph(app);

@@ -13,5 +13,6 @@ void AddStereoEval(CLI::App& app);  // stereo_eval.cc
 void AddScene(CLI::App& app);       // scene.cc
 void AddMorph(CLI::App& app);       // morph.cc
 void AddMorphEval(CLI::App& app);   // morph_eval.cc
+void AddInfo(CLI::App& app);        // info.cc
 
 }  // namespace rayset::cli

@@ -1,0 +1,161 @@
+// rayset info PATH: where a dataset or a rayset stands in the taxonomy of chapter 3 — its
+// dimension and continuity (Fig. 3-1), its class (Fig. 3-2), the reconstruction families that
+// apply (Fig. 3-4) and the rendering techniques (Fig. 3-3).
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <set>
+#include <string>
+#include <utility>
+
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+
+#include "apps/rayset/subcommands.h"
+#include "rayset/core/error.h"
+#include "rayset/core/io/image_io.h"
+#include "rayset/core/io/transforms.h"
+#include "rayset/core/taxonomy.h"
+#include "rayset/raysets/perspective.h"
+#include "rayset/raysets/rayset_file.h"
+
+namespace rayset::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+void PrintTaxonomy(const Taxonomy& taxonomy) { std::fputs(Describe(taxonomy).c_str(), stdout); }
+
+void InfoContainer(const std::string& path) {
+  const raysets::RaysetFileInfo info = raysets::ReadRaysetFileInfo(path);
+  fmt::print("{}: rayset container, format version {}\n", path, info.version);
+  fmt::print("rayset: {}, {} samples\n", info.rayset->type(), info.num_samples);
+  for (const LatticeAxis& axis : info.rayset->lattice().axes())
+    fmt::print("  axis {}: {} samples from {} in steps of {}{}\n", axis.name, axis.count,
+               axis.first, axis.step, axis.periodic ? ", periodic" : "");
+  std::string channels;
+  for (const raysets::RaysetFileChannel& c : info.channels)
+    channels += fmt::format("{}{} ({})", channels.empty() ? "" : ", ", c.name, c.components);
+  fmt::print("attributes: {}\n", channels.empty() ? "none" : channels);
+  PrintTaxonomy(info.rayset->taxonomy());
+}
+
+void InfoImage(const std::string& path) {
+  const ImageU8 image = ReadImageRgb(path);
+  fmt::print(
+      "{}: a single image, {}x{}: a perspective image (Eq. 3-4), its support given by the "
+      "camera's intrinsics and pose\n",
+      path, image.width(), image.height());
+  PrintTaxonomy(raysets::PerspectiveImage::ClassTaxonomy());
+}
+
+// A set of perspective images: the frame index and the pixel (s, t), discontinuous across
+// frames (Fig. 3-1).
+Taxonomy CameraSetTaxonomy() {
+  return {3,
+          false,
+          {"discontinuous rayset: a set of perspective images"},
+          {ReconstructionFamily::kDepthWarping, ReconstructionFamily::kTextureMapping,
+           ReconstructionFamily::kSceneMorphing},
+          {"backward", "forward"}};
+}
+
+// A captured camera field (Eqs. 6-1 to 6-3): (u, v) the camera's grid cell, (s, t) its pixel.
+// The cameras sit at grid cells only, so S is discontinuous in (u, v) and continuous in (s, t);
+// camera field rendering searches backwards along the testing ray (section 3.3.2).
+Taxonomy CameraFieldTaxonomy(const FieldSurfaceSpec& surface) {
+  const bool plane = surface.kind == FieldSurfaceSpec::Kind::kPlane;
+  return {4,
+          false,
+          {"camera field",
+           plane ? "planar camera field (Eq. 6-2)" : "cylindrical camera field (Eq. 6-3)"},
+          {ReconstructionFamily::kPlenopticSampling, ReconstructionFamily::kDepthWarping},
+          {"backward"}};
+}
+
+std::string DescribeGrid(const CameraSet& set) {
+  std::set<std::pair<int, int>> cells;
+  int cols = 0, rows = 0;
+  std::size_t with_grid = 0;
+  for (const CameraFrame& frame : set.frames) {
+    if (!frame.grid) continue;
+    ++with_grid;
+    cells.insert({(*frame.grid)[0], (*frame.grid)[1]});
+    cols = std::max(cols, (*frame.grid)[0] + 1);
+    rows = std::max(rows, (*frame.grid)[1] + 1);
+  }
+  if (with_grid == 0) return "no frame names its grid cell (rayset.grid)";
+  std::string text = fmt::format("grid {}x{} (columns x rows), {} of {} cells filled", cols, rows,
+                                 cells.size(), std::int64_t(cols) * rows);
+  if (cells.size() != with_grid) text += ", some cells named twice";
+  if (with_grid != set.frames.size())
+    text += fmt::format(", {} frames without a cell", set.frames.size() - with_grid);
+  return text;
+}
+
+void InfoTransforms(const std::string& path) {
+  const CameraSet set = ReadTransforms(path);
+  std::size_t distorted = 0;
+  for (const CameraFrame& frame : set.frames)
+    distorted += frame.camera.intrinsics().has_distortion() ? 1 : 0;
+  if (set.field) {
+    const bool plane = set.field->kind == FieldSurfaceSpec::Kind::kPlane;
+    fmt::print("{}: a camera field of {} cameras on a {} support surface; {}\n", path,
+               set.frames.size(), plane ? "planar" : "cylindrical", DescribeGrid(set));
+    if (!plane)
+      fmt::print("cylinder: radius {}, cameras facing {}\n", set.field->radius,
+                 set.field->facing_inward ? "inward" : "outward");
+    fmt::print(
+        "S(u, v, s, t): discontinuous in the grid cell (u, v), continuous in the pixel "
+        "(s, t)\n");
+    PrintTaxonomy(CameraFieldTaxonomy(*set.field));
+  } else {
+    fmt::print("{}: a set of {} perspective images (no rayset camera_field block)\n", path,
+               set.frames.size());
+    PrintTaxonomy(CameraSetTaxonomy());
+    fmt::print("each frame is a perspective image (Eq. 3-4):\n");
+    PrintTaxonomy(raysets::PerspectiveImage::ClassTaxonomy());
+  }
+  if (distorted > 0)
+    fmt::print(
+        "lens distortion: {} of {} frames; undistort them before use as perspective "
+        "images\n",
+        distorted, set.frames.size());
+}
+
+void RunInfo(const std::string& input) {
+  std::error_code error;
+  CheckInput(fs::exists(input, error), "{}: no such file", input);
+  std::string path = input;
+  if (fs::is_directory(path, error)) {
+    path = (fs::path(input) / "transforms.json").string();
+    CheckInput(fs::is_regular_file(path, error), "{}: a folder without a transforms.json", input);
+  }
+  if (raysets::HasRaysetFileMagic(path)) return InfoContainer(path);
+  std::string extension = fs::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  if (extension == ".json") return InfoTransforms(path);
+  try {
+    InfoImage(path);
+  } catch (const InputError&) {
+    throw InputError(fmt::format(
+        "{}: not a rayset container, a transforms.json or an image OpenCV can read", path));
+  }
+}
+
+}  // namespace
+
+void AddInfo(CLI::App& app) {
+  CLI::App* info = app.add_subcommand(
+      "info", "Where a rayset or dataset stands in the rayset taxonomy (chapter 3)");
+  auto path = std::make_shared<std::string>();
+  info->add_option("PATH", *path,
+                   "A rayset container, a single image, a transforms.json or a folder holding one")
+      ->required();
+  info->callback([path] { RunInfo(*path); });
+}
+
+}  // namespace rayset::cli
