@@ -1,4 +1,25 @@
 # Reconstruction by rendering (DESIGN.md, 3.3).
+rayset_library(render
+  SRCS
+    # Camera field rendering (6.2-6.4) and its baselines.
+    camera_field_render.cc
+    camera_field_views.cc
+    color_matching.cc
+    disparity_search.cc
+    drlf.cc
+    field_eval.cc
+    field_rays.cc
+    image_metrics.cc
+    plane_sweep.cc
+    synthetic_field.cc
+  PUBLIC_DEPS
+    rayset_core
+    rayset_raysets
+  TESTS
+    camera_field_render_test.cc
+    camera_field_views_test.cc
+    image_metrics_test.cc
+)
 
 # Scene morphing (4.3), its own library: it needs only core/.
 add_subdirectory(morph)

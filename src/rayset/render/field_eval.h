@@ -1,0 +1,87 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "rayset/core/camera.h"
+#include "rayset/core/image.h"
+#include "rayset/render/camera_field_render.h"
+#include "rayset/render/camera_field_views.h"
+
+namespace rayset {
+
+// A camera with its ground-truth image (a held-out view).
+struct HeldOutView {
+  PinholeCamera camera;
+  ImageU8 truth;
+};
+
+// Reads a CAMS.json (intrinsics default to the field's) and the image of every frame.
+// Throws InputError for a frame without `file_path`, a missing image, or an image whose size is
+// not its camera's.
+std::vector<HeldOutView> LoadHeldOutViews(const std::string& cams_path, const CameraField& field);
+
+struct FieldEvalOptions {
+  // Options of every method (threshold, disparity range, sweep window, DRLF aperture).
+  FieldRenderOptions render;
+  // DRLF is scored at this many focal depths, their disparities spread evenly over the search
+  // range, and the best is reported (the best-focused DRLF of 6.4.3, an oracle in its favour).
+  int drlf_focal_levels = 16;
+  // The methods to score; those that need disparity maps are skipped on a field without them.
+  std::vector<FieldMethod> methods = AllFieldMethods();
+  // Throws InputError for invalid render options or fewer than 1 focal level.
+  void Check() const;
+};
+
+struct MethodScore {
+  FieldMethod method = FieldMethod::kLinear;
+  double psnr_db = 0;
+  double ssim = 0;
+  // Median render time of one view, seconds.
+  double seconds = 0;
+  // DRLF: the focal depth that scored best (mean over views: that of the best mean PSNR).
+  double focal_depth = 0;
+  // Disparity-searching: the share of pixels with no intersection found, and the PSNR over the
+  // others.
+  double hole_fraction = 0;
+  double psnr_found_db = 0;
+};
+
+struct FieldEvaluation {
+  // Per method, averaged over the views (PSNR: mean of the per-view dB values).
+  std::vector<MethodScore> mean;
+  // [view][method], in the order of `mean`.
+  std::vector<std::vector<MethodScore>> per_view;
+  // [view][method]: the renderings (8-bit RGB; disparity-searching as FieldDebugImage, holes
+  // green).
+  std::vector<std::vector<ImageU8>> images;
+  // Methods skipped, with the reason.
+  std::vector<std::string> skipped;
+};
+
+// Renders every held-out view with every method and scores it against its truth. What the CLI
+// (`rayset field eval`) and the demo call.
+FieldEvaluation EvaluateCameraField(const CameraField& field, const std::vector<HeldOutView>& views,
+                                    const FieldEvalOptions& options = {});
+
+// The evaluation as a text table, one row per method: method, PSNR, SSIM, time, notes.
+std::string FormatFieldEvaluation(const FieldEvaluation& evaluation);
+
+// Images side by side (all of one height), `gap` black pixels apart.
+ImageU8 SideBySide(const std::vector<ImageU8>& images, int gap = 4);
+
+// A smooth camera path through keyframes: positions by a Catmull-Rom spline, orientations by
+// spherical interpolation, intrinsics of the first key; `frames` cameras in all. Throws
+// InputError for fewer than 2 keys or frames.
+std::vector<PinholeCamera> InterpolateCameraPath(const std::vector<PinholeCamera>& keys,
+                                                 int frames);
+// A fly-through inside the field's cell range: an ellipse over the middle 80 % of the grid on
+// the support surface, each camera the field's ideal camera there with `intrinsics`.
+std::vector<PinholeCamera> FieldOrbitPath(const CameraField& field, int frames,
+                                          const Intrinsics& intrinsics);
+
+// Writes frames (8-bit RGB, one size) as an MP4 (OpenCV's VideoWriter, codec mp4v). Throws
+// InputError when the file cannot be opened for writing.
+void WriteMp4(const std::string& path, const std::vector<ImageU8>& frames, double fps);
+
+}  // namespace rayset

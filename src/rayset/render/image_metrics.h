@@ -1,0 +1,16 @@
+#pragma once
+
+#include "rayset/core/image.h"
+
+namespace rayset {
+
+// Peak signal-to-noise ratio of two 8-bit images of one size and channel count, over every
+// pixel and channel, peak 255: 10 log10(255² / MSE); +inf for identical images. Throws
+// InputError for mismatched images.
+double ImagePsnrDb(const ImageU8& a, const ImageU8& b);
+
+// Structural similarity (Wang, Bovik, Sheikh and Simoncelli 2004) with an 11 × 11 Gaussian
+// window of σ = 1.5, K1 = 0.01, K2 = 0.03, L = 255, averaged over pixels and channels.
+double ImageSsim(const ImageU8& a, const ImageU8& b);
+
+}  // namespace rayset
