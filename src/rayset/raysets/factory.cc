@@ -5,12 +5,15 @@
 #include <nlohmann/json.hpp>
 
 #include "rayset/core/error.h"
+#include "rayset/raysets/camera_field.h"
 #include "rayset/raysets/concentric_mosaic.h"
 #include "rayset/raysets/light_slab.h"
 #include "rayset/raysets/object_image.h"
+#include "rayset/raysets/occm.h"
 #include "rayset/raysets/panorama.h"
 #include "rayset/raysets/parallel.h"
 #include "rayset/raysets/perspective.h"
+#include "rayset/raysets/spiral_texture.h"
 #include "rayset/raysets/strip.h"
 
 namespace rayset::raysets {
@@ -32,10 +35,16 @@ std::unique_ptr<Rayset> FromCheckedJson(const nlohmann::json& json) {
   if (type == LightSlab::kType) return std::make_unique<LightSlab>(LightSlab::FromJson(json));
   if (type == ConcentricMosaic::kType)
     return std::make_unique<ConcentricMosaic>(ConcentricMosaic::FromJson(json));
-  throw InputError(fmt::format("unknown rayset type '{}' (known: {}, {}, {}, {}, {}, {}, {})", type,
-                               PerspectiveImage::kType, ParallelImage::kType, ObjectImage::kType,
-                               CylindricalPanorama::kType, StripImage::kType, LightSlab::kType,
-                               ConcentricMosaic::kType));
+  if (type == OccmRayset::kType) return std::make_unique<OccmRayset>(OccmRayset::FromJson(json));
+  if (type == SpiralTexture::kType)
+    return std::make_unique<SpiralTexture>(SpiralTexture::FromJson(json));
+  if (type == CameraFieldRayset::kType)
+    return std::make_unique<CameraFieldRayset>(CameraFieldRayset::FromJson(json));
+  throw InputError(fmt::format(
+      "unknown rayset type '{}' (known: {}, {}, {}, {}, {}, {}, {}, {}, {}, {})", type,
+      PerspectiveImage::kType, ParallelImage::kType, ObjectImage::kType, CylindricalPanorama::kType,
+      StripImage::kType, LightSlab::kType, ConcentricMosaic::kType, OccmRayset::kType,
+      SpiralTexture::kType, CameraFieldRayset::kType));
 }
 
 }  // namespace

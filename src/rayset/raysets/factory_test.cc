@@ -9,12 +9,15 @@
 #include <nlohmann/json.hpp>
 
 #include "rayset/core/error.h"
+#include "rayset/raysets/camera_field.h"
 #include "rayset/raysets/concentric_mosaic.h"
 #include "rayset/raysets/light_slab.h"
 #include "rayset/raysets/object_image.h"
+#include "rayset/raysets/occm.h"
 #include "rayset/raysets/panorama.h"
 #include "rayset/raysets/parallel.h"
 #include "rayset/raysets/perspective.h"
+#include "rayset/raysets/spiral_texture.h"
 #include "rayset/raysets/strip.h"
 #include "rayset/raysets/testing.h"
 
@@ -67,6 +70,35 @@ TEST(FactoryTest, RebuildsEveryRepresentationFromItsJson) {
     for (int n = 0; n < 20; ++n) {
       const Params u = testing::RandomParams(original->lattice(), &rng);
       testing::ExpectSameRay(original->Support(u), rebuilt->Support(u), 0);
+    }
+  }
+}
+
+// The raysets of chapters 4 and 6 round-trip their own JSON in their tests; here, that the
+// factory dispatches to them.
+TEST(FactoryTest, DispatchesToTheOtherRaysetsOfTheFolder) {
+  Intrinsics k;
+  k.width = 8;
+  k.height = 6;
+  k.fx = k.fy = 10;
+  k.cx = 4;
+  k.cy = 3;
+  std::vector<std::unique_ptr<Rayset>> all;
+  all.push_back(std::make_unique<CameraFieldRayset>(
+      std::make_shared<PlanarSurface>(Vec3::Zero(), Vec3(0.1, 0, 0), Vec3(0, 0.1, 0),
+                                      Mat3::Identity()),
+      3, 2, k));
+  all.push_back(std::make_unique<SpiralTexture>(
+      ParametricPlane{Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY()}, 8, 8, 0.2));
+  all.push_back(std::make_unique<OccmRayset>(OccmCylinder{}, OccmSize{4, 8, 3}));
+  std::mt19937 rng(4);
+  for (const std::unique_ptr<Rayset>& original : all) {
+    const std::unique_ptr<Rayset> rebuilt = FromJson(original->ToJson());
+    EXPECT_EQ(rebuilt->type(), original->type());
+    EXPECT_EQ(rebuilt->lattice().size(), original->lattice().size());
+    for (int n = 0; n < 20; ++n) {
+      const Params u = testing::RandomParams(original->lattice(), &rng);
+      testing::ExpectSameRay(original->Support(u), rebuilt->Support(u), 1e-9);
     }
   }
 }
