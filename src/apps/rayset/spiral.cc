@@ -1,0 +1,236 @@
+// rayset spiral: spiral texture mapping (4.2): build spiral textures of a mesh from photos (given
+// or ray traced around it), render them from new cameras, and describe a .spiral file.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+
+#include "apps/rayset/cli_util.h"
+#include "apps/rayset/subcommands.h"
+#include "rayset/core/error.h"
+#include "rayset/core/io/image_io.h"
+#include "rayset/core/io/transforms.h"
+#include "rayset/core/parallel.h"
+#include "rayset/core/progress.h"
+#include "rayset/render/spiral/spiral_build.h"
+#include "rayset/render/spiral/spiral_compress.h"
+#include "rayset/render/spiral/spiral_file.h"
+#include "rayset/render/spiral/spiral_render.h"
+
+namespace rayset::cli {
+namespace {
+
+struct BuildArgs {
+  std::string mesh;
+  std::string photos;
+  std::string k = "1/24";
+  std::string rects;
+  std::string output;
+  std::string mesh_up = "y";
+  std::string compress = "raw";
+  double pixels_per_m = 128;
+  int photo_count = 80;
+  int photo_size = 256;
+  int max_layers = 4;
+  int threads = 0;
+};
+
+struct RenderArgs {
+  std::string input;
+  std::string cameras;
+  std::string output_dir;
+  bool vi_only = false;
+  int threads = 0;
+};
+
+// "1/24" or "0.0417".
+double ParseK(const std::string& text) {
+  double numerator = 0, denominator = 1;
+  char slash = 0, rest = 0;
+  const int n = std::sscanf(text.c_str(), "%lf%c%lf%c", &numerator, &slash, &denominator, &rest);
+  const bool fraction = n == 3 && slash == '/';
+  CheckInput(fraction || (n == 1 && std::sscanf(text.c_str(), "%lf%c", &numerator, &rest) == 1),
+             "--k '{}' must be a number or a fraction such as 1/24", text);
+  const double k = fraction ? numerator / denominator : numerator;
+  raysets::CheckSpiralK(k);
+  return k;
+}
+
+std::vector<spiral::Photo> LoadPhotos(const std::string& path) {
+  const CameraSet set = ReadTransforms(path);
+  CheckInput(!set.frames.empty(), "{}: no frames, so no photos with cameras", path);
+  std::vector<spiral::Photo> photos;
+  for (std::size_t i = 0; i < set.frames.size(); ++i) {
+    const CameraFrame& frame = set.frames[i];
+    CheckInput(!frame.file_path.empty(), "{}: frame {} names no image", path, i);
+    ImageU8 rgb = ReadImageRgb(frame.image_path);
+    CheckInput(rgb.width() == frame.camera.width() && rgb.height() == frame.camera.height(),
+               "{}: frame {} image {} is {}x{}, its camera {}x{}", path, i, frame.image_path,
+               rgb.width(), rgb.height(), frame.camera.width(), frame.camera.height());
+    photos.push_back({frame.camera, std::move(rgb)});
+  }
+  return photos;
+}
+
+void RunBuild(const BuildArgs& args) {
+  SetNumThreads(args.threads);
+  spiral::BuildOptions options;
+  options.k = ParseK(args.k);
+  options.max_layers = args.max_layers;
+  options.Check();
+  CheckInput(args.compress == "raw" || args.compress == "palette" || args.compress == "vq",
+             "--compress '{}' must be raw, palette or vq", args.compress);
+  CheckInput(args.mesh_up.size() == 1, "--mesh-up '{}' must be x, y or z", args.mesh_up);
+  std::vector<std::string> inputs = {args.mesh};
+  if (!args.photos.empty()) inputs.push_back(args.photos);
+  if (!args.rects.empty()) inputs.push_back(args.rects);
+  CheckNotAnInput(args.output, inputs);
+  const scene::Scene scene = spiral::MakeShinyObjectScene(args.mesh, args.mesh_up[0]);
+  const std::vector<spiral::SupportRect> rects =
+      args.rects.empty() ? spiral::BoxSupportRects(scene.bounds(), 0.02, args.pixels_per_m)
+                         : spiral::ReadSupportRects(args.rects);
+  spiral::CheckEnclosesObject(rects, scene);
+  std::vector<spiral::Photo> photos;
+  if (args.photos.empty()) {
+    spiral::PhotoRigOptions rig;
+    rig.count = args.photo_count;
+    rig.width = rig.height = args.photo_size;
+    photos = spiral::RenderPhotosAround(scene, rig);
+  } else {
+    photos = LoadPhotos(args.photos);
+  }
+  spiral::SpiralObject object = spiral::BuildSpiralObject(scene, rects, photos, options);
+  if (args.compress != "raw") {
+    for (spiral::SpiralTextureData& texture : object.textures) {
+      texture.code = args.compress == "palette" ? spiral::EncodePalette(texture.vd, {})
+                                                : spiral::EncodeVq(texture.vd, {});
+    }
+  }
+  spiral::WriteSpiralFile(args.output, object);
+  std::printf(
+      "%s: %zu textures, %d directions each (k = %.5g), view-independent %.1f KB, "
+      "view-dependent %.1f KB (%s)\n",
+      args.output.c_str(), object.textures.size(),
+      object.textures.front().geometry.directions().count(), options.k,
+      object.ViewIndependentBytes() / 1e3, object.ViewDependentBytes() / 1e3,
+      args.compress.c_str());
+}
+
+void RunRender(const RenderArgs& args) {
+  SetNumThreads(args.threads);
+  const spiral::SpiralObject object = spiral::ReadSpiralFile(args.input);
+  const CameraSet cameras = ReadTransforms(args.cameras);
+  CheckInput(!cameras.frames.empty(), "{}: no cameras", args.cameras);
+  PrepareOutputDir(args.output_dir, {args.input, args.cameras});
+  const spiral::SpiralRenderer renderer(object);
+  spiral::SpiralRenderOptions options;
+  options.view_dependent = !args.vi_only;
+  Progress progress("spiral render", std::int64_t(cameras.frames.size()));
+  for (std::size_t i = 0; i < cameras.frames.size(); ++i) {
+    ImageU8 rgb;
+    renderer.Render(cameras.frames[i].camera, options, &rgb);
+    WriteImage(JoinPath(args.output_dir, fmt::format("{:04d}.png", i)), rgb);
+    progress.Advance();
+  }
+}
+
+void RunInfo(const std::string& path) {
+  const spiral::SpiralObject object = spiral::ReadSpiralFile(path);
+  std::printf("%s: spiral textures, format version %u, %lld bytes\n", path.c_str(),
+              spiral::kSpiralFileVersion, static_cast<long long>(std::filesystem::file_size(path)));
+  std::printf("zero-difference colour: %d %d %d\n", object.zero_rgb[0], object.zero_rgb[1],
+              object.zero_rgb[2]);
+  double two_plane = 0;
+  std::int64_t samples = 0;
+  for (std::size_t t = 0; t < object.textures.size(); ++t) {
+    const spiral::SpiralTextureData& texture = object.textures[t];
+    const raysets::SpiralTexture& g = texture.geometry;
+    int min_w = 1 << 30, min_h = 1 << 30;
+    for (int q = 0; q < g.directions().count(); ++q) {
+      min_w = std::min(min_w, g.ImageWidth(q));
+      min_h = std::min(min_h, g.ImageHeight(q));
+    }
+    const Vec3 n = g.rectangle().normal();
+    std::printf(
+        "texture %zu: normal (%.3f, %.3f, %.3f), %.4g x %.4g m, %dx%d px, k = %.5g, %d "
+        "directions, images %dx%d .. %dx%d, %lld view-dependent samples, %d layers (depth range "
+        "%.4g m), view-dependent %s %.1f KB\n",
+        t, n.x(), n.y(), n.z(), g.rectangle().a_axis.norm(), g.rectangle().b_axis.norm(),
+        g.width_px(), g.height_px(), g.directions().k(), g.directions().count(), min_w, min_h,
+        g.width_px(), g.height_px(), static_cast<long long>(g.SampleCount()),
+        texture.ldi.num_layers(), texture.ldi.max_depth_m, spiral::ToString(texture.code.encoding),
+        texture.code.bytes() / 1e3);
+    samples += g.SampleCount();
+    two_plane += raysets::TwoPlaneSampleCount(g.directions().k(), g.width_px(), g.height_px());
+  }
+  std::printf(
+      "total: view-independent %.1f KB, view-dependent %.1f KB; %lld view-dependent "
+      "samples, %.0f for two-plane light slabs of the same density (Eq. 4-12), ratio "
+      "%.3f\n",
+      object.ViewIndependentBytes() / 1e3, object.ViewDependentBytes() / 1e3,
+      static_cast<long long>(samples), two_plane, two_plane / double(samples));
+}
+
+}  // namespace
+
+void AddSpiral(CLI::App& app) {
+  CLI::App* spiral = app.add_subcommand("spiral", "Spiral texture mapping (4.2)");
+  spiral->require_subcommand(1);
+
+  auto build_args = std::make_shared<BuildArgs>();
+  CLI::App* build = spiral->add_subcommand(
+      "build", "Spiral textures of a mesh from photos (given, or ray traced around it)");
+  build->add_option("MESH", build_args->mesh, "Mesh file (PLY, OBJ, ...), stood up 1 m tall")
+      ->required()
+      ->check(CLI::ExistingFile);
+  build->add_option("-o,--output", build_args->output, "Output .spiral file")->required();
+  build->add_option("--photos", build_args->photos,
+                    "transforms.json of calibrated photos (default: ray traced around the mesh)");
+  build->add_option("--k", build_args->k, "Spiral density k in (0, 1/4] (Eq. 4-4)")
+      ->capture_default_str();
+  build->add_option("--rects", build_args->rects,
+                    "Support rectangles JSON (default: the faces of a box around the mesh)");
+  build
+      ->add_option("--pixels-per-m", build_args->pixels_per_m,
+                   "Box faces' resolution in the perpendicular direction")
+      ->capture_default_str();
+  build->add_option("--photo-count", build_args->photo_count, "Ray-traced photos")
+      ->capture_default_str();
+  build->add_option("--photo-size", build_args->photo_size, "Side of a ray-traced photo (px)")
+      ->capture_default_str();
+  build->add_option("--max-layers", build_args->max_layers, "Layers per depth-image pixel")
+      ->capture_default_str();
+  build
+      ->add_option("--compress", build_args->compress,
+                   "View-dependent images: raw, palette (256 colours) or vq (12-D VQ)")
+      ->capture_default_str();
+  build->add_option("--mesh-up", build_args->mesh_up, "The mesh's up axis: x, y or z")
+      ->capture_default_str();
+  build->add_option("--threads", build_args->threads, "Worker threads (0: one per core)");
+  build->callback([build_args] { RunBuild(*build_args); });
+
+  auto render_args = std::make_shared<RenderArgs>();
+  CLI::App* render =
+      spiral->add_subcommand("render", "Render a .spiral file: DIR/0000.png, one per camera");
+  render->add_option("SPIRAL", render_args->input, ".spiral file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  render->add_option("--cameras", render_args->cameras, "transforms.json of the wanted cameras")
+      ->required()
+      ->check(CLI::ExistingFile);
+  render->add_option("-o,--output", render_args->output_dir, "Output folder")->required();
+  render->add_flag("--vi-only", render_args->vi_only,
+                   "Render the view-independent component alone (the first step of 4.2.5)");
+  render->add_option("--threads", render_args->threads, "Worker threads (0: one per core)");
+  render->callback([render_args] { RunRender(*render_args); });
+
+  auto info_path = std::make_shared<std::string>();
+  CLI::App* info = spiral->add_subcommand("info", "Directions, resolutions and sizes of a .spiral");
+  info->add_option("SPIRAL", *info_path, ".spiral file")->required()->check(CLI::ExistingFile);
+  info->callback([info_path] { RunInfo(*info_path); });
+}
+
+}  // namespace rayset::cli

@@ -1,0 +1,135 @@
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include <gtest/gtest.h>
+
+#include "apps/rayset/cli_test_util.h"
+#include "rayset/core/io/image_io.h"
+#include "rayset/core/io/transforms.h"
+
+namespace rayset::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::CommandResult;
+using testing::CountLines;
+using testing::FreshTempDir;
+using testing::RunRayset;
+
+constexpr const char* kBunny = "/usr/share/doc/opencv-doc/examples/viz/data/bunny.ply";
+
+void ExpectOneLineError(const CommandResult& result, const std::string& needle) {
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_EQ(CountLines(result.output), 1) << result.output;
+  EXPECT_NE(result.output.find(needle), std::string::npos) << result.output;
+}
+
+// A small build shared by the tests: 8 photos of 48 px, 12 px/m box faces, k = 1/4.
+const std::string& SmallSpiral() {
+  static const std::string path = [] {
+    const std::string dir = FreshTempDir("spiral_small");
+    const std::string out = dir + "/bunny.spiral";
+    const CommandResult result =
+        RunRayset(std::string("spiral build ") + kBunny + " -o " + out +
+                  " --k 1/4 --pixels-per-m 12 --photo-count 8 --photo-size 48");
+    EXPECT_EQ(result.exit_code, 0) << result.output;
+    return out;
+  }();
+  return path;
+}
+
+void WriteCameras(const std::string& path, int count) {
+  CameraSet set;
+  set.base_dir = fs::path(path).parent_path().string();
+  set.intrinsics.width = set.intrinsics.height = 40;
+  set.intrinsics.fx = set.intrinsics.fy = 60;
+  set.intrinsics.cx = set.intrinsics.cy = 20;
+  for (int i = 0; i < count; ++i) {
+    CameraFrame frame;
+    frame.file_path = "unused.png";
+    frame.camera = PinholeCamera(set.intrinsics, LookAt(Vec3(3 * std::cos(i), 3 * std::sin(i), 1.5),
+                                                        Vec3(0, 0, 0.5), Vec3::UnitZ()));
+    set.frames.push_back(frame);
+  }
+  WriteTransforms(path, set);
+}
+
+TEST(SpiralCliTest, BuildRenderAndInfo) {
+  const std::string& spiral = SmallSpiral();
+  ASSERT_TRUE(fs::exists(spiral));
+  const std::string dir = FreshTempDir("spiral_render");
+  WriteCameras(dir + "/cams.json", 2);
+  for (const char* flag : {"", " --vi-only"}) {
+    const CommandResult result = RunRayset("spiral render " + spiral + " --cameras " + dir +
+                                           "/cams.json -o " + dir + "/out" + flag);
+    ASSERT_EQ(result.exit_code, 0) << result.output;
+    const ImageU8 image = ReadImageRgb(dir + "/out/0001.png");
+    EXPECT_EQ(image.width(), 40);
+    int lit = 0;
+    for (int y = 0; y < 40; ++y)
+      for (int x = 0; x < 40; ++x) lit += image.at(x, y, 0) + image.at(x, y, 1) > 0;
+    EXPECT_GT(lit, 20) << "the bunny is in view";
+  }
+  const CommandResult info = RunRayset("spiral info " + spiral);
+  ASSERT_EQ(info.exit_code, 0) << info.output;
+  EXPECT_NE(info.output.find("texture 5:"), std::string::npos) << info.output;
+  EXPECT_NE(info.output.find("directions"), std::string::npos);
+}
+
+TEST(SpiralCliTest, RejectsKOutsideRange) {
+  const std::string dir = FreshTempDir("spiral_k");
+  ExpectOneLineError(
+      RunRayset(std::string("spiral build ") + kBunny + " -o " + dir + "/x.spiral --k 0.3"),
+      "k = 0.3");
+  ExpectOneLineError(
+      RunRayset(std::string("spiral build ") + kBunny + " -o " + dir + "/x.spiral --k 0"),
+      "(0, 1/4]");
+  ExpectOneLineError(
+      RunRayset(std::string("spiral build ") + kBunny + " -o " + dir + "/x.spiral --k abc"), "--k");
+}
+
+TEST(SpiralCliTest, RejectsRectanglesThatDoNotEncloseTheObject) {
+  const std::string dir = FreshTempDir("spiral_rects");
+  std::ofstream(dir + "/rects.json")
+      << R"({"rectangles": [{"corners": [[-1,-1,0.5],[1,-1,0.5],[1,1,0.5],[-1,1,0.5]], "resolution": [8, 8]}]})";
+  ExpectOneLineError(RunRayset(std::string("spiral build ") + kBunny + " -o " + dir +
+                               "/x.spiral --rects " + dir + "/rects.json"),
+                     "does not enclose the object");
+}
+
+TEST(SpiralCliTest, RejectsPhotosWithoutCameras) {
+  const std::string dir = FreshTempDir("spiral_photos");
+  std::ofstream(dir + "/photos.json")
+      << R"({"w": 32, "h": 32, "fl_x": 30, "fl_y": 30, "frames": []})";
+  ExpectOneLineError(RunRayset(std::string("spiral build ") + kBunny + " -o " + dir +
+                               "/x.spiral --photos " + dir + "/photos.json"),
+                     "no photos with cameras");
+  std::ofstream(dir + "/photos2.json")
+      << R"({"w": 32, "h": 32, "fl_x": 30, "fl_y": 30, "frames": [{"file_path": "a.png"}]})";
+  const CommandResult result = RunRayset(std::string("spiral build ") + kBunny + " -o " + dir +
+                                         "/x.spiral --photos " + dir + "/photos2.json");
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_EQ(CountLines(result.output), 1) << result.output;
+}
+
+TEST(SpiralCliTest, RejectsCorruptFilesAndNeverOverwritesInputs) {
+  const std::string& spiral = SmallSpiral();
+  const std::string dir = FreshTempDir("spiral_corrupt");
+  std::ifstream in(spiral, std::ios::binary);
+  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  bytes.resize(bytes.size() - 100);
+  std::ofstream(dir + "/cut.spiral", std::ios::binary)
+      .write(bytes.data(), std::streamsize(bytes.size()));
+  ExpectOneLineError(RunRayset("spiral info " + dir + "/cut.spiral"), "truncated");
+  std::ofstream(dir + "/foreign.spiral") << "P6 not a spiral file at all";
+  ExpectOneLineError(RunRayset("spiral info " + dir + "/foreign.spiral"), "not a .spiral file");
+  WriteCameras(dir + "/cams.json", 1);
+  ExpectOneLineError(RunRayset("spiral render " + dir + "/cut.spiral --cameras " + dir +
+                               "/cams.json -o " + dir + "/out"),
+                     "truncated");
+  ExpectOneLineError(RunRayset(std::string("spiral build ") + kBunny + " -o " + kBunny), "input");
+}
+
+}  // namespace
+}  // namespace rayset::cli
