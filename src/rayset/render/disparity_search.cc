@@ -42,44 +42,60 @@ struct Crossing {
 bool SearchReference(const FieldRayReference& ref, double kappa, double lo, double hi,
                      double threshold_px, Crossing* out) {
   if (!ClipVisible(ref, &lo, &hi)) return false;
-  const double depth_hi = ref.Depth(hi), depth_lo = ref.Depth(lo);
-  const double x0 = (ref.ax * hi + ref.bx) / depth_hi, y0 = (ref.ay * hi + ref.by) / depth_hi;
-  const double x1 = (ref.ax * lo + ref.bx) / depth_lo, y1 = (ref.ay * lo + ref.by) / depth_lo;
-  const double sigma0 = ref.disparity_scale * hi / depth_hi;
-  const double sigma1 = ref.disparity_scale * lo / depth_lo;
+  // Divisions are the costly part of the set-up: one reciprocal per endpoint and per axis.
+  const double inv_hi = 1 / ref.Depth(hi), inv_lo = 1 / ref.Depth(lo);
+  const double x0 = (ref.ax * hi + ref.bx) * inv_hi, y0 = (ref.ay * hi + ref.by) * inv_hi;
+  const double x1 = (ref.ax * lo + ref.bx) * inv_lo, y1 = (ref.ay * lo + ref.by) * inv_lo;
+  const double sigma0 = ref.disparity_scale * hi * inv_hi;
+  const double sigma1 = ref.disparity_scale * lo * inv_lo;
   // Pixel positions and the view's inverse depth are both linear along the epipolar segment
   // b_u m_u, so one-pixel steps are uniform in both.
   const int steps = std::max(1, int(std::ceil(std::max(std::abs(x1 - x0), std::abs(y1 - y0)))));
-  const double dx = (x1 - x0) / steps, dy = (y1 - y0) / steps, dsigma = (sigma1 - sigma0) / steps;
+  const double inv_steps = 1.0 / steps;
+  const double dx = (x1 - x0) * inv_steps, dy = (y1 - y0) * inv_steps,
+               dsigma = (sigma1 - sigma0) * inv_steps;
   const ImageF& map = ref.view->disparity;
-  const int w = map.width(), h = map.height();
+  // The steps whose sample lies inside the map: 0 <= x0 + k dx < w, likewise for y.
+  double k_first = 0, k_last = steps;
+  auto clip = [&](double start, double step, double size) {
+    // A margin above float rounding keeps the last sample inside.
+    constexpr double kInside = 1e-2;
+    if (step == 0) {
+      if (start < 0 || start >= size) k_first = steps + 1.0;
+      return;
+    }
+    const double inv_step = 1 / step;
+    const double a = -start * inv_step, b = (size - kInside - start) * inv_step;
+    k_first = std::max(k_first, std::min(a, b));
+    k_last = std::min(k_last, std::max(a, b));
+  };
+  clip(x0, dx, map.width());
+  clip(y0, dy, map.height());
+  const int first = int(std::ceil(k_first)), last = int(std::floor(k_last));
   const float* data = map.row(0);
   const std::ptrdiff_t stride = map.row_stride();
-  bool previous_valid = false;
-  double f_previous = 0, d_previous = 0;
-  for (int k = 0; k <= steps; ++k) {
-    const double x = x0 + k * dx, y = y0 + k * dy, sigma = sigma0 + k * dsigma;
-    const int ix = int(std::floor(x)), iy = int(std::floor(y));
-    if (ix < 0 || iy < 0 || ix >= w || iy >= h) {
-      previous_valid = false;
-      continue;
-    }
-    const double d = data[iy * stride + ix];
-    if (!std::isfinite(d)) {
-      previous_valid = false;
-      continue;
-    }
+  // Float steps from the first sample inside the map. Non-finite disparities (no value) need no
+  // test of their own: NaN compares false and ±inf fails the threshold test, so no crossing is
+  // ever computed next to one.
+  const float fx0 = float(x0 + first * dx), fy0 = float(y0 + first * dy);
+  const float fs0 = float(sigma0 + first * dsigma);
+  const float fdx = float(dx), fdy = float(dy), fds = float(dsigma);
+  const float threshold = float(threshold_px);
+  float f_previous = 1, d_previous = 0;
+  for (int k = 0; k <= last - first; ++k) {
+    const float x = fx0 + float(k) * fdx, y = fy0 + float(k) * fdy;
+    const float d = data[std::ptrdiff_t(y) * stride + std::ptrdiff_t(x)];
     // Eq. 6-13 / 6-16: F_u(p_u) = δ_u(p_u) − (the ray's disparity at p_u).
-    const double f = d - sigma;
-    if (previous_valid && f_previous < 0 && f >= 0 && std::abs(d - d_previous) <= threshold_px) {
-      const double alpha = f_previous / (f_previous - f);
-      const double s = (sigma0 + (k - 1 + alpha) * dsigma) / ref.disparity_scale;
+    const float f = d - (fs0 + float(k) * fds);
+    if (f >= 0 && f_previous < 0 && std::abs(d - d_previous) <= threshold) {
+      const double alpha = double(f_previous) / (double(f_previous) - f);
+      const double at = first + k - 1 + alpha;
+      const double s = (sigma0 + at * dsigma) / ref.disparity_scale;
       out->disparity_px = kappa * ref.LambdaFromInverseDepth(s);
-      out->x = x0 + (k - 1 + alpha) * dx;
-      out->y = y0 + (k - 1 + alpha) * dy;
+      out->x = x0 + at * dx;
+      out->y = y0 + at * dy;
       return true;
     }
-    previous_valid = true;
     f_previous = f;
     d_previous = d;
   }
@@ -91,14 +107,15 @@ bool SearchReference(const FieldRayReference& ref, double kappa, double lo, doub
 bool DisparitySearchRay(const FieldRay& ray, const DisparityRange& range,
                         const DisparitySearchOptions& options, float* rgb) {
   const double threshold_px = options.threshold * range.max_px;
-  const double lo = range.min_px / ray.kappa;
-  const double hi = std::min(range.max_px / ray.kappa, ray.lambda_max);
+  const double inv_kappa = 1 / ray.kappa;
+  const double lo = range.min_px * inv_kappa;
+  const double hi = std::min(range.max_px * inv_kappa, ray.lambda_max);
   Crossing found[4];
   bool has[4] = {false, false, false, false};
   double best = -1;
   for (int i = 0; i < ray.count; ++i) {
     // Only crossings in front of the coincidence band of the best so far can matter.
-    const double stop = std::max(lo, (best - options.coincidence_px) / ray.kappa);
+    const double stop = std::max(lo, (best - options.coincidence_px) * inv_kappa);
     if (stop >= hi) continue;
     has[i] = SearchReference(ray.refs[i], ray.kappa, stop, hi, threshold_px, &found[i]);
     if (has[i]) best = std::max(best, found[i].disparity_px);
