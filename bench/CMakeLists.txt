@@ -13,3 +13,9 @@ target_link_libraries(stereo_compare PRIVATE rayset_stereo rayset_warnings)
 # Scene ray tracing: BM_PrimaryRays/640x480 through a 100k-triangle mesh on 2 threads.
 add_executable(rayset_bench scene_bench.cc)
 target_link_libraries(rayset_bench PRIVATE rayset_scene benchmark::benchmark_main rayset_warnings)
+
+# Camera field rendering (6.3.3): BM_CameraFieldRender/640x480_4x4/<method> on 2 threads, and
+# BM_CameraFieldLoad/16x640x480 (docs/camera_field.md).
+add_executable(camera_field_bench camera_field_bench.cc)
+target_link_libraries(camera_field_bench PRIVATE rayset_render benchmark::benchmark_main
+                                                 rayset_warnings)
