@@ -1,6 +1,7 @@
-// Spiral texture rendering (4.2.5) at 640 × 480: BM_SpiralRender/640x480/<vi|full>/<threads>,
-// the bunny built at k = 1/24 from 100 ray-traced photos, box faces at 128 px/m. With one thread
-// the CPU time is the whole work of a frame.
+// Spiral texture rendering (4.2.5) of a 640 × 480 view: BM_SpiralRenderViewIndependent (the
+// first step alone) and BM_SpiralRenderFull (both steps), /threads:1 and /threads:2; the bunny
+// built at k = 1/24 from 100 ray-traced photos, box faces at 128 px/m. With one thread the CPU
+// time is the whole work of a frame.
 #include <benchmark/benchmark.h>
 
 #include "rayset/core/parallel.h"
@@ -26,7 +27,7 @@ const spiral::SpiralObject& Bunny() {
   return object;
 }
 
-void BM_SpiralRender(benchmark::State& state, bool view_dependent) {
+void RenderBunny(benchmark::State& state, bool view_dependent) {
   SetNumThreads(int(state.range(0)));
   const spiral::SpiralRenderer renderer(Bunny());
   Intrinsics intrinsics;
@@ -45,10 +46,19 @@ void BM_SpiralRender(benchmark::State& state, bool view_dependent) {
     benchmark::DoNotOptimize(rgb.row(0));
   }
 }
-BENCHMARK_CAPTURE(BM_SpiralRender, 640x480 / vi, false)
+
+void BM_SpiralRenderViewIndependent(benchmark::State& state) { RenderBunny(state, false); }
+void BM_SpiralRenderFull(benchmark::State& state) { RenderBunny(state, true); }
+BENCHMARK(BM_SpiralRenderViewIndependent)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK_CAPTURE(BM_SpiralRender, 640x480 / full, true)
+BENCHMARK(BM_SpiralRenderFull)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
