@@ -19,3 +19,13 @@ target_link_libraries(rayset_bench PRIVATE rayset_scene benchmark::benchmark_mai
 add_executable(camera_field_bench camera_field_bench.cc)
 target_link_libraries(camera_field_bench PRIVATE rayset_render benchmark::benchmark_main
                                                  rayset_warnings)
+
+# Spiral texture rendering (4.2.5) at 640x480, the bunny at k = 1/24:
+# BM_SpiralRenderViewIndependent and BM_SpiralRenderFull, /threads:1 and /threads:2.
+add_executable(spiral_bench spiral_bench.cc)
+target_link_libraries(spiral_bench PRIVATE rayset_spiral benchmark::benchmark rayset_warnings)
+
+# Spiral textures against ray-traced truth (docs/spiral.md): PSNR with and without the
+# view-dependent part, raw / palette / VQ, sizes beside a two-plane light slab.
+add_executable(spiral_eval spiral_eval.cc)
+target_link_libraries(spiral_eval PRIVATE rayset_spiral rayset_warnings)
