@@ -96,6 +96,9 @@ void AddStereo(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--window-radius", u.cost.window_radius, "Radius of the cost aggregation box")
       ->capture_default_str();
+  cmd->add_option("--truncation", u.cost.truncation,
+                  "Truncation of each pixel's dissimilarity (intensity levels)")
+      ->capture_default_str();
   cmd->add_option("--fill-lambda", args->options.fill_discontinuity_cost,
                   "Discontinuity cost of the dense mode's filling pass")
       ->capture_default_str();

@@ -20,8 +20,9 @@ struct MatchingCostOptions {
   Dissimilarity dissimilarity = Dissimilarity::kBirchfieldTomasi;
   // Each pixel's dissimilarity is truncated at this many intensity levels before aggregation,
   // so that occlusions and specular highlights do not dominate a window. Matches whose right
-  // pixel lies outside the image cost this much too.
-  float truncation = 20;
+  // pixel lies outside the image cost this much too. 10 rather than 20: on Aloe at half size
+  // the unambiguous matches' error fell from 2.8 % to 2.5 % at the same density (docs/stereo.md).
+  float truncation = 10;
   // Radius of the square box over which truncated dissimilarities are averaged (0: per pixel).
   // A 5×5 window (radius 2) suppresses JPEG and sensor noise without blurring depth edges much.
   int window_radius = 2;

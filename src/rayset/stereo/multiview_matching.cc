@@ -303,6 +303,8 @@ void MultiviewMatchingOptions::Check(int width, int height) const {
   CheckInput(occlusion_cost >= 0, "occlusion cost {} must be >= 0", occlusion_cost);
   CheckInput(max_iterations_per_stage > 0, "iterations per stage {} must be positive",
              max_iterations_per_stage);
+  CheckInput(converged_fraction >= 0 && converged_fraction <= 1,
+             "converged fraction {} must lie in [0, 1]", converged_fraction);
   CheckInput(fill_radius >= 0, "fill radius {} must be >= 0", fill_radius);
 }
 
@@ -321,6 +323,7 @@ MultiviewResult MatchMultiview(const std::vector<ImageU8>& images, const ViewWar
 
   MultiviewResult result;
   result.num_pairs = relaxation.num_pairs();
+  const std::int64_t pixels = std::int64_t(warps.width()) * warps.height() * warps.num_views();
   Progress progress("multi-view matching", std::int64_t(options.discontinuity_costs.size()) *
                                                options.max_iterations_per_stage);
   for (const float lambda : options.discontinuity_costs) {
@@ -328,7 +331,8 @@ MultiviewResult MatchMultiview(const std::vector<ImageU8>& images, const ViewWar
     while (stage.iterations < options.max_iterations_per_stage) {
       ++stage.iterations;
       progress.Advance();
-      if (relaxation.Iterate(lambda) == 0) break;
+      const std::int64_t confirmed = relaxation.Iterate(lambda);
+      if (confirmed == 0 || double(confirmed) < options.converged_fraction * double(pixels)) break;
     }
     progress.Advance(options.max_iterations_per_stage - stage.iterations);
     stage.matches = relaxation.CountMatches();

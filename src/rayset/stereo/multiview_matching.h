@@ -30,15 +30,20 @@ namespace rayset::stereo {
 // largest smaller one that occludes no match of another view.
 struct MultiviewMatchingOptions {
   // The matching cost of every pair; the disparity range is in pixels between horizontally
-  // adjacent views (vertical pairs use the same range: the lattice is square).
-  MatchingCostOptions cost;
+  // adjacent views (vertical pairs use the same range: the lattice is square). Truncation 20
+  // (two-view matching uses 10): with 10 and occlusion cost 3 the layered test scene's filled
+  // error rose from 1.0 % to 2.7 %.
+  MatchingCostOptions cost{.min_disparity = 0, .max_disparity = 31, .truncation = 20};
   // λ of each stage, in cost units (§5.4.2: three stages, λ = 0, 1, 2).
   std::vector<float> discontinuity_costs = {0, 1, 2};
   // Reliability threshold on R' (Fig. 5-4), the same in every stage (§5.4.2: 2).
   float reliability_threshold = 2;
   // Iterations per stage at most; a stage also ends when an iteration confirms no match.
   int max_iterations_per_stage = 8;
-  // Cost of the matches in an occlusion zone (§5.3); as in two-view matching.
+  // A stage also ends when an iteration confirms fewer matches than this share of the pixels
+  // of all views (as in two-view matching).
+  float converged_fraction = 0.001f;
+  // Cost of the matches in an occlusion zone (§5.3): half the truncation.
   float occlusion_cost = 10;
   // Pairs with the views above and below as well as those left and right (§5.4.3 uses the four
   // neighbours of the centre view).
@@ -49,7 +54,8 @@ struct MultiviewMatchingOptions {
   int fill_radius = 2;
 
   // Throws InputError for an empty schedule, negative λ or occlusion cost, no iterations, a
-  // negative fill radius, or a disparity range the views cannot hold.
+  // negative fill radius, a converged fraction outside [0, 1], or a disparity range the views
+  // cannot hold.
   void Check(int width, int height) const;
 };
 

@@ -34,6 +34,8 @@ void UnambiguousMatchingOptions::Check(int image_width) const {
   CheckInput(occlusion_cost >= 0, "occlusion cost {} must be >= 0", occlusion_cost);
   CheckInput(max_iterations_per_stage > 0, "iterations per stage {} must be positive",
              max_iterations_per_stage);
+  CheckInput(converged_fraction >= 0 && converged_fraction <= 1,
+             "converged fraction {} must lie in [0, 1]", converged_fraction);
 }
 
 namespace {
@@ -42,6 +44,7 @@ namespace {
 std::vector<StageReport> RunStages(BinocularRelaxation& relaxation,
                                    const UnambiguousMatchingOptions& options) {
   std::vector<StageReport> stages;
+  const std::int64_t pixels = std::int64_t(relaxation.left().width()) * relaxation.left().height();
   Progress progress("stereo matching", std::int64_t(options.discontinuity_costs.size()) *
                                            options.max_iterations_per_stage);
   for (const float lambda : options.discontinuity_costs) {
@@ -49,7 +52,8 @@ std::vector<StageReport> RunStages(BinocularRelaxation& relaxation,
     while (stage.iterations < options.max_iterations_per_stage) {
       ++stage.iterations;
       progress.Advance();
-      if (relaxation.Iterate(lambda, options.reliability_threshold) == 0) break;
+      const std::int64_t confirmed = relaxation.Iterate(lambda, options.reliability_threshold);
+      if (confirmed == 0 || double(confirmed) < options.converged_fraction * double(pixels)) break;
     }
     progress.Advance(options.max_iterations_per_stage - stage.iterations);
     stage.matches = CountMatches(relaxation.left());

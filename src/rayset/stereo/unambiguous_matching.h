@@ -21,12 +21,19 @@ struct UnambiguousMatchingOptions {
   // Iterations per stage at most; a stage also ends when an iteration adds no match (§5.3.1:
   // "normally takes three to five iterations").
   int max_iterations_per_stage = 8;
+  // A stage also ends when an iteration confirms fewer matches than this share of the pixels:
+  // after three to five iterations (§5.3.1) each further one adds a tail of a few hundred
+  // matches along occlusion edges that hardly changes density or error (Aloe, docs/stereo.md).
+  float converged_fraction = 0.001f;
   // Cost given to the matches in a confirmed match's occlusion zone (§5.3, disparity-space
-  // update); the thesis gives no value. Half the truncation: an occluded pixel prefers a
-  // plausible background match to a poor one but not to a good one.
-  float occlusion_cost = 10;
+  // update); the thesis gives no value. A third of the truncation: an occluded pixel takes a
+  // background match only when it is a good one. On Aloe at half size, 10 → 5 → 3 → 2 moved the
+  // unambiguous result from 67.1 % at 2.5 % error to 67.1 % at 2.3 %, 64.2 % at 1.4 % and 60.2 %
+  // at 1.1 % (docs/stereo.md).
+  float occlusion_cost = 3;
 
-  // Throws InputError for an empty schedule, a negative λ or occlusion cost, or no iterations.
+  // Throws InputError for an empty schedule, a negative λ or occlusion cost, no iterations, or
+  // a converged fraction outside [0, 1].
   void Check(int image_width) const;
 };
 
@@ -55,8 +62,9 @@ StereoResult MatchUnambiguous(const ImageU8& left, const ImageU8& right,
 struct DenseMatchingOptions {
   UnambiguousMatchingOptions unambiguous;
   // λ of the filling pass, in cost units: larger than the last stage's, so that the fill
-  // follows the confirmed matches rather than the costs of the ambiguous pixels.
-  float fill_discontinuity_cost = 8;
+  // follows the confirmed matches rather than the costs of the ambiguous pixels (Aloe at half
+  // size: λ = 4, 8, 16 gave bad-1 19.9 %, 18.1 %, 15.5 %).
+  float fill_discontinuity_cost = 16;
   void Check(int image_width) const;
 };
 
