@@ -8,6 +8,7 @@ add_executable(rayset
   cli_util.cc
   stereo.cc
   stereo_eval.cc
+  mvs.cc
 )
 target_include_directories(rayset PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rayset PRIVATE rayset_core rayset_scene rayset_stereo CLI11::CLI11 spdlog::spdlog rayset_warnings)
@@ -25,6 +26,7 @@ if(RAYSET_BUILD_TESTS)
     cli_util_test.cc
     stereo_test.cc
     stereo_eval_test.cc
+    mvs_test.cc
   )
   target_include_directories(rayset_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(rayset_cli_test PRIVATE rayset_core GTest::gtest_main rayset_warnings)

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   rayset::cli::AddStereo(app);
   rayset::cli::AddInfo(app);
   rayset::cli::AddStereoEval(app);
+  rayset::cli::AddMvs(app);
   rayset::cli::AddScene(app);
   rayset::cli::AddMorph(app);
   rayset::cli::AddMorphEval(app);

@@ -10,6 +10,7 @@ namespace rayset::cli {
 
 void AddStereo(CLI::App& app);      // stereo.cc
 void AddStereoEval(CLI::App& app);  // stereo_eval.cc
+void AddMvs(CLI::App& app);         // mvs.cc
 void AddScene(CLI::App& app);       // scene.cc
 void AddMorph(CLI::App& app);       // morph.cc
 void AddMorphEval(CLI::App& app);   // morph_eval.cc
