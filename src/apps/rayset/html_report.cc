@@ -74,6 +74,10 @@ void HtmlReport::Video(const std::string& path, const std::string& caption) {
       HtmlEscape(path), HtmlEscape(caption));
 }
 
+void HtmlReport::Preformatted(const std::string& text) {
+  body_ += "<pre>" + HtmlEscape(text) + "</pre>\n";
+}
+
 void HtmlReport::Write(const std::string& path) const {
   std::ofstream file(path);
   CheckInput(bool(file), "{}: cannot write", path);
@@ -81,7 +85,8 @@ void HtmlReport::Write(const std::string& path) const {
        << "</title>\n<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;}"
           ".grid{display:grid;gap:8px;}figure{margin:0;}figcaption{font-size:12px;}"
           "table{border-collapse:collapse;}td,th{border:1px solid #ccc;padding:3px 8px;"
-          "text-align:right;}</style></head>\n<body>\n<h1>"
+          "text-align:right;}pre{background:#f4f4f4;padding:6px;overflow-x:auto;}</style></"
+          "head>\n<body>\n<h1>"
        << HtmlEscape(title_) << "</h1>\n"
        << body_ << "</body></html>\n";
   CheckInput(bool(file), "{}: write failed", path);

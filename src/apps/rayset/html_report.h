@@ -22,6 +22,8 @@ class HtmlReport {
   void Table(const std::vector<std::string>& header,
              const std::vector<std::vector<std::string>>& rows);
   void Video(const std::string& path, const std::string& caption);
+  // Monospaced text as printed (command lines, logs, result tables).
+  void Preformatted(const std::string& text);
 
   // Throws InputError when the file cannot be written.
   void Write(const std::string& path) const;

@@ -1,0 +1,219 @@
+// rayset demo: the main job on the built-in scene. Every stage is a list of ordinary `rayset`
+// command lines, run in this process one after the other, so that what the demo does is what a
+// user can type; index.html shows each stage's commands, what they printed, and their pictures.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+
+#include "apps/rayset/app.h"
+#include "apps/rayset/cli_util.h"
+#include "apps/rayset/html_report.h"
+#include "apps/rayset/stdout_capture.h"
+#include "apps/rayset/subcommands.h"
+#include "rayset/core/error.h"
+
+namespace rayset::cli {
+namespace {
+namespace fs = std::filesystem;
+
+struct DemoArgs {
+  std::string output_dir = "demo-out";
+  bool quick = false;
+  int threads = 0;
+};
+
+// Pictures of a stage: the PNGs of `folder` (relative to the demo folder) whose names contain
+// `contains`, in name order, at most `max_count`.
+struct Gallery {
+  std::string folder;
+  std::string caption;
+  std::string contains = ".png";
+  int max_count = 16;
+  int columns = 4;
+  int width_px = 240;
+};
+
+struct Stage {
+  std::string folder;
+  std::string title;
+  std::string text;
+  std::vector<std::vector<std::string>> commands;
+  std::vector<Gallery> galleries;
+  std::vector<std::string> videos;
+};
+
+// Sizes of the full demo and of --quick (a smoke test of every stage in well under a minute).
+struct DemoSizes {
+  std::string field_size;
+  std::string focal_px;
+  std::string spacing_m;
+  std::string max_disparity_px;
+  std::string slab_uv;
+  std::string slab_st;
+};
+
+DemoSizes SizesFor(bool quick) {
+  if (quick) return {"160x120", "140", "0.2", "15", "6", "48"};
+  return {"640x480", "560", "0.2", "63", "16", "192"};
+}
+
+std::vector<Stage> MakeStages(const DemoArgs& args) {
+  const DemoSizes z = SizesFor(args.quick);
+  const std::string d = args.output_dir;
+  auto at = [&](const std::string& path) { return JoinPath(d, path); };
+  const std::string threads = std::to_string(args.threads);
+  std::vector<Stage> stages;
+
+  stages.push_back(
+      {"field",
+       "Scene and camera field",
+       "The built-in scene, ray traced (Embree) as a 4x4 planar camera field: colour, z-depth and "
+       "ground-truth disparity per view (the rayset block of transforms.json says where each "
+       "camera sits in the grid), and held-out cameras between them for evaluation.",
+       {{"scene", "field", "default", "-o", at("field"), "--grid", "4x4", "--size", z.field_size,
+         "--focal", z.focal_px, "--spacing", z.spacing_m, "--threads", threads},
+        {"info", at("field/transforms.json")}},
+       {{"field", "field view", "0.png"},
+        {"field", "field view", "1.png"},
+        {"field/heldout", "held-out truth", ".png", 9, 3}}});
+
+  stages.push_back(
+      {"lightfield",
+       "Light slab (3.2.3) and distortion filters (3.4.1)",
+       "A light slab of the scene: a uv camera plane times an st focal plane, sampled by ray "
+       "tracing into the rayset container, rendered backward (quadrilinear) for a camera facing "
+       "its centre, plainly and under each distortion filter of Fig. 3-12.",
+       {{"lightfield", "build", "default", "-o", at("lightfield/scene.slab"), "--uv-samples",
+         z.slab_uv, "--st-samples", z.slab_st, "--threads", threads},
+        {"info", at("lightfield/scene.slab")},
+        {"lightfield", "render", at("lightfield/scene.slab"), "-o", at("lightfield/views"),
+         "--gallery", "--threads", threads}},
+       {{"lightfield/views", "filters (Fig. 3-12)", "gallery", 1, 1, 960},
+        {"lightfield/views", "rendered view", "0"}}});
+
+  stages.push_back(
+      {"stereo",
+       "Reliability-based stereo (chapter 5)",
+       "Unambiguous two-view matching of two horizontally adjacent field views, scored against the "
+       "ray-traced disparity: density and error as in Table 5-1.",
+       {{"stereo", at("field/0000.png"), at("field/0001.png"), "-o", at("stereo/disparity.pfm"),
+         "--mode", "unambiguous", "--max-disp", z.max_disparity_px, "--reliability",
+         at("stereo/reliability.pfm"), "--threads", threads},
+        {"stereo-eval", at("stereo/disparity.pfm"), at("field/0000_disparity.pfm"), "--reliability",
+         at("stereo/reliability.pfm"), "-o", at("stereo")}},
+       {{"stereo", "stereo", ".png", 4, 4, 320}}});
+
+  return stages;
+}
+
+std::vector<std::string> PicturesOf(const std::string& dir, const Gallery& gallery) {
+  std::vector<std::string> names;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(JoinPath(dir, gallery.folder), error)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() == ".png" && name.find(gallery.contains) != std::string::npos)
+      names.push_back(name);
+  }
+  std::sort(names.begin(), names.end());
+  if (int(names.size()) > gallery.max_count) names.resize(gallery.max_count);
+  return names;
+}
+
+std::string CommandText(const std::vector<std::string>& command) {
+  std::string text = "rayset";
+  for (const std::string& arg : command) text += " " + arg;
+  return text;
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream file(path);
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+// Runs a stage's commands until one fails; returns the failure, or "" when all succeeded.
+std::string RunStage(const Stage& stage, const std::string& dir, const std::string& log_path) {
+  PrepareOutputDir(JoinPath(dir, stage.folder));
+  for (const std::vector<std::string>& command : stage.commands) {
+    std::fprintf(stderr, "demo: %s\n", CommandText(command).c_str());
+    int exit_code = 0;
+    {
+      std::ofstream(log_path, std::ios::app) << "$ " << CommandText(command) << "\n";
+      const StdoutCapture capture(log_path);
+      exit_code = RunCommandLine(command);
+    }
+    if (exit_code != 0)
+      return fmt::format("'{}' failed (exit code {})", CommandText(command), exit_code);
+  }
+  return "";
+}
+
+void RunDemo(const DemoArgs& args) {
+  PrepareOutputDir(args.output_dir);
+  HtmlReport report("rayset demo");
+  report.Paragraph(
+      "Image-based rendering with raysets (M. Gong, 2003) on the built-in ray-traced scene. "
+      "Each stage lists the commands it ran (you can run them yourself) and what they printed.");
+  std::vector<std::string> failures;
+  const auto start = std::chrono::steady_clock::now();
+  for (const Stage& stage : MakeStages(args)) {
+    const std::string log_path = JoinPath(args.output_dir, stage.folder + "/log.txt");
+    std::error_code error;
+    fs::remove(log_path, error);
+    std::string failure;
+    try {
+      failure = RunStage(stage, args.output_dir, log_path);
+    } catch (const Error& e) {
+      failure = e.what();
+    }
+    report.Section(stage.title, stage.text);
+    report.Preformatted(ReadText(log_path));
+    if (!failure.empty()) {
+      failures.push_back(stage.title + ": " + failure);
+      report.Paragraph("This stage failed: " + failure);
+    }
+    for (const Gallery& gallery : stage.galleries) {
+      std::vector<HtmlReport::Figure> figures;
+      for (const std::string& name : PicturesOf(args.output_dir, gallery))
+        figures.push_back({gallery.folder + "/" + name, gallery.caption + " " + name});
+      if (!figures.empty()) report.Images(figures, gallery.columns, gallery.width_px);
+    }
+    for (const std::string& video : stage.videos)
+      if (fs::exists(JoinPath(args.output_dir, video))) report.Video(video, video);
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.Paragraph(fmt::format("Ran in {:.1f} s.", seconds));
+  const std::string index = JoinPath(args.output_dir, "index.html");
+  report.Write(index);
+  std::printf("%s: the demo's results (%.1f s)\n", index.c_str(), seconds);
+  if (!failures.empty()) {
+    std::string summary = fmt::format("{} demo stage(s) failed", failures.size());
+    for (const std::string& f : failures) summary += "; " + f;
+    throw Error(summary);
+  }
+}
+
+}  // namespace
+
+void AddDemo(CLI::App& app) {
+  auto args = std::make_shared<DemoArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "demo", "The main job on the built-in scene: every stage, and DIR/index.html to look at");
+  cmd->add_option("-o,--output", args->output_dir, "Output folder")->capture_default_str();
+  cmd->add_flag("--quick", args->quick, "Small sizes: a smoke test of every stage");
+  cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")
+      ->capture_default_str();
+  cmd->callback([args] { RunDemo(*args); });
+}
+
+}  // namespace rayset::cli
