@@ -19,6 +19,7 @@
 #include "apps/rayset/stdout_capture.h"
 #include "apps/rayset/subcommands.h"
 #include "rayset/core/error.h"
+#include "rayset/scene/default_scene.h"
 
 namespace rayset::cli {
 namespace {
@@ -58,11 +59,15 @@ struct DemoSizes {
   std::string max_disparity_px;
   std::string slab_uv;
   std::string slab_st;
+  std::string path_frames;
+  std::string occm_resolution;
+  std::string spiral_photos;
+  std::string spiral_photo_size;
 };
 
 DemoSizes SizesFor(bool quick) {
-  if (quick) return {"160x120", "140", "0.2", "15", "6", "48"};
-  return {"640x480", "560", "0.2", "63", "16", "192"};
+  if (quick) return {"160x120", "140", "0.2", "15", "6", "48", "8", "48", "12", "64"};
+  return {"640x480", "560", "0.2", "63", "16", "192", "48", "336", "80", "256"};
 }
 
 std::vector<Stage> MakeStages(const DemoArgs& args) {
@@ -110,6 +115,64 @@ std::vector<Stage> MakeStages(const DemoArgs& args) {
         {"stereo-eval", at("stereo/disparity.pfm"), at("field/0000_disparity.pfm"), "--reliability",
          at("stereo/reliability.pfm"), "-o", at("stereo")}},
        {{"stereo", "stereo", ".png", 4, 4, 320}}});
+
+  stages.push_back(
+      {"mvs",
+       "Multi-view stereo (5.3.2)",
+       "Reliability-based matching of every view of the field against its grid neighbours, with "
+       "strong consistency per pair and weak consistency across all views: a disparity map per "
+       "view, scored here for view 5 against the ray-traced truth.",
+       {{"mvs", at("field/transforms.json"), "-o", at("mvs"), "--max-disp", z.max_disparity_px,
+         "--threads", threads},
+        {"stereo-eval", at("mvs/0005_disparity.pfm"), at("field/0005_disparity.pfm"), "-o",
+         at("mvs/eval")}},
+       {{"mvs/eval", "view 5", ".png", 4, 4, 320}}});
+
+  stages.push_back(
+      {"render",
+       "Camera field rendering (chapter 6)",
+       "Held-out in-between views rendered by every method from the field with the multi-view "
+       "disparities (each row: truth, then the methods in the order of the table), PSNR and SSIM "
+       "against the ray-traced truth, and a fly-through rendered by the combined method.",
+       {{"field", "eval", at("mvs/transforms.json"), at("field/heldout/transforms.json"), "-o",
+         at("render/eval"), "--threads", threads},
+        {"render", at("mvs/transforms.json"), "--path", "orbit", "--frames", z.path_frames, "-o",
+         at("render/flythrough"), "--threads", threads}},
+       {{"render/eval", "held-out", "view", 9, 1, 1000}},
+       {"render/flythrough/path.mp4"}});
+
+  stages.push_back(
+      {"occm",
+       "Object centred concentric mosaics (4.1)",
+       "The bunny of the scene (an open mesh, so built with --allow-open) as an OCCM (colour and "
+       "8-bit depth per ray), rendered by backward "
+       "column mapping and forward 1D warping in occlusion-compatible order on a turn-around path.",
+       {{"occm", "build", "default", "--object", "bunny", "--allow-open", "-o",
+         at("occm/bunny.occm"), "--resolution", z.occm_resolution, "--threads", threads},
+        {"info", at("occm/bunny.occm")},
+        {"occm", "render", at("occm/bunny.occm"), "--path", "orbit", "--frames", z.path_frames,
+         "--size", z.field_size, "-o", at("occm/orbit"), "--threads", threads}},
+       {{"occm/orbit", "turn-around frame", "00", 8}},
+       {"occm/orbit/orbit.mp4"}});
+
+  stages.push_back(
+      {"spiral",
+       "Spiral texture mapping (4.2)",
+       "The bunny as spiral textures: view-independent layered depth images on the faces of a box "
+       "and view-dependent images for every direction of the spiral (k = 1/24).",
+       {{"spiral", "build", scene::kOpenCvDocBunnyPath, "-o", at("spiral/bunny.spiral"),
+         "--photo-count", z.spiral_photos, "--photo-size", z.spiral_photo_size, "--threads",
+         threads},
+        {"spiral", "info", at("spiral/bunny.spiral")}},
+       {}});
+
+  stages.push_back(
+      {"morph",
+       "Layer-based morphing (4.3)",
+       "Two views of a scene with a visibility change; the in-between frame by the layer-based "
+       "morph, the feature-based morph and the cross-dissolve, against the true in-between view.",
+       {{"morph-eval", "-o", at("morph")}},
+       {{"morph", "morph", ".png", 12, 4, 240}}});
 
   return stages;
 }
