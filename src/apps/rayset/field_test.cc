@@ -1,0 +1,87 @@
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "apps/rayset/cli_test_util.h"
+#include "apps/rayset/cli_util.h"
+#include "rayset/core/io/image_io.h"
+#include "rayset/core/io/transforms.h"
+#include "rayset/render/camera_field_views.h"
+#include "rayset/render/synthetic_field.h"
+
+namespace rayset::cli {
+namespace {
+
+Intrinsics Small() {
+  Intrinsics k;
+  k.width = 64;
+  k.height = 48;
+  k.fx = k.fy = 48;
+  k.cx = 32;
+  k.cy = 24;
+  return k;
+}
+
+class FieldCliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = testing::FreshTempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+    const CameraField field = MakeSyntheticField(SyntheticFieldScene::Layers(),
+                                                 PlanarGridCameras(2, 2, 0.5, Small()), true);
+    field_ = WriteCameraField(field, JoinPath(dir_, "field"));
+    CameraSet cams;
+    cams.intrinsics = Small();
+    CameraFrame frame;
+    Isometry3 pose = Isometry3::Identity();
+    pose.translation() = Vec3(0.25, 0.25, 0);
+    frame.camera = PinholeCamera(Small(), pose);
+    ImageF color, depth;
+    SyntheticFieldScene::Layers().Render(frame.camera, &color, &depth);
+    frame.image_path = JoinPath(dir_, "truth.png");
+    WriteImage(frame.image_path, U8FromUnit(color));
+    cams.frames.push_back(frame);
+    cams_ = JoinPath(dir_, "cams.json");
+    WriteTransforms(cams_, cams);
+  }
+  std::string dir_, field_, cams_;
+};
+
+TEST_F(FieldCliTest, EvalPrintsOneRowPerMethod) {
+  const std::string out = JoinPath(dir_, "pictures");
+  const auto result =
+      testing::RunRayset("field eval " + field_ + " " + cams_ + " -o " + out + " --focal-levels 4");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  for (const char* method : {"linear", "drlf", "sweep", "color", "disparity", "combined"})
+    EXPECT_NE(result.output.find(std::string("\n") + method + " "), std::string::npos)
+        << method << "\n"
+        << result.output;
+  // Truth and six methods side by side.
+  EXPECT_EQ(ReadImageRgb(JoinPath(out, "view0000.png")).width(), 7 * 64 + 6 * 4);
+}
+
+TEST_F(FieldCliTest, InfoReportsTheLayout) {
+  const auto result = testing::RunRayset("field info " + field_);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("2 x 2 views"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("plane"), std::string::npos) << result.output;
+}
+
+TEST_F(FieldCliTest, BadInputGivesOneLine) {
+  // Held-out cameras without images.
+  CameraSet cams = ReadTransforms(cams_);
+  cams.frames[0].image_path.clear();
+  cams.frames[0].file_path.clear();
+  const std::string no_images = JoinPath(dir_, "no_images.json");
+  WriteTransforms(no_images, cams);
+  for (const std::string& args :
+       {"field eval " + field_ + " " + no_images, "field eval " + field_ + " nothere.json",
+        "field eval " + field_ + " " + cams_ + " --methods linear,magic",
+        "field info " + JoinPath(dir_, "none.json")}) {
+    const auto result = testing::RunRayset(args);
+    EXPECT_EQ(result.exit_code, 2) << args << "\n" << result.output;
+    EXPECT_EQ(testing::CountLines(result.output), 1) << args << "\n" << result.output;
+  }
+}
+
+}  // namespace
+}  // namespace rayset::cli

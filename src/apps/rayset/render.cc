@@ -1,0 +1,154 @@
+// rayset render: new views of a camera field (chapter 6) for wanted cameras or a camera path.
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+
+#include "apps/rayset/cli_util.h"
+#include "apps/rayset/subcommands.h"
+#include "rayset/core/error.h"
+#include "rayset/core/io/image_io.h"
+#include "rayset/core/io/transforms.h"
+#include "rayset/core/parallel.h"
+#include "rayset/core/progress.h"
+#include "rayset/render/camera_field_render.h"
+#include "rayset/render/field_eval.h"
+
+namespace rayset::cli {
+namespace {
+
+struct RenderArgs {
+  std::string field, cameras, path, output, method = "combined";
+  FieldRenderOptions options;
+  bool debug = false;
+  int frames = 60;
+  double fps = 24;
+  int threads = 0;
+};
+
+// Every file the command reads, so that no output replaces one.
+std::vector<std::string> FieldInputs(const std::string& field_path) {
+  const CameraSet set = ReadTransforms(field_path);
+  std::vector<std::string> inputs = {field_path};
+  for (const CameraFrame& frame : set.frames) {
+    inputs.push_back(frame.image_path);
+    if (!frame.disparity_path.empty()) inputs.push_back(frame.disparity_path);
+  }
+  return inputs;
+}
+
+void RunRender(const RenderArgs& args) {
+  CheckInput(args.cameras.empty() != args.path.empty(),
+             "give exactly one of --cameras CAMS.json and --path (KEYS.json or orbit)");
+  args.options.Check();
+  SetNumThreads(args.threads);
+  FieldRenderOptions options = args.options;
+  options.method = ParseFieldMethod(args.method);
+  const CameraField field = LoadCameraField(args.field);
+  CheckInput(!NeedsDisparities(options.method) || field.has_disparities(),
+             "{}: the {} method needs disparity maps and the field's frames name none (compute "
+             "them with `rayset mvs {} -o DIR`, then render DIR/transforms.json)",
+             args.field, ToString(options.method), args.field);
+
+  std::vector<std::string> inputs = FieldInputs(args.field);
+  const Intrinsics intrinsics = field.views()[0].camera.intrinsics();
+  std::vector<PinholeCamera> cameras;
+  if (!args.cameras.empty()) {
+    inputs.push_back(args.cameras);
+    for (const CameraFrame& frame : ReadTransforms(args.cameras, &intrinsics).frames)
+      cameras.push_back(frame.camera);
+  } else if (args.path == "orbit") {
+    cameras = FieldOrbitPath(field, args.frames, intrinsics);
+  } else {
+    inputs.push_back(args.path);
+    std::vector<PinholeCamera> keys;
+    for (const CameraFrame& frame : ReadTransforms(args.path, &intrinsics).frames)
+      keys.push_back(frame.camera);
+    cameras = InterpolateCameraPath(keys, args.frames);
+  }
+  PrepareOutputDir(args.output, inputs);
+
+  // Every file this run writes, checked before anything is written.
+  std::vector<std::string> frame_paths, debug_paths;
+  for (std::size_t i = 0; i < cameras.size(); ++i) {
+    frame_paths.push_back(JoinPath(args.output, fmt::format("{:04d}.png", i)));
+    debug_paths.push_back(JoinPath(args.output, fmt::format("{:04d}_debug.png", i)));
+  }
+  const std::string video_path = JoinPath(args.output, "path.mp4");
+  for (std::size_t i = 0; i < cameras.size(); ++i) {
+    CheckNotAnInput(frame_paths[i], inputs);
+    if (args.debug) CheckNotAnInput(debug_paths[i], inputs);
+  }
+  if (!args.path.empty()) CheckNotAnInput(video_path, inputs);
+  // What the field is (given or inferred), once all input has been accepted.
+  for (const std::string& line : field.layout().report)
+    std::fprintf(stderr, "%s: %s\n", args.field.c_str(), line.c_str());
+
+  Progress progress("render", std::int64_t(cameras.size()));
+  std::vector<ImageU8> video;
+  std::int64_t holes = 0, no_data = 0, pixels = 0;
+  for (std::size_t i = 0; i < cameras.size(); ++i) {
+    const FieldRendering rendering = RenderCameraField(field, cameras[i], options);
+    const ImageU8 color = U8FromUnit(rendering.color);
+    WriteImage(frame_paths[i], color);
+    if (args.debug) WriteImage(debug_paths[i], FieldDebugImage(rendering));
+    for (int y = 0; y < color.height(); ++y)
+      for (int x = 0; x < color.width(); ++x) {
+        holes += rendering.holes.at(x, y);
+        no_data += rendering.no_data.at(x, y);
+      }
+    pixels += std::int64_t(color.width()) * color.height();
+    if (!args.path.empty()) video.push_back(color);
+    progress.Advance();
+  }
+  if (!video.empty()) WriteMp4(video_path, video, args.fps);
+  std::printf("%s: %zu frames by %s (%.2f%% no data, %.2f%% holes)%s\n", args.output.c_str(),
+              cameras.size(), ToString(options.method), 100.0 * double(no_data) / double(pixels),
+              100.0 * double(holes) / double(pixels), video.empty() ? "" : ", path.mp4");
+}
+
+}  // namespace
+
+void AddRender(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "render", "Render new views of a camera field (transforms.json) for wanted cameras");
+  FieldRenderOptions& o = args->options;
+  cmd->add_option("FIELD", args->field, "The camera field's transforms.json")->required();
+  cmd->add_option("--cameras", args->cameras,
+                  "Wanted cameras (a transforms.json; intrinsics default to the field's)");
+  cmd->add_option("--path", args->path,
+                  "A camera path instead: keyframes (a transforms.json, interpolated smoothly) or "
+                  "'orbit'; also writes DIR/path.mp4");
+  cmd->add_option("-o,--output", args->output, "Output folder: 0000.png, 0001.png, ...")
+      ->required();
+  cmd->add_option("--method", args->method, "Renderer")
+      ->check(CLI::IsMember({"linear", "drlf", "sweep", "color", "disparity", "combined"}))
+      ->capture_default_str();
+  cmd->add_option("--threshold", o.disparity.threshold,
+                  "Rubber-sheet threshold t in units of δ (Eq. 6-10, §6.3.1)")
+      ->capture_default_str();
+  cmd->add_option("--focal-depth", o.drlf.focal_depth,
+                  "DRLF focal surface depth from the support surface (world units)")
+      ->capture_default_str();
+  cmd->add_option("--aperture", o.drlf.aperture, "DRLF aperture radius in grid steps")
+      ->capture_default_str();
+  cmd->add_option("--min-disp", o.min_disparity_px,
+                  "Smallest disparity searched, px (default: from the maps, or 0)");
+  cmd->add_option("--max-disp", o.max_disparity_px,
+                  "Largest disparity searched, px (default: from the maps, or 64)");
+  cmd->add_option("--window-radius", o.sweep.window_radius, "Plane-sweep window radius")
+      ->capture_default_str();
+  cmd->add_flag("--debug", args->debug,
+                "Also write NNNN_debug.png: holes of disparity-searching in green (Fig. 6-10)");
+  cmd->add_option("--frames", args->frames, "Frames of a --path")->capture_default_str();
+  cmd->add_option("--fps", args->fps, "Frame rate of path.mp4")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")
+      ->capture_default_str();
+  cmd->callback([args] { RunRender(*args); });
+}
+
+}  // namespace rayset::cli

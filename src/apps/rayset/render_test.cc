@@ -1,0 +1,123 @@
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "apps/rayset/cli_test_util.h"
+#include "apps/rayset/cli_util.h"
+#include "rayset/core/io/image_io.h"
+#include "rayset/core/io/transforms.h"
+#include "rayset/render/camera_field_views.h"
+#include "rayset/render/image_metrics.h"
+#include "rayset/render/synthetic_field.h"
+
+namespace rayset::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+Intrinsics Small() {
+  Intrinsics k;
+  k.width = 80;
+  k.height = 60;
+  k.fx = k.fy = 60;
+  k.cx = 40;
+  k.cy = 30;
+  return k;
+}
+
+class RenderCliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = testing::FreshTempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+    const CameraField field = MakeSyntheticField(SyntheticFieldScene::Layers(),
+                                                 PlanarGridCameras(3, 3, 0.5, Small()), true);
+    field_ = WriteCameraField(field, JoinPath(dir_, "field"));
+    // Two wanted cameras inside the grid, with their truth.
+    CameraSet cams;
+    cams.intrinsics = Small();
+    for (const Vec3& centre : {Vec3(0.25, 0.25, 0), Vec3(0.6, 0.4, -0.5)}) {
+      Isometry3 pose = Isometry3::Identity();
+      pose.translation() = centre;
+      CameraFrame frame;
+      frame.camera = PinholeCamera(Small(), pose);
+      ImageF color, depth;
+      SyntheticFieldScene::Layers().Render(frame.camera, &color, &depth);
+      truth_.push_back(U8FromUnit(color));
+      cams.frames.push_back(frame);
+    }
+    cams_ = JoinPath(dir_, "cams.json");
+    WriteTransforms(cams_, cams);
+  }
+  std::string dir_, field_, cams_;
+  std::vector<ImageU8> truth_;
+};
+
+TEST_F(RenderCliTest, CombinedRendersEveryWantedCamera) {
+  const std::string out = JoinPath(dir_, "out");
+  const auto result =
+      testing::RunRayset("render " + field_ + " --cameras " + cams_ + " -o " + out + " --debug");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  for (int i = 0; i < 2; ++i) {
+    const ImageU8 image = ReadImageRgb(JoinPath(out, "000" + std::to_string(i) + ".png"));
+    // The second camera stands behind the support surface and sees the 80×60 references'
+    // finest texture minified: a lower bound.
+    EXPECT_GT(ImagePsnrDb(image, truth_[i]), i == 0 ? 30 : 25) << i;
+    EXPECT_TRUE(fs::exists(JoinPath(out, "000" + std::to_string(i) + "_debug.png")));
+  }
+  EXPECT_NE(result.output.find("2 frames by combined"), std::string::npos) << result.output;
+}
+
+TEST_F(RenderCliTest, EveryMethodRuns) {
+  for (const char* method : {"linear", "drlf", "sweep", "color", "disparity"}) {
+    const std::string out = JoinPath(dir_, method);
+    const auto result = testing::RunRayset("render " + field_ + " --cameras " + cams_ + " -o " +
+                                           out + " --method " + method + " --focal-depth 7");
+    ASSERT_EQ(result.exit_code, 0) << method << ": " << result.output;
+    EXPECT_EQ(ReadImageRgb(JoinPath(out, "0001.png")).width(), 80);
+  }
+}
+
+TEST_F(RenderCliTest, OrbitPathWritesFramesAndVideo) {
+  const std::string out = JoinPath(dir_, "orbit");
+  const auto result = testing::RunRayset("render " + field_ + " --path orbit --frames 4 -o " + out);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_TRUE(fs::exists(JoinPath(out, "0003.png")));
+  EXPECT_GT(fs::file_size(JoinPath(out, "path.mp4")), 0u);
+}
+
+TEST_F(RenderCliTest, BadInputGivesOneLine) {
+  const std::string out = JoinPath(dir_, "bad");
+  auto expect_error = [&](const std::string& args, const std::string& text) {
+    const auto result = testing::RunRayset(args);
+    EXPECT_EQ(result.exit_code, 2) << args << "\n" << result.output;
+    EXPECT_EQ(testing::CountLines(result.output), 1) << args << "\n" << result.output;
+    EXPECT_NE(result.output.find(text), std::string::npos) << args << "\n" << result.output;
+  };
+  expect_error("render " + JoinPath(dir_, "none.json") + " --cameras " + cams_ + " -o " + out,
+               "no such file");
+  expect_error("render " + field_ + " --cameras " + cams_ + " -o " + out + " --method magic",
+               "magic");
+  expect_error("render " + field_ + " -o " + out, "exactly one of");
+  expect_error("render " + field_ + " --cameras " + cams_ + " -o " + out + " --threshold -1",
+               "threshold");
+  // Writing into the field's own folder would replace its image 0000.png.
+  expect_error("render " + field_ + " --cameras " + cams_ + " -o " + JoinPath(dir_, "field"),
+               "refusing to overwrite");
+  // A field whose frames name no disparity maps.
+  nlohmann::json json = nlohmann::json::parse(std::ifstream(field_));
+  for (auto& frame : json["frames"]) frame["rayset"].erase("disparity");
+  const std::string no_maps = JoinPath(dir_, "field/no_maps.json");
+  std::ofstream(no_maps) << json.dump();
+  expect_error("render " + no_maps + " --cameras " + cams_ + " -o " + out, "rayset mvs");
+  // Cameras that form no grid: one moved by half a step.
+  json = nlohmann::json::parse(std::ifstream(field_));
+  json["frames"][4]["transform_matrix"][1][3] = 0.75;
+  const std::string off_grid = JoinPath(dir_, "field/off_grid.json");
+  std::ofstream(off_grid) << json.dump();
+  expect_error("render " + off_grid + " --cameras " + cams_ + " -o " + out, "grid point");
+}
+
+}  // namespace
+}  // namespace rayset::cli
