@@ -9,10 +9,10 @@ demo: setup
 	$(BUILD)/rayset demo -o demo-out
 
 test: setup
-	cd $(BUILD) && ctest --output-on-failure --parallel $$(nproc)
+	cd $(BUILD) && ctest --output-on-failure
 
 bench: setup
-	$(BUILD)/bench/rayset_bench
+	for b in $(BUILD)/bench/*_bench $(BUILD)/bench/rayset_bench; do echo "== $$b"; $$b; done
 
 format:
 	clang-format -i $$(git ls-files '*.h' '*.cc')

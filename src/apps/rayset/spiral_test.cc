@@ -104,7 +104,7 @@ TEST(SpiralCliTest, RejectsPhotosWithoutCameras) {
       << R"({"w": 32, "h": 32, "fl_x": 30, "fl_y": 30, "frames": []})";
   ExpectOneLineError(RunRayset(std::string("spiral build ") + kBunny + " -o " + dir +
                                "/x.spiral --photos " + dir + "/photos.json"),
-                     "no photos with cameras");
+                     "frames");  // an empty camera set is refused by ReadTransforms
   std::ofstream(dir + "/photos2.json")
       << R"({"w": 32, "h": 32, "fl_x": 30, "fl_y": 30, "frames": [{"file_path": "a.png"}]})";
   const CommandResult result = RunRayset(std::string("spiral build ") + kBunny + " -o " + dir +
