@@ -29,3 +29,8 @@ target_link_libraries(spiral_bench PRIVATE rayset_spiral benchmark::benchmark ra
 # view-dependent part, raw / palette / VQ, sizes beside a two-plane light slab.
 add_executable(spiral_eval spiral_eval.cc)
 target_link_libraries(spiral_eval PRIVATE rayset_spiral rayset_warnings)
+
+# OCCM rendering (4.1.3) at the Happy Buddha sampling, 175 x 540 x 336:
+# BM_OccmRender/640x480/{far_telephoto,middle,close_wide} on all threads (docs/occm.md).
+add_executable(occm_bench occm_bench.cc)
+target_link_libraries(occm_bench PRIVATE rayset_render benchmark::benchmark_main rayset_warnings)

@@ -8,6 +8,7 @@ rayset_library(raysets
     json_fields.cc
     light_slab.cc
     object_image.cc
+    occm.cc
     panorama.cc
     parallel.cc
     perspective.cc
@@ -25,6 +26,7 @@ rayset_library(raysets
     geometry_test.cc
     light_slab_test.cc
     object_image_test.cc
+    occm_test.cc
     panorama_test.cc
     parallel_test.cc
     perspective_test.cc

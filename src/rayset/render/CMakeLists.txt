@@ -12,6 +12,8 @@ rayset_library(render
     image_metrics.cc
     plane_sweep.cc
     synthetic_field.cc
+    # Object centred concentric mosaics (4.1.3).
+    occm_renderer.cc
   PUBLIC_DEPS
     rayset_core
     rayset_raysets
@@ -19,6 +21,7 @@ rayset_library(render
     camera_field_render_test.cc
     camera_field_views_test.cc
     image_metrics_test.cc
+    occm_renderer_test.cc
 )
 
 # Scene morphing (4.3), its own library: it needs only core/.

@@ -1,0 +1,215 @@
+// rayset occm: object centred concentric mosaics (4.1): build one from a mesh or a scene, render
+// it for given cameras or along a turn-around orbit.
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+
+#include "apps/rayset/cli_util.h"
+#include "apps/rayset/occm_pipeline.h"
+#include "apps/rayset/subcommands.h"
+#include "rayset/core/error.h"
+#include "rayset/core/io/image_io.h"
+#include "rayset/core/io/transforms.h"
+#include "rayset/core/parallel.h"
+#include "rayset/core/progress.h"
+#include "rayset/scene/scene_loader.h"
+
+namespace rayset::cli {
+namespace {
+
+struct BuildArgs {
+  std::string scene;
+  std::string output;
+  std::string object;
+  std::string mesh_up = "y";
+  int mosaics = 0;
+  int angles = 0;
+  int rows = 0;
+  int resolution = 336;
+  int depth_bits = 8;
+  bool allow_open = false;
+  bool from_parallel_images = false;
+  int threads = 0;
+};
+
+struct RenderArgs {
+  std::string occm;
+  std::string cameras;
+  std::string path;
+  std::string output_dir;
+  int frames = 90;
+  std::string size = "640x480";
+  double distance_radii = 3;
+  double height_fraction = 0.3;
+  double fps = 30;
+  int threads = 0;
+};
+
+void RunBuild(const BuildArgs& args) {
+  SetNumThreads(args.threads);
+  const std::vector<std::string> inputs = {args.scene};
+  CheckNotAnInput(args.output, inputs);
+  CheckInput(args.mesh_up.size() == 1, "--mesh-up '{}' must be x, y or z", args.mesh_up);
+  const scene::SceneSetup setup = scene::LoadScene(args.scene, args.mesh_up[0]);
+  const int object = FindOccmObject(setup.scene, args.object);
+  const int open_edges = CountBoundaryEdges(setup.scene, object);
+  CheckInput(open_edges == 0 || args.allow_open,
+             "{}: the mesh '{}' is open ({} boundary edges): rays through its holes see its "
+             "inside; pass --allow-open to build anyway",
+             args.scene, setup.scene.objects()[object].name, open_edges);
+
+  OccmBuildOptions options;
+  options.sampling.mosaics = args.mosaics;
+  options.sampling.angles = args.angles;
+  options.sampling.rows = args.rows;
+  options.sampling.resolution = args.resolution;
+  options.depth_bits = args.depth_bits;
+  options.shading.background = Vec3::Zero();
+  options.progress_label = "occm build";
+  const raysets::OccmRayset rayset = OccmRaysetForObject(setup.scene, object, options);
+  const raysets::Occm occm = args.from_parallel_images
+                                 ? BuildOccmFromDepthParallelImages(setup.scene, rayset, options)
+                                 : BuildOccmFromScene(setup.scene, rayset, options);
+  raysets::WriteOccm(args.output, occm);
+  const raysets::OccmSize& size = rayset.size();
+  std::printf(
+      "%s: %d mosaics x %d angles x %d rows, cylinder radius %.4g m height %.4g m, %d-bit "
+      "depth, of %s ('%s')%s\n",
+      args.output.c_str(), size.mosaics, size.angles, size.rows, rayset.cylinder().radius_m,
+      rayset.cylinder().height_m, args.depth_bits, setup.description.c_str(),
+      setup.scene.objects()[object].name.c_str(),
+      open_edges > 0 ? fmt::format(", open mesh ({} boundary edges)", open_edges).c_str() : "");
+}
+
+void RunRender(const RenderArgs& args) {
+  SetNumThreads(args.threads);
+  CheckInput(args.cameras.empty() != args.path.empty(),
+             "give either --cameras CAMS.json or --path orbit");
+  std::vector<std::string> inputs = {args.occm};
+  if (!args.cameras.empty()) inputs.push_back(args.cameras);
+  PrepareOutputDir(args.output_dir, inputs);
+  const raysets::Occm occm = raysets::ReadOccm(args.occm);
+
+  if (!args.path.empty()) {
+    CheckInput(args.path == "orbit", "--path '{}': the one path is 'orbit'", args.path);
+    OrbitOptions orbit;
+    orbit.frames = args.frames;
+    int width = 0, height = 0;
+    char x = 0, rest = 0;
+    CheckInput(
+        std::sscanf(args.size.c_str(), "%d%c%d%c", &width, &x, &height, &rest) == 3 && x == 'x',
+        "--size '{}' must look like 640x480", args.size);
+    orbit.width_px = width;
+    orbit.height_px = height;
+    orbit.distance_radii = args.distance_radii;
+    orbit.height_fraction = args.height_fraction;
+    const std::vector<PinholeCamera> cameras = OrbitCameras(occm.rayset().cylinder(), orbit);
+    CheckNotAnInput(JoinPath(args.output_dir, "orbit.mp4"), inputs);
+    for (int f = 0; f < args.frames; ++f)
+      CheckNotAnInput(JoinPath(args.output_dir, fmt::format("frame_{:04d}.png", f)), inputs);
+    const std::vector<std::string> frames =
+        WriteOccmVideo(occm, cameras, args.output_dir, "orbit.mp4", args.fps);
+    std::printf("%s: %zu orbit frames (frame_0000.png ...) and orbit.mp4\n",
+                args.output_dir.c_str(), frames.size());
+    return;
+  }
+
+  const CameraSet cameras = ReadTransforms(args.cameras);
+  CheckInput(!cameras.frames.empty(), "{}: no frames", args.cameras);
+  render::OccmRenderer renderer(occm);
+  render::OccmView view;
+  std::vector<std::string> refused;
+  Progress progress("occm render", std::int64_t(cameras.frames.size()));
+  for (std::size_t f = 0; f < cameras.frames.size(); ++f) {
+    const PinholeCamera& camera = cameras.frames[f].camera;
+    const std::string problem =
+        render::OccmViewpointProblem(occm.rayset().cylinder(), camera.center());
+    if (!problem.empty()) {
+      refused.push_back(fmt::format("frame {}: {}", f, problem));
+      continue;
+    }
+    const std::string png = JoinPath(args.output_dir, fmt::format("{:04d}.png", f));
+    const std::string mask = JoinPath(args.output_dir, fmt::format("{:04d}_mask.png", f));
+    CheckNotAnInput(png, inputs);
+    CheckNotAnInput(mask, inputs);
+    renderer.Render(camera, &view);
+    WriteImage(png, view.color);
+    WriteImage(mask, view.mask);
+    progress.Advance();
+  }
+  CheckInput(refused.empty(), "{}: {} of {} frames not rendered ({}{}); the others are in {}",
+             args.cameras, refused.size(), cameras.frames.size(), refused.front(),
+             refused.size() > 1 ? ", ..." : "", args.output_dir);
+  std::printf("%s: %zu views (NNNN.png colour, NNNN_mask.png object mask)\n",
+              args.output_dir.c_str(), cameras.frames.size());
+}
+
+}  // namespace
+
+void AddOccm(CLI::App& app) {
+  CLI::App* occm = app.add_subcommand(
+      "occm", "Object centred concentric mosaics (4.1): build from a mesh or scene, render");
+  occm->require_subcommand(1);
+
+  auto build = std::make_shared<BuildArgs>();
+  CLI::App* build_cmd = occm->add_subcommand(
+      "build", "Sample an object's OCCM by ray tracing and write it as an .occm file");
+  build_cmd
+      ->add_option("SCENE", build->scene, "A mesh (.ply, .obj, ...), a .json scene or 'default'")
+      ->required();
+  build_cmd->add_option("-o,--output", build->output, "The .occm file to write")->required();
+  build_cmd->add_option("--object", build->object,
+                        "Name or id of the scene's object (default: its only mesh)");
+  build_cmd->add_option("--mosaics", build->mosaics, "N, mosaics over [-R, R] (0: derived)")
+      ->capture_default_str();
+  build_cmd->add_option("--angles", build->angles, "M, angles over 360 degrees (0: about pi N)")
+      ->capture_default_str();
+  build_cmd->add_option("--rows", build->rows, "V, rows of a mosaic (0: derived)")
+      ->capture_default_str();
+  build_cmd
+      ->add_option("--resolution", build->resolution, "The larger of N and V when neither is given")
+      ->capture_default_str();
+  build_cmd->add_option("--depth-bits", build->depth_bits, "Depth code width (Eq. 4-2): 8 or 16")
+      ->check(CLI::IsMember({8, 16}))
+      ->capture_default_str();
+  build_cmd->add_option("--mesh-up", build->mesh_up, "Up axis of a mesh file: x, y or z")
+      ->check(CLI::IsMember({"x", "y", "z"}))
+      ->capture_default_str();
+  build_cmd->add_flag("--allow-open", build->allow_open, "Build from a mesh with holes");
+  build_cmd->add_flag("--from-parallel-images", build->from_parallel_images,
+                      "Render depth parallel images and re-index them (4.1.2)");
+  build_cmd->add_option("--threads", build->threads, "Worker threads (0: one per core)")
+      ->capture_default_str();
+  build_cmd->callback([build] { RunBuild(*build); });
+
+  auto render = std::make_shared<RenderArgs>();
+  CLI::App* render_cmd = occm->add_subcommand(
+      "render",
+      "Render an .occm for the cameras of CAMS.json (DIR/0000.png, 0000_mask.png, ...) or along "
+      "an orbit (--path orbit: DIR/frame_0000.png ... and DIR/orbit.mp4)");
+  render_cmd->add_option("OCCM", render->occm, "The .occm file")->required();
+  render_cmd->add_option("--cameras", render->cameras, "Cameras (transforms.json)");
+  render_cmd->add_option("--path", render->path, "A camera path instead of --cameras: orbit");
+  render_cmd->add_option("-o,--output", render->output_dir, "Output folder")->required();
+  render_cmd->add_option("--frames", render->frames, "Orbit: number of frames")
+      ->capture_default_str();
+  render_cmd->add_option("--size", render->size, "Orbit: image size WxH")->capture_default_str();
+  render_cmd
+      ->add_option("--distance", render->distance_radii,
+                   "Orbit: distance from the axis in cylinder radii (> 1)")
+      ->capture_default_str();
+  render_cmd
+      ->add_option("--height", render->height_fraction,
+                   "Orbit: height above mid-height in half heights (within +-1)")
+      ->capture_default_str();
+  render_cmd->add_option("--fps", render->fps, "Orbit: video frame rate")->capture_default_str();
+  render_cmd->add_option("--threads", render->threads, "Worker threads (0: one per core)")
+      ->capture_default_str();
+  render_cmd->callback([render] { RunRender(*render); });
+}
+
+}  // namespace rayset::cli

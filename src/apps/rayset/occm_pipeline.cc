@@ -1,0 +1,247 @@
+#include "apps/rayset/occm_pipeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "apps/rayset/cli_util.h"
+#include "rayset/core/error.h"
+#include "rayset/core/io/image_io.h"
+#include "rayset/core/parallel.h"
+#include "rayset/core/progress.h"
+#include "rayset/render/field_eval.h"
+#include "rayset/scene/camera_render.h"
+
+namespace rayset::cli {
+namespace {
+
+using raysets::Occm;
+using raysets::OccmCylinder;
+using raysets::OccmRayset;
+
+const scene::TriangleMesh& ObjectMesh(const scene::Scene& scene, int object_id) {
+  CheckInput(object_id >= 0 && object_id < int(scene.objects().size()),
+             "object {} is not in the scene ({} objects)", object_id, scene.objects().size());
+  const scene::Scene::Object& object = scene.objects()[object_id];
+  CheckInput(object.kind == scene::Scene::ObjectKind::kMesh,
+             "object {} ('{}') is not a mesh; an OCCM is built around a mesh object", object_id,
+             object.name);
+  return scene.meshes()[object.index];
+}
+
+}  // namespace
+
+void OccmBuildOptions::Check() const {
+  sampling.Check();
+  CheckInput(depth_bits == 8 || depth_bits == 16, "depth bits {} must be 8 or 16", depth_bits);
+  CheckInput(std::isfinite(margin) && margin >= 0 && margin < 1,
+             "cylinder margin {} must lie in [0, 1)", margin);
+  shading.Check();
+}
+
+int FindOccmObject(const scene::Scene& scene, const std::string& name_or_id) {
+  const auto& objects = scene.objects();
+  std::string names;
+  std::vector<int> meshes;
+  for (std::size_t id = 0; id < objects.size(); ++id) {
+    names += fmt::format("{}{} '{}'", id == 0 ? "" : ", ", id, objects[id].name);
+    if (objects[id].kind == scene::Scene::ObjectKind::kMesh) meshes.push_back(int(id));
+    if (!name_or_id.empty() &&
+        (objects[id].name == name_or_id || std::to_string(id) == name_or_id)) {
+      return int(id);
+    }
+  }
+  CheckInput(name_or_id.empty(), "the scene has no object '{}' (objects: {})", name_or_id, names);
+  CheckInput(meshes.size() == 1, "the scene has {} meshes; name the object (objects: {})",
+             meshes.size(), names);
+  return meshes[0];
+}
+
+int CountBoundaryEdges(const scene::Scene& scene, int object_id) {
+  const scene::TriangleMesh& mesh = ObjectMesh(scene, object_id);
+  // Merge vertices at the same position, up to rounding (files and tessellations often split
+  // them at seams): positions are compared on a grid of 10⁻⁷ of the mesh's size.
+  const double cell = 1e-7 * std::max(mesh.bounds().diagonal().norm(), 1e-300);
+  std::map<std::array<std::int64_t, 3>, int> unique;
+  std::vector<int> canonical(mesh.vertices.size());
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+    const Vec3 p = mesh.vertices[v] / cell;
+    const std::array<std::int64_t, 3> key = {std::llround(p.x()), std::llround(p.y()),
+                                             std::llround(p.z())};
+    canonical[v] = unique.emplace(key, int(unique.size())).first->second;
+  }
+  std::map<std::pair<int, int>, int> edges;
+  for (const Eigen::Vector3i& t : mesh.triangles) {
+    for (int e = 0; e < 3; ++e) {
+      const int a = canonical[t[e]], b = canonical[t[(e + 1) % 3]];
+      if (a != b) ++edges[{std::min(a, b), std::max(a, b)}];
+    }
+  }
+  return int(
+      std::count_if(edges.begin(), edges.end(), [](const auto& edge) { return edge.second == 1; }));
+}
+
+OccmRayset OccmRaysetForObject(const scene::Scene& scene, int object_id,
+                               const OccmBuildOptions& options) {
+  options.Check();
+  const scene::TriangleMesh& mesh = ObjectMesh(scene, object_id);
+  OccmCylinder cylinder = raysets::BoundingCylinder(mesh.vertices, Vec3::UnitZ(), options.margin);
+  const raysets::OccmSize size = raysets::DeriveOccmSize(cylinder, options.sampling);
+  // Square cells: grow the radius or the height to the larger of the two spacings.
+  const double cell = std::max(2 * cylinder.radius_m / size.mosaics, cylinder.height_m / size.rows);
+  cylinder.radius_m = cell * size.mosaics / 2;
+  cylinder.height_m = cell * size.rows;
+  return OccmRayset(cylinder, size);
+}
+
+Occm BuildOccmFromScene(const scene::Scene& scene, const OccmRayset& rayset,
+                        const OccmBuildOptions& options) {
+  options.Check();
+  const raysets::OccmSize& size = rayset.size();
+  Occm occm(rayset, options.depth_bits);
+  std::unique_ptr<Progress> progress;
+  if (!options.progress_label.empty()) {
+    progress = std::make_unique<Progress>(options.progress_label, std::int64_t(size.angles));
+  }
+  ParallelFor(0, size.angles, [&](std::int64_t j) {
+    Params u(3);
+    u[1] = rayset.Angle(int(j));
+    for (int i = 0; i < size.mosaics; ++i) {
+      u[0] = rayset.Radius(i);
+      const double chord = rayset.ChordLength(u[0]);
+      std::uint8_t* rgb = occm.color_column(i, int(j));
+      for (int k = 0; k < size.rows; ++k) {
+        u[2] = rayset.Height(k);
+        const Ray ray = rayset.Support(u);
+        // Only what lies inside the cylinder belongs to the object's rays.
+        const scene::SurfaceHit hit = scene.Intersect(ray, chord);
+        if (hit.object_id < 0) continue;
+        const Vec3 color = scene.Shade(ray, hit, options.shading);
+        for (int ch = 0; ch < 3; ++ch)
+          rgb[3 * k + ch] = raysets::LinearToSrgbCode(float(color[ch]));
+        occm.set_depth_code(i, int(j), k,
+                            raysets::QuantizeDepth(hit.distance, chord, options.depth_bits));
+      }
+    }
+    if (progress) progress->Advance();
+  });
+  return occm;
+}
+
+Occm BuildOccmFromDepthParallelImages(const scene::Scene& scene, const OccmRayset& rayset,
+                                      const OccmBuildOptions& options) {
+  options.Check();
+  const raysets::OccmSize& size = rayset.size();
+  const OccmCylinder& cylinder = rayset.cylinder();
+  const double cell = rayset.radius_step_m();
+  CheckInput(std::abs(cell - rayset.row_step_m()) <= 1e-9 * cell,
+             "depth parallel images need square cells: radial spacing {} m, vertical {} m", cell,
+             rayset.row_step_m());
+  const double plane_distance = 1.01 * cylinder.radius_m;
+  std::vector<raysets::DepthParallelImage> images(size.angles);
+  std::unique_ptr<Progress> progress;
+  if (!options.progress_label.empty()) {
+    progress = std::make_unique<Progress>(options.progress_label, std::int64_t(size.angles));
+  }
+  for (int j = 0; j < size.angles; ++j) {
+    // The scanner for angle α_j: looking along θ = α_j − π/2, image x = −(cos α_j, sin α_j),
+    // image y down the axis (as DepthParallelRay describes).
+    const double alpha = rayset.Angle(j);
+    const Mat3& frame = cylinder.world_from_cylinder.linear();
+    scene::ParallelCamera camera;
+    camera.width = size.mosaics;
+    camera.height = size.rows;
+    camera.pixel_size_m = cell;
+    camera.cx = size.mosaics / 2.0;
+    camera.cy = size.rows / 2.0;
+    const Vec3 forward = frame * Vec3(std::sin(alpha), -std::cos(alpha), 0);
+    camera.world_from_cam.linear().col(0) = frame * Vec3(-std::cos(alpha), -std::sin(alpha), 0);
+    camera.world_from_cam.linear().col(1) = -frame.col(2);
+    camera.world_from_cam.linear().col(2) = forward;
+    camera.world_from_cam.translation() =
+        cylinder.world_from_cylinder.translation() - plane_distance * forward;
+    const scene::RenderedView view = scene::RenderParallel(scene, camera, options.shading);
+    images[j].color = view.color;
+    images[j].depth = view.depth_z;
+    images[j].plane_distance_m = plane_distance;
+    if (progress) progress->Advance();
+  }
+  return raysets::OccmFromDepthParallelImages(rayset, images, options.depth_bits);
+}
+
+void OrbitOptions::Check() const {
+  CheckInput(frames >= 1, "orbit frames {} must be at least 1", frames);
+  CheckInput(width_px > 0 && height_px > 0, "orbit image size {}x{} must be positive", width_px,
+             height_px);
+  CheckInput(std::isfinite(distance_radii) && distance_radii > 1,
+             "orbit distance {} radii must be above 1 (outside the cylinder)", distance_radii);
+  CheckInput(std::isfinite(height_fraction) && std::abs(height_fraction) <= 1,
+             "orbit height {} must lie within ±1 of the half height", height_fraction);
+  CheckInput(std::isfinite(fill) && fill > 0, "orbit fill {} must be positive", fill);
+}
+
+std::vector<PinholeCamera> OrbitCameras(const OccmCylinder& cylinder, const OrbitOptions& options) {
+  options.Check();
+  const double distance = options.distance_radii * cylinder.radius_m;
+  const double z = options.height_fraction * cylinder.height_m / 2;
+  // The cylinder's height, seen at the axis's distance, spans `fill` of the image (and the height
+  // offset twice, so the view looking level still holds the whole height).
+  Intrinsics k;
+  k.width = options.width_px;
+  k.height = options.height_px;
+  k.fx = k.fy = options.fill * options.height_px * distance / (cylinder.height_m + 2 * std::abs(z));
+  k.cx = k.width / 2.0;
+  k.cy = k.height / 2.0;
+  const Isometry3& frame = cylinder.world_from_cylinder;
+  std::vector<PinholeCamera> cameras;
+  for (int f = 0; f < options.frames; ++f) {
+    const double angle = 2 * std::numbers::pi * f / options.frames;
+    const Vec3 center = frame * Vec3(distance * std::cos(angle), distance * std::sin(angle), z);
+    const Vec3 target = frame * Vec3(0, 0, z);
+    cameras.emplace_back(k, LookAt(center, target, frame.linear().col(2)));
+  }
+  return cameras;
+}
+
+std::vector<std::string> WriteOccmVideo(const Occm& occm, const std::vector<PinholeCamera>& cameras,
+                                        const std::string& dir, const std::string& video_name,
+                                        double fps,
+                                        const render::OccmRenderOptions& render_options) {
+  CheckInput(!cameras.empty(), "no cameras to render");
+  PrepareOutputDir(dir);
+  render::OccmRenderer renderer(occm, render_options);
+  std::vector<std::string> paths;
+  std::vector<ImageU8> frames;
+  render::OccmView view;
+  for (std::size_t f = 0; f < cameras.size(); ++f) {
+    renderer.Render(cameras[f], &view);
+    paths.push_back(JoinPath(dir, fmt::format("frame_{:04d}.png", f)));
+    WriteImage(paths.back(), view.color);
+    if (!video_name.empty()) frames.push_back(view.color.Clone());
+  }
+  if (!video_name.empty()) WriteMp4(JoinPath(dir, video_name), frames, fps);
+  return paths;
+}
+
+OccmTurnaround WriteOccmTurnaround(const scene::Scene& scene, const std::string& object,
+                                   const std::string& dir, const OccmBuildOptions& build,
+                                   const OrbitOptions& orbit) {
+  const int object_id = FindOccmObject(scene, object);
+  const OccmRayset rayset = OccmRaysetForObject(scene, object_id, build);
+  const Occm occm = BuildOccmFromScene(scene, rayset, build);
+  PrepareOutputDir(dir);
+  OccmTurnaround result;
+  result.size = rayset.size();
+  result.occm_path = JoinPath(dir, "occm.occm");
+  raysets::WriteOccm(result.occm_path, occm);
+  result.frame_paths =
+      WriteOccmVideo(occm, OrbitCameras(rayset.cylinder(), orbit), dir, "turnaround.mp4");
+  result.video_path = JoinPath(dir, "turnaround.mp4");
+  return result;
+}
+
+}  // namespace rayset::cli

@@ -1,0 +1,104 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "rayset/core/camera.h"
+#include "rayset/raysets/occm.h"
+#include "rayset/render/occm_renderer.h"
+#include "rayset/scene/scene.h"
+
+namespace rayset::cli {
+
+// Object centred concentric mosaics of a ray-traced scene (Section 4.1): where the scene module
+// (which samples) meets raysets/ and render/ (which know nothing of scenes). Used by
+// `rayset occm` and by the demo.
+
+struct OccmBuildOptions {
+  // N, M, V, or what derives them (Section 4.1.2).
+  raysets::OccmSamplingOptions sampling;
+  // Bits of the depth codes of Eq. 4-2: 8 (the thesis) or 16.
+  int depth_bits = 8;
+  // How much the bounding cylinder exceeds the object, as a fraction of its radius and height.
+  double margin = 0.01;
+  // Shading of the traced rays (the whole scene lights and shadows the object).
+  scene::ShadingOptions shading;
+  // Shows progress under this label when non-empty.
+  std::string progress_label;
+
+  // Throws InputError for an invalid sampling, depth width or margin.
+  void Check() const;
+};
+
+// The id of the object `name_or_id` names (its name, or its index in scene.objects()); "" picks
+// the scene's only mesh. Throws InputError listing the objects when there is no such object or
+// "" is ambiguous.
+int FindOccmObject(const scene::Scene& scene, const std::string& name_or_id);
+
+// The number of edges of the object's mesh that belong to one triangle only, after merging
+// vertices at the same position (up to 10⁻⁷ of the mesh's size): 0 for a closed mesh. Throws
+// InputError when the object is not a mesh.
+int CountBoundaryEdges(const scene::Scene& scene, int object_id);
+
+// The OCCM's rayset for an object: the tightest cylinder about world z (the scene's up axis)
+// around its mesh, grown by the margin, with N, M, V from the options, then grown once more so
+// that radial and vertical spacings are equal (2R / N = height / V, the square cells that
+// Section 4.1.2's ratio aims at, and what a parallel camera samples). Throws InputError when the
+// object is not a mesh.
+raysets::OccmRayset OccmRaysetForObject(const scene::Scene& scene, int object_id,
+                                        const OccmBuildOptions& options);
+
+// Samples every ray of Eq. 4-1 by ray tracing (scene::Scene::Intersect and Shade, in parallel
+// over columns): a ray keeps the colour seen along its own direction, so the view-dependent
+// highlights are in the mosaics; what lies outside the cylinder (floor, walls) is "no
+// intersection".
+raysets::Occm BuildOccmFromScene(const scene::Scene& scene, const raysets::OccmRayset& rayset,
+                                 const OccmBuildOptions& options);
+
+// Section 4.1.2's turntable path: renders the M depth parallel images with the scene module's
+// parallel camera (image plane just outside the cylinder, rays beyond it set to "none") and
+// converts them by re-indexing. Needs square cells (as OccmRaysetForObject makes).
+raysets::Occm BuildOccmFromDepthParallelImages(const scene::Scene& scene,
+                                               const raysets::OccmRayset& rayset,
+                                               const OccmBuildOptions& options);
+
+// A turn-around path: `frames` cameras evenly spaced on a circle about the cylinder's axis,
+// `distance_radii` radii from it, at `height_fraction` of the half height above mid-height
+// (within ±1), looking at the axis at the same height with image-up along the axis, and a focal
+// length that makes the cylinder's height at the axis fill `fill` of the image height.
+struct OrbitOptions {
+  int frames = 90;
+  int width_px = 640;
+  int height_px = 480;
+  double distance_radii = 3;
+  double height_fraction = 0.3;
+  double fill = 0.9;
+  // Throws InputError for out-of-range values.
+  void Check() const;
+};
+std::vector<PinholeCamera> OrbitCameras(const raysets::OccmCylinder& cylinder,
+                                        const OrbitOptions& options);
+
+// Renders `cameras` and writes DIR/frame_0000.png … and, when `video_name` is non-empty,
+// DIR/video_name (MP4, `fps` frames a second, OpenCV's VideoWriter). Returns the paths of the
+// PNG frames. Throws InputError when a viewpoint is not valid or a file cannot be written.
+std::vector<std::string> WriteOccmVideo(const raysets::Occm& occm,
+                                        const std::vector<PinholeCamera>& cameras,
+                                        const std::string& dir, const std::string& video_name,
+                                        double fps = 30,
+                                        const render::OccmRenderOptions& render_options = {});
+
+// The demo's stage in one call: the OCCM of `object` (a name or id, as FindOccmObject takes it)
+// of `scene`, written to DIR/occm.occm, and a turn-around video of it, DIR/frame_0000.png … and
+// DIR/turnaround.mp4. Throws InputError for a bad object or options, or unwritable files.
+struct OccmTurnaround {
+  raysets::OccmSize size;
+  std::string occm_path;
+  std::vector<std::string> frame_paths;
+  std::string video_path;
+};
+OccmTurnaround WriteOccmTurnaround(const scene::Scene& scene, const std::string& object,
+                                   const std::string& dir, const OccmBuildOptions& build = {},
+                                   const OrbitOptions& orbit = {});
+
+}  // namespace rayset::cli
