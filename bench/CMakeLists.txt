@@ -1,4 +1,7 @@
 
+# Light slab rendering (3.3.1): BM_LightSlabRender/640x480_32x32x256x256_<interpolation>.
+add_executable(light_slab_bench light_slab_bench.cc)
+target_link_libraries(light_slab_bench PRIVATE rayset_render benchmark::benchmark rayset_warnings)
 
 # Reliability DP against the O(L·D²) scanline optimisation (5.2.1): BM_ReliabilityDp/641/128 …,
 # with their ratio printed.
@@ -14,12 +17,6 @@ target_link_libraries(stereo_compare PRIVATE rayset_stereo rayset_warnings)
 add_executable(rayset_bench scene_bench.cc)
 target_link_libraries(rayset_bench PRIVATE rayset_scene benchmark::benchmark_main rayset_warnings)
 
-# Camera field rendering (6.3.3): BM_CameraFieldRender/640x480_4x4/<method> on 2 threads, and
-# BM_CameraFieldLoad/16x640x480 (docs/camera_field.md).
-add_executable(camera_field_bench camera_field_bench.cc)
-target_link_libraries(camera_field_bench PRIVATE rayset_render benchmark::benchmark_main
-                                                 rayset_warnings)
-
 # Spiral texture rendering (4.2.5) at 640x480, the bunny at k = 1/24:
 # BM_SpiralRenderViewIndependent and BM_SpiralRenderFull, /threads:1 and /threads:2.
 add_executable(spiral_bench spiral_bench.cc)
@@ -29,6 +26,12 @@ target_link_libraries(spiral_bench PRIVATE rayset_spiral benchmark::benchmark ra
 # view-dependent part, raw / palette / VQ, sizes beside a two-plane light slab.
 add_executable(spiral_eval spiral_eval.cc)
 target_link_libraries(spiral_eval PRIVATE rayset_spiral rayset_warnings)
+
+# Camera field rendering (6.3.3): BM_CameraFieldRender/640x480_4x4/<method> on 2 threads, and
+# BM_CameraFieldLoad/16x640x480 (docs/camera_field.md).
+add_executable(camera_field_bench camera_field_bench.cc)
+target_link_libraries(camera_field_bench PRIVATE rayset_render benchmark::benchmark_main
+                                                 rayset_warnings)
 
 # OCCM rendering (4.1.3) at the Happy Buddha sampling, 175 x 540 x 336:
 # BM_OccmRender/640x480/{far_telephoto,middle,close_wide} on all threads (docs/occm.md).

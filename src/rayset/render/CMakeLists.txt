@@ -12,16 +12,28 @@ rayset_library(render
     image_metrics.cc
     plane_sweep.cc
     synthetic_field.cc
+    # Plenoptic sampling (3.3.1): light slabs and concentric mosaics rendered backward.
+    light_slab_layout.cc
+    light_slab_renderer.cc
+    concentric_mosaic_renderer.cc
+    filter_gallery.cc
     # Object centred concentric mosaics (4.1.3).
     occm_renderer.cc
   PUBLIC_DEPS
     rayset_core
     rayset_raysets
+    rayset_edit
   TESTS
     camera_field_render_test.cc
     camera_field_views_test.cc
     image_metrics_test.cc
+    light_slab_renderer_test.cc
+    light_slab_evaluation_test.cc
+    concentric_mosaic_renderer_test.cc
+    filter_gallery_test.cc
     occm_renderer_test.cc
+  TEST_DEPS
+    rayset_scene
 )
 
 # Scene morphing (4.3), its own library: it needs only core/.
