@@ -149,7 +149,7 @@ std::vector<Stage> MakeStages(const DemoArgs& args) {
        "column mapping and forward 1D warping in occlusion-compatible order on a turn-around path.",
        {{"occm", "build", "default", "--object", "bunny", "--allow-open", "-o",
          at("occm/bunny.occm"), "--resolution", z.occm_resolution, "--threads", threads},
-        {"info", at("occm/bunny.occm")},
+
         {"occm", "render", at("occm/bunny.occm"), "--path", "orbit", "--frames", z.path_frames,
          "--size", z.field_size, "-o", at("occm/orbit"), "--threads", threads}},
        {{"occm/orbit", "turn-around frame", "00", 8}},
