@@ -67,7 +67,7 @@ struct DemoSizes {
 
 DemoSizes SizesFor(bool quick) {
   if (quick) return {"160x120", "140", "0.2", "15", "6", "48", "8", "48", "12", "64"};
-  return {"640x480", "560", "0.2", "63", "16", "192", "48", "336", "80", "256"};
+  return {"640x480", "560", "0.08", "31", "16", "192", "48", "336", "80", "256"};
 }
 
 std::vector<Stage> MakeStages(const DemoArgs& args) {
