@@ -38,8 +38,7 @@ Intrinsics ReadIntrinsics(const json& node, Intrinsics base, const std::string& 
     base.fy = 0.5 * base.height / std::tan(0.5 * node["camera_angle_y"].get<double>());
   }
   const bool gives_fx = node.contains("fl_x") || node.contains("camera_angle_x");
-  if (gives_fx && !node.contains("fl_y") && !node.contains("camera_angle_y"))
-    base.fy = base.fx;
+  if (gives_fx && !node.contains("fl_y") && !node.contains("camera_angle_y")) base.fy = base.fx;
   if (node.contains("w") && !has_cx) base.cx = 0.5 * base.width;
   if (node.contains("h") && !has_cy) base.cy = 0.5 * base.height;
   number("k1", base.k1);
