@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <gtest/gtest.h>
+
 namespace rayset::cli::testing {
 
 CommandResult RunRayset(const std::string& args) {
@@ -33,6 +35,17 @@ std::string FreshTempDir(const std::string& name) {
 int CountLines(const std::string& text) {
   return int(std::count(text.begin(), text.end(), '\n')) +
          (!text.empty() && text.back() != '\n' ? 1 : 0);
+}
+
+void ExpectOneLineError(const CommandResult& result, const std::string& needle) {
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_EQ(CountLines(result.output), 1) << result.output;
+  EXPECT_NE(result.output.find(needle), std::string::npos) << result.output;
+}
+
+void ExpectOneLineError(const std::string& args, const std::string& needle) {
+  SCOPED_TRACE("rayset " + args);
+  ExpectOneLineError(RunRayset(args), needle);
 }
 
 }  // namespace rayset::cli::testing

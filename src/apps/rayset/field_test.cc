@@ -77,9 +77,7 @@ TEST_F(FieldCliTest, BadInputGivesOneLine) {
        {"field eval " + field_ + " " + no_images, "field eval " + field_ + " nothere.json",
         "field eval " + field_ + " " + cams_ + " --methods linear,magic",
         "field info " + JoinPath(dir_, "none.json")}) {
-    const auto result = testing::RunRayset(args);
-    EXPECT_EQ(result.exit_code, 2) << args << "\n" << result.output;
-    EXPECT_EQ(testing::CountLines(result.output), 1) << args << "\n" << result.output;
+    testing::ExpectOneLineError(args, "");
   }
 }
 

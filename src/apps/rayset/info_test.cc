@@ -18,14 +18,6 @@ bool Contains(const std::string& text, const std::string& fragment) {
   return text.find(fragment) != std::string::npos;
 }
 
-// Expects bad input: exit code 2, one line, naming `fragment`.
-void ExpectBadInput(const std::string& args, const std::string& fragment) {
-  const testing::CommandResult result = testing::RunRayset(args);
-  EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_EQ(testing::CountLines(result.output), 1) << result.output;
-  EXPECT_TRUE(Contains(result.output, fragment)) << result.output;
-}
-
 std::string WriteSlab(const std::string& dir) {
   const raysets::LightSlab slab(
       {Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY()}, {Vec3(0, 0, 1), Vec3::UnitX(), Vec3::UnitY()},
@@ -99,24 +91,24 @@ TEST(InfoTest, TransformsWithCameraFieldBlockIsA4dCameraField) {
 
 TEST(InfoTest, BadInputIsOneLineAndExitCodeTwo) {
   const std::string dir = testing::FreshTempDir("info_bad");
-  ExpectBadInput("info " + JoinPath(dir, "missing.rayset"), "no such file");
-  ExpectBadInput("info " + dir, "without a transforms.json");
+  testing::ExpectOneLineError("info " + JoinPath(dir, "missing.rayset"), "no such file");
+  testing::ExpectOneLineError("info " + dir, "without a transforms.json");
 
   const std::string slab = WriteSlab(dir);
   std::ifstream in(slab, std::ios::binary);
   const std::string bytes(std::istreambuf_iterator<char>(in), {});
   const std::string truncated = JoinPath(dir, "truncated.rayset");
   std::ofstream(truncated, std::ios::binary) << bytes.substr(0, bytes.size() - 10);
-  ExpectBadInput("info " + truncated, "truncated");
+  testing::ExpectOneLineError("info " + truncated, "truncated");
 
   const std::string foreign = JoinPath(dir, "notes.txt");
   std::ofstream(foreign) << "not an image\n";
-  ExpectBadInput("info " + foreign, "not a rayset container");
+  testing::ExpectOneLineError("info " + foreign, "not a rayset container");
 
   const std::string malformed = JoinPath(dir, "transforms.json");
   std::ofstream(malformed) << "{\"frames\": [";
-  ExpectBadInput("info " + malformed, malformed);
-  ExpectBadInput("info", "PATH");
+  testing::ExpectOneLineError("info " + malformed, malformed);
+  testing::ExpectOneLineError("info", "PATH");
 }
 
 }  // namespace

@@ -14,14 +14,9 @@ namespace {
 namespace fs = std::filesystem;
 using testing::CommandResult;
 using testing::CountLines;
+using testing::ExpectOneLineError;
 using testing::FreshTempDir;
 using testing::RunRayset;
-
-void ExpectOneLineError(const CommandResult& result, const std::string& needle) {
-  EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_EQ(CountLines(result.output), 1) << result.output;
-  EXPECT_NE(result.output.find(needle), std::string::npos) << result.output;
-}
 
 // A small slab of the built-in scene, built once for the tests of this file.
 const std::string& SmallSlab() {

@@ -39,14 +39,6 @@ class MorphCliTest : public ::testing::Test {
     return path;
   }
 
-  // Expects exit code 2 and one line containing `message`.
-  static void ExpectBadInput(const std::string& args, const std::string& message) {
-    const testing::CommandResult result = testing::RunRayset(args);
-    EXPECT_EQ(result.exit_code, 2) << args << "\n" << result.output;
-    EXPECT_EQ(testing::CountLines(result.output), 1) << result.output;
-    EXPECT_NE(result.output.find(message), std::string::npos) << result.output;
-  }
-
   static std::string* dir_;
 };
 std::string* MorphCliTest::dir_ = nullptr;
@@ -105,17 +97,20 @@ TEST_F(MorphCliTest, SequenceWritesFramesAndAVideo) {
 }
 
 TEST_F(MorphCliTest, BadArguments) {
-  ExpectBadInput("morph " + Inputs() + Regions() + " --t 1.5 -o " + Path("x.png"),
-                 "t = 1.5 lies outside [0, 1]");
-  ExpectBadInput("morph " + Inputs() + Regions() + " --t -0.1 -o " + Path("x.png"),
-                 "outside [0, 1]");
-  ExpectBadInput("morph " + Inputs() + " -o " + Path("x.png"), "needs --regions");
-  ExpectBadInput("morph " + Inputs() + Regions() + " -o " + Path("a.png"), "is an input");
-  ExpectBadInput("morph " + Inputs() + Regions() + " --frames 1 -o " + Path("s"), "at least 2");
-  ExpectBadInput("morph " + Inputs() + Regions() + " --frames 3 --t 0.5 -o " + Path("s"),
-                 "excludes");
-  ExpectBadInput("morph " + Inputs() + Regions() + " --method warp -o " + Path("x.png"), "warp");
-  ExpectBadInput(
+  testing::ExpectOneLineError("morph " + Inputs() + Regions() + " --t 1.5 -o " + Path("x.png"),
+                              "t = 1.5 lies outside [0, 1]");
+  testing::ExpectOneLineError("morph " + Inputs() + Regions() + " --t -0.1 -o " + Path("x.png"),
+                              "outside [0, 1]");
+  testing::ExpectOneLineError("morph " + Inputs() + " -o " + Path("x.png"), "needs --regions");
+  testing::ExpectOneLineError("morph " + Inputs() + Regions() + " -o " + Path("a.png"),
+                              "is an input");
+  testing::ExpectOneLineError("morph " + Inputs() + Regions() + " --frames 1 -o " + Path("s"),
+                              "at least 2");
+  testing::ExpectOneLineError(
+      "morph " + Inputs() + Regions() + " --frames 3 --t 0.5 -o " + Path("s"), "excludes");
+  testing::ExpectOneLineError(
+      "morph " + Inputs() + Regions() + " --method warp -o " + Path("x.png"), "warp");
+  testing::ExpectOneLineError(
       "morph " + Path("none.png") + " " + Path("b.png") + Regions() + " -o " + Path("x.png"),
       "none.png");
 }
@@ -123,31 +118,32 @@ TEST_F(MorphCliTest, BadArguments) {
 TEST_F(MorphCliTest, ImagesOfDifferentSizes) {
   const std::string small = Path("small.png");
   WriteImage(small, ImageU8(20, 10, 3));
-  ExpectBadInput("morph " + Path("a.png") + " " + small + Regions() + " -o " + Path("x.png"),
-                 "is 20x10");
+  testing::ExpectOneLineError(
+      "morph " + Path("a.png") + " " + small + Regions() + " -o " + Path("x.png"), "is 20x10");
 }
 
 TEST_F(MorphCliTest, BadRegions) {
   const std::string counts = EditedRegions("counts.json", [](nlohmann::json& j) {
     j["layers"][0]["regions"][0]["b"].push_back({120, 120});
   });
-  ExpectBadInput("morph " + Inputs() + " --regions " + counts + " -o " + Path("x.png"),
-                 "4 vertices in A but 5 in B");
+  testing::ExpectOneLineError("morph " + Inputs() + " --regions " + counts + " -o " + Path("x.png"),
+                              "4 vertices in A but 5 in B");
   const std::string crossing = EditedRegions("crossing.json", [](nlohmann::json& j) {
     std::swap(j["layers"][0]["regions"][0]["a"][1], j["layers"][0]["regions"][0]["a"][2]);
   });
-  ExpectBadInput("morph " + Inputs() + " --regions " + crossing + " -o " + Path("x.png"),
-                 "intersects itself");
+  testing::ExpectOneLineError(
+      "morph " + Inputs() + " --regions " + crossing + " -o " + Path("x.png"), "intersects itself");
   const std::string unknown = EditedRegions("unknown.json", [](nlohmann::json& j) {
     j["regions"] = {
         {{"layer", "sky"}, {"a", {{0, 0}, {5, 0}, {5, 5}}}, {"b", {{0, 0}, {5, 0}, {5, 5}}}}};
   });
-  ExpectBadInput("morph " + Inputs() + " --regions " + unknown + " -o " + Path("x.png"),
-                 "unknown layer 'sky'");
+  testing::ExpectOneLineError(
+      "morph " + Inputs() + " --regions " + unknown + " -o " + Path("x.png"),
+      "unknown layer 'sky'");
   const std::string malformed = Path("malformed.json");
   std::ofstream(malformed) << "{\"layers\": [";
-  ExpectBadInput("morph " + Inputs() + " --regions " + malformed + " -o " + Path("x.png"),
-                 "malformed JSON");
+  testing::ExpectOneLineError(
+      "morph " + Inputs() + " --regions " + malformed + " -o " + Path("x.png"), "malformed JSON");
 }
 
 }  // namespace

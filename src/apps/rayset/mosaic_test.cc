@@ -13,14 +13,9 @@ namespace {
 namespace fs = std::filesystem;
 using testing::CommandResult;
 using testing::CountLines;
+using testing::ExpectOneLineError;
 using testing::FreshTempDir;
 using testing::RunRayset;
-
-void ExpectOneLineError(const CommandResult& result, const std::string& needle) {
-  EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_EQ(CountLines(result.output), 1) << result.output;
-  EXPECT_NE(result.output.find(needle), std::string::npos) << result.output;
-}
 
 TEST(MosaicCliTest, BuildsAndRendersInsideTheCircle) {
   const std::string dir = FreshTempDir("mosaic");

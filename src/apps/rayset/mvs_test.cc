@@ -165,9 +165,7 @@ TEST_F(MvsCliTest, BadInputIsOneLineAndExitCodeTwo) {
       "mvs " + json_,                                                // no output
   };
   for (const std::string& args : bad) {
-    const auto result = testing::RunRayset(args);
-    EXPECT_EQ(result.exit_code, 2) << args << "\n" << result.output;
-    EXPECT_EQ(testing::CountLines(result.output), 1) << args << "\n" << result.output;
+    testing::ExpectOneLineError(args, "");
   }
   EXPECT_FALSE(std::filesystem::exists(JoinPath(out, "transforms.json")));
 }

@@ -122,12 +122,7 @@ TEST(OccmCliTest, OrbitWritesFramesAndVideo) {
   EXPECT_GT(fs::file_size(JoinPath(out, "orbit.mp4")), 0u);
 }
 
-void ExpectOneLineError(const std::string& args, const std::string& words) {
-  const testing::CommandResult result = testing::RunRayset(args);
-  EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_EQ(testing::CountLines(result.output), 1) << result.output;
-  EXPECT_NE(result.output.find(words), std::string::npos) << result.output;
-}
+using testing::ExpectOneLineError;
 
 TEST(OccmCliTest, ViewpointsInsideOrAboveAreReportedAndTheRestRendered) {
   const Built& b = SmallOccm();

@@ -89,34 +89,32 @@ TEST_F(RenderCliTest, OrbitPathWritesFramesAndVideo) {
 
 TEST_F(RenderCliTest, BadInputGivesOneLine) {
   const std::string out = JoinPath(dir_, "bad");
-  auto expect_error = [&](const std::string& args, const std::string& text) {
-    const auto result = testing::RunRayset(args);
-    EXPECT_EQ(result.exit_code, 2) << args << "\n" << result.output;
-    EXPECT_EQ(testing::CountLines(result.output), 1) << args << "\n" << result.output;
-    EXPECT_NE(result.output.find(text), std::string::npos) << args << "\n" << result.output;
-  };
-  expect_error("render " + JoinPath(dir_, "none.json") + " --cameras " + cams_ + " -o " + out,
-               "no such file");
-  expect_error("render " + field_ + " --cameras " + cams_ + " -o " + out + " --method magic",
-               "magic");
-  expect_error("render " + field_ + " -o " + out, "exactly one of");
-  expect_error("render " + field_ + " --cameras " + cams_ + " -o " + out + " --threshold -1",
-               "threshold");
+  testing::ExpectOneLineError(
+      "render " + JoinPath(dir_, "none.json") + " --cameras " + cams_ + " -o " + out,
+      "no such file");
+  testing::ExpectOneLineError(
+      "render " + field_ + " --cameras " + cams_ + " -o " + out + " --method magic", "magic");
+  testing::ExpectOneLineError("render " + field_ + " -o " + out, "exactly one of");
+  testing::ExpectOneLineError(
+      "render " + field_ + " --cameras " + cams_ + " -o " + out + " --threshold -1", "threshold");
   // Writing into the field's own folder would replace its image 0000.png.
-  expect_error("render " + field_ + " --cameras " + cams_ + " -o " + JoinPath(dir_, "field"),
-               "refusing to overwrite");
+  testing::ExpectOneLineError(
+      "render " + field_ + " --cameras " + cams_ + " -o " + JoinPath(dir_, "field"),
+      "refusing to overwrite");
   // A field whose frames name no disparity maps.
   nlohmann::json json = nlohmann::json::parse(std::ifstream(field_));
   for (auto& frame : json["frames"]) frame["rayset"].erase("disparity");
   const std::string no_maps = JoinPath(dir_, "field/no_maps.json");
   std::ofstream(no_maps) << json.dump();
-  expect_error("render " + no_maps + " --cameras " + cams_ + " -o " + out, "rayset mvs");
+  testing::ExpectOneLineError("render " + no_maps + " --cameras " + cams_ + " -o " + out,
+                              "rayset mvs");
   // Cameras that form no grid: one moved by half a step.
   json = nlohmann::json::parse(std::ifstream(field_));
   json["frames"][4]["transform_matrix"][1][3] = 0.75;
   const std::string off_grid = JoinPath(dir_, "field/off_grid.json");
   std::ofstream(off_grid) << json.dump();
-  expect_error("render " + off_grid + " --cameras " + cams_ + " -o " + out, "grid point");
+  testing::ExpectOneLineError("render " + off_grid + " --cameras " + cams_ + " -o " + out,
+                              "grid point");
 }
 
 }  // namespace

@@ -15,14 +15,9 @@ namespace {
 namespace fs = std::filesystem;
 using testing::CommandResult;
 using testing::CountLines;
+using testing::ExpectOneLineError;
 using testing::FreshTempDir;
 using testing::RunRayset;
-
-void ExpectOneLineError(const CommandResult& result, const std::string& needle) {
-  EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_EQ(CountLines(result.output), 1) << result.output;
-  EXPECT_NE(result.output.find(needle), std::string::npos) << result.output;
-}
 
 TEST(SceneCliTest, FieldWritesViewsDepthDisparityAndHeldOutCameras) {
   const std::string dir = FreshTempDir("scene_field");

@@ -14,16 +14,11 @@ namespace {
 namespace fs = std::filesystem;
 using testing::CommandResult;
 using testing::CountLines;
+using testing::ExpectOneLineError;
 using testing::FreshTempDir;
 using testing::RunRayset;
 
 constexpr const char* kBunny = "/usr/share/doc/opencv-doc/examples/viz/data/bunny.ply";
-
-void ExpectOneLineError(const CommandResult& result, const std::string& needle) {
-  EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_EQ(CountLines(result.output), 1) << result.output;
-  EXPECT_NE(result.output.find(needle), std::string::npos) << result.output;
-}
 
 // A small build shared by the tests: 8 photos of 48 px, 12 px/m box faces, k = 1/4.
 const std::string& SmallSpiral() {
@@ -107,10 +102,9 @@ TEST(SpiralCliTest, RejectsPhotosWithoutCameras) {
                      "frames");  // an empty camera set is refused by ReadTransforms
   std::ofstream(dir + "/photos2.json")
       << R"({"w": 32, "h": 32, "fl_x": 30, "fl_y": 30, "frames": [{"file_path": "a.png"}]})";
-  const CommandResult result = RunRayset(std::string("spiral build ") + kBunny + " -o " + dir +
-                                         "/x.spiral --photos " + dir + "/photos2.json");
-  EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_EQ(CountLines(result.output), 1) << result.output;
+  ExpectOneLineError(std::string("spiral build ") + kBunny + " -o " + dir + "/x.spiral --photos " +
+                         dir + "/photos2.json",
+                     "");
 }
 
 TEST(SpiralCliTest, RejectsCorruptFilesAndNeverOverwritesInputs) {

@@ -67,9 +67,7 @@ TEST_F(StereoEvalCliTest, BadInputIsOneLineAndExitCodeTwo) {
       "stereo-eval " + disp_ + " " + gt_ + " -o " + gt_,             // output folder is input
   };
   for (const std::string& args : bad) {
-    const auto result = testing::RunRayset(args);
-    EXPECT_EQ(result.exit_code, 2) << args << "\n" << result.output;
-    EXPECT_EQ(testing::CountLines(result.output), 1) << args << "\n" << result.output;
+    testing::ExpectOneLineError(args, "");
   }
 }
 

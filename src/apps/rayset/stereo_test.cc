@@ -97,9 +97,7 @@ TEST_F(StereoCliTest, BadInputIsOneLineAndExitCodeTwo) {
       "stereo " + Pair(),                                                      // no output
   };
   for (const std::string& args : bad) {
-    const auto result = testing::RunRayset(args);
-    EXPECT_EQ(result.exit_code, 2) << args << "\n" << result.output;
-    EXPECT_EQ(testing::CountLines(result.output), 1) << args << "\n" << result.output;
+    testing::ExpectOneLineError(args, "");
   }
   EXPECT_EQ(ReadImageRgb(left_).width(), 64);  // the input survived
 }
