@@ -9,7 +9,7 @@
 #include "apps/rayset/cli_test_util.h"
 #include "apps/rayset/cli_util.h"
 #include "rayset/core/io/image_io.h"
-#include "rayset/render/morph/morph_synthetic_scene.h"
+#include "rayset/render/morph/morph_image_metrics.h"
 
 namespace rayset::cli {
 namespace {

@@ -8,7 +8,10 @@ rayset_library(morph
     hierarchical_fit.cc
     layer_morph.cc
     layered_image.cc
+    morph_evaluation.cc
+    morph_image_metrics.cc
     morph_regions.cc
+    morph_regions_from_geometry.cc
     morph_synthetic_scene.cc
     region_scanline.cc
   PUBLIC_DEPS
@@ -21,6 +24,10 @@ rayset_library(morph
     layer_morph_test.cc
     layered_image_test.cc
     morph_evaluation_test.cc
+    morph_regions_from_geometry_test.cc
     morph_regions_test.cc
     region_scanline_test.cc
 )
+
+# The evaluation on a ray-traced scene, which needs scene/.
+add_subdirectory(traced)

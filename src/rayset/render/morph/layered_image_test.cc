@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "rayset/render/morph/morph_image_metrics.h"
 #include "rayset/render/morph/morph_synthetic_scene.h"
 
 namespace rayset {
