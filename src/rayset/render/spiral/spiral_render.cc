@@ -22,6 +22,53 @@ bool ClipAxis(double a0, double da, double lo, double hi, double* t_enter, doubl
   return *t_enter <= *t_exit;
 }
 
+// 2D DDA (Amanatides and Woo): the cells of a unit grid that the line (x0 + t dx, y0 + t dy)
+// crosses for t in [t_begin, t_end], within the cells [x_lo, x_hi] × [y_lo, y_hi]. The line lies
+// in cell (ix, iy) for t in [t_a, t_b].
+class GridWalk {
+ public:
+  GridWalk(double x0, double dx, double y0, double dy, double t_begin, double t_end, int x_lo,
+           int x_hi, int y_lo, int y_hi)
+      : t_a(t_begin), t_end_(t_end), x_lo_(x_lo), x_hi_(x_hi), y_lo_(y_lo), y_hi_(y_hi) {
+    const double t_start = t_begin + 1e-9 * std::max(1.0, t_end - t_begin);
+    ix = std::clamp(int(std::floor(x0 + t_start * dx)), x_lo, x_hi);
+    iy = std::clamp(int(std::floor(y0 + t_start * dy)), y_lo, y_hi);
+    step_x_ = dx > 0 ? 1 : -1;
+    step_y_ = dy > 0 ? 1 : -1;
+    delta_x_ = dx != 0 ? std::abs(1 / dx) : kInfinity;
+    delta_y_ = dy != 0 ? std::abs(1 / dy) : kInfinity;
+    next_x_ = dx > 0 ? (ix + 1 - x0) / dx : dx < 0 ? (ix - x0) / dx : kInfinity;
+    next_y_ = dy > 0 ? (iy + 1 - y0) / dy : dy < 0 ? (iy - y0) / dy : kInfinity;
+    t_b = std::min({next_x_, next_y_, t_end});
+  }
+
+  // Moves to the next cell; false past t_end or out of the cells.
+  bool Advance() {
+    if (t_b >= t_end_) return false;
+    if (next_x_ < next_y_) {
+      ix += step_x_;
+      next_x_ += delta_x_;
+      if (ix < x_lo_ || ix > x_hi_) return false;
+    } else {
+      iy += step_y_;
+      next_y_ += delta_y_;
+      if (iy < y_lo_ || iy > y_hi_) return false;
+    }
+    t_a = t_b;
+    t_b = std::min({next_x_, next_y_, t_end_});
+    return true;
+  }
+
+  int ix = 0, iy = 0;
+  double t_a = 0, t_b = 0;
+
+ private:
+  double t_end_;
+  int x_lo_, x_hi_, y_lo_, y_hi_;
+  int step_x_ = 1, step_y_ = 1;
+  double delta_x_ = kInfinity, delta_y_ = kInfinity, next_x_ = kInfinity, next_y_ = kInfinity;
+};
+
 }  // namespace
 
 void SpiralRenderOptions::Check() const {
@@ -45,6 +92,24 @@ SpiralRenderer::SpiralRenderer(const SpiralObject& object) : object_(object) {
                "spiral texture: layered depth image or view-dependent images do not match its "
                "{}x{} resolution and {} directions",
                geometry.width_px(), geometry.height_px(), geometry.directions().count());
+    const LayeredDepthImage& ldi = texture.ldi;
+    frame.code_m = ldi.max_depth_m / 256;
+    frame.blocks_x = (ldi.width + kBlockPx - 1) / kBlockPx;
+    frame.blocks_y = (ldi.height + kBlockPx - 1) / kBlockPx;
+    frame.block_low.assign(std::size_t(frame.blocks_x) * frame.blocks_y, 255);
+    frame.block_high.assign(frame.block_low.size(), 0);
+    for (int y = 0; y < ldi.height; ++y) {
+      for (int x = 0; x < ldi.width; ++x) {
+        const std::size_t p = std::size_t(y) * ldi.width + x;
+        const std::size_t b = std::size_t(y / kBlockPx) * frame.blocks_x + x / kBlockPx;
+        for (std::uint32_t l = ldi.offsets[p]; l < ldi.offsets[p + 1]; ++l) {
+          frame.block_low[b] = std::min(frame.block_low[b], ldi.depth_code[l]);
+          frame.block_high[b] = std::max(frame.block_high[b], ldi.depth_code[l]);
+          frame.low = std::min(frame.low, ldi.depth_code[l]);
+          frame.high = std::max(frame.high, ldi.depth_code[l]);
+        }
+      }
+    }
     for (int q = 0; q < geometry.directions().count(); ++q) {
       const raysets::AdaptiveScale scale =
           raysets::AdaptiveScaleFor(geometry.directions().direction(q));
@@ -59,40 +124,50 @@ void SpiralRenderer::March(int index, const Vec3& o, const Vec3& r, double toler
                            Hit* hit) const {
   const TextureFrame& frame = frames_[index];
   const LayeredDepthImage& ldi = object_.textures[index].ldi;
-  // In pixels across the rectangle and metres of depth below it: X = x / pitch, D = −z.
+  if (frame.low > frame.high) return;
+  // In pixels across the rectangle and depth codes below it: X = x / pitch, C = −z / code − ½,
+  // so that layer code c lies at C = c.
   const double x0 = o.x() / frame.pitch_x_m, dx = r.x() / frame.pitch_x_m;
   const double y0 = o.y() / frame.pitch_y_m, dy = r.y() / frame.pitch_y_m;
-  const double d0 = -o.z(), dd = -r.z();
+  const double c0 = -o.z() / frame.code_m - 0.5, dc = -r.z() / frame.code_m;
+  const double tolerance =
+      tolerance_px * std::max(frame.pitch_x_m, frame.pitch_y_m) / frame.code_m + 0.5;
+  // The box: the rectangle over the depths its layers span, widened by the tolerance.
   double t_enter = 0, t_exit = hit->t;
   if (!ClipAxis(x0, dx, 0, ldi.width, &t_enter, &t_exit) ||
       !ClipAxis(y0, dy, 0, ldi.height, &t_enter, &t_exit) ||
-      !ClipAxis(d0, dd, 0, ldi.max_depth_m, &t_enter, &t_exit))
+      !ClipAxis(c0, dc, -0.5, 255.5, &t_enter, &t_exit) ||
+      !ClipAxis(c0, dc, frame.low - tolerance, frame.high + tolerance, &t_enter, &t_exit))
     return;
-  const double tolerance_m =
-      tolerance_px * std::max(frame.pitch_x_m, frame.pitch_y_m) + 0.5 * ldi.max_depth_m / 256;
-  // 2D DDA over the pixels the ray crosses between t_enter and t_exit.
-  const double t_mid = t_enter + 1e-9 * std::max(1.0, t_exit - t_enter);
-  int ix = std::clamp(int(std::floor(x0 + t_mid * dx)), 0, ldi.width - 1);
-  int iy = std::clamp(int(std::floor(y0 + t_mid * dy)), 0, ldi.height - 1);
-  const int step_x = dx > 0 ? 1 : -1, step_y = dy > 0 ? 1 : -1;
-  const double delta_x = dx != 0 ? std::abs(1 / dx) : kInfinity;
-  const double delta_y = dy != 0 ? std::abs(1 / dy) : kInfinity;
-  double next_x = dx > 0 ? (ix + 1 - x0) / dx : dx < 0 ? (ix - x0) / dx : kInfinity;
-  double next_y = dy > 0 ? (iy + 1 - y0) / dy : dy < 0 ? (iy - y0) / dy : kInfinity;
-  double t_a = t_enter;
-  for (;;) {
-    const double t_b = std::min({next_x, next_y, t_exit});
-    const std::size_t p = std::size_t(iy) * ldi.width + ix;
-    const std::uint32_t first = ldi.offsets[p], last = ldi.offsets[p + 1];
-    if (first != last) {
-      const double da = d0 + t_a * dd, db = d0 + t_b * dd;
-      const double lo = std::min(da, db) - tolerance_m, hi = std::max(da, db) + tolerance_m;
+  // Whether a depth code range [low, high] meets the ray's codes over [t_a, t_b], widened.
+  const auto overlaps = [&](double t_a, double t_b, double low, double high) {
+    const double ca = c0 + t_a * dc, cb = c0 + t_b * dc;
+    return std::min(ca, cb) - tolerance <= high && std::max(ca, cb) + tolerance >= low;
+  };
+  // Blocks whose layers' codes the ray misses are crossed without reading their pixels.
+  GridWalk block(x0 / kBlockPx, dx / kBlockPx, y0 / kBlockPx, dy / kBlockPx, t_enter, t_exit, 0,
+                 frame.blocks_x - 1, 0, frame.blocks_y - 1);
+  do {
+    const std::size_t b = std::size_t(block.iy) * frame.blocks_x + block.ix;
+    if (frame.block_low[b] > frame.block_high[b] ||
+        !overlaps(block.t_a, block.t_b, frame.block_low[b], frame.block_high[b]))
+      continue;
+    const int x_lo = block.ix * kBlockPx, y_lo = block.iy * kBlockPx;
+    GridWalk pixel(x0, dx, y0, dy, block.t_a, block.t_b, x_lo,
+                   std::min(x_lo + kBlockPx, ldi.width) - 1, y_lo,
+                   std::min(y_lo + kBlockPx, ldi.height) - 1);
+    do {
+      const std::size_t p = std::size_t(pixel.iy) * ldi.width + pixel.ix;
+      const std::uint32_t first = ldi.offsets[p], last = ldi.offsets[p + 1];
+      if (first == last) continue;
+      const double ca = c0 + pixel.t_a * dc, cb = c0 + pixel.t_b * dc;
+      const double low = std::min(ca, cb) - tolerance, high = std::max(ca, cb) + tolerance;
       double best_t = kInfinity;
       int best_layer = -1;
       for (std::uint32_t l = first; l < last; ++l) {
-        const double depth = ldi.Depth(int(l));
-        if (depth < lo || depth > hi) continue;
-        const double t = dd != 0 ? std::clamp((depth - d0) / dd, t_a, t_b) : t_a;
+        const double code = ldi.depth_code[l];
+        if (code < low || code > high) continue;
+        const double t = dc != 0 ? std::clamp((code - c0) / dc, pixel.t_a, pixel.t_b) : pixel.t_a;
         if (t < best_t) {
           best_t = t;
           best_layer = int(l);
@@ -102,19 +177,8 @@ void SpiralRenderer::March(int index, const Vec3& o, const Vec3& r, double toler
         if (best_t < hit->t) *hit = {best_t, index, best_layer};
         return;
       }
-    }
-    if (t_b >= t_exit) return;
-    if (next_x < next_y) {
-      ix += step_x;
-      next_x += delta_x;
-      if (ix < 0 || ix >= ldi.width) return;
-    } else {
-      iy += step_y;
-      next_y += delta_y;
-      if (iy < 0 || iy >= ldi.height) return;
-    }
-    t_a = t_b;
-  }
+    } while (pixel.Advance());
+  } while (block.Advance());
 }
 
 void SpiralRenderer::Render(const PinholeCamera& camera, const SpiralRenderOptions& options,
@@ -124,25 +188,62 @@ void SpiralRenderer::Render(const PinholeCamera& camera, const SpiralRenderOptio
   *rgb = ImageU8(width, height, 3, 0);
   if (mask) *mask = ImageU8(width, height, 1, 0);
   const int count = int(frames_.size());
+  // Per texture: the camera in the texture's frame and the pixels whose rays can cross the
+  // rectangle or the layers below it (the corners of that box projected, one pixel wider; every
+  // pixel when a corner lies behind the camera or the lens distorts).
+  struct TextureView {
+    Vec3 origin;
+    Mat3 local_from_cam;
+    int x_lo = 0, x_hi = -1, y_lo = 0, y_hi = -1;
+  };
+  std::vector<TextureView> views(count);
+  for (int i = 0; i < count; ++i) {
+    const TextureFrame& frame = frames_[i];
+    TextureView& view = views[i];
+    view.origin = frame.local_from_world * (camera.center() - frame.origin);
+    view.local_from_cam = frame.local_from_world * camera.world_from_cam().linear();
+    if (frame.low > frame.high) continue;
+    const double tolerance_m =
+        options.depth_tolerance_px * std::max(frame.pitch_x_m, frame.pitch_y_m) +
+        0.5 * frame.code_m;
+    const double far_m = (frame.high + 0.5) * frame.code_m + tolerance_m;
+    double x_min = kInfinity, x_max = -kInfinity, y_min = kInfinity, y_max = -kInfinity;
+    bool bounded = !camera.intrinsics().has_distortion();
+    for (int corner = 0; corner < 8 && bounded; ++corner) {
+      const Vec3 local((corner & 1) * frame.width_m, (corner >> 1 & 1) * frame.height_m,
+                       corner & 4 ? -far_m : 0.0);
+      Vec2 pixel;
+      bounded = camera.Project(frame.origin + frame.local_from_world.transpose() * local, &pixel);
+      x_min = std::min(x_min, pixel.x());
+      x_max = std::max(x_max, pixel.x());
+      y_min = std::min(y_min, pixel.y());
+      y_max = std::max(y_max, pixel.y());
+    }
+    view.x_lo = bounded ? std::max(0, int(std::floor(x_min)) - 1) : 0;
+    view.x_hi = bounded ? std::min(width - 1, int(std::ceil(x_max)) + 1) : width - 1;
+    view.y_lo = bounded ? std::max(0, int(std::floor(y_min)) - 1) : 0;
+    view.y_hi = bounded ? std::min(height - 1, int(std::ceil(y_max)) + 1) : height - 1;
+  }
   ParallelFor(0, height, [&](std::int64_t y) {
     std::vector<std::pair<double, int>> order;
-    std::vector<Vec3> origins(count), directions(count);
+    std::vector<Vec3> directions(count);
     for (int x = 0; x < width; ++x) {
-      const Ray ray = camera.PixelRay(x + 0.5, y + 0.5);
-      // Textures facing the viewer, the most frontal first: their front-facing layers hold what
-      // the ray can meet.
+      const Vec3 direction_cam = camera.PixelDirectionCam(x + 0.5, y + 0.5);
+      // Textures facing the viewer whose box the ray may enter, the most frontal first: their
+      // front-facing layers hold what the ray can meet.
       order.clear();
       for (int i = 0; i < count; ++i) {
-        const TextureFrame& frame = frames_[i];
-        origins[i] = frame.local_from_world * (ray.origin - frame.origin);
-        directions[i] = frame.local_from_world * ray.direction;
+        const TextureView& view = views[i];
+        if (x < view.x_lo || x > view.x_hi || y < view.y_lo || y > view.y_hi) continue;
+        directions[i] = view.local_from_cam * direction_cam;
         if (directions[i].z() < 0) order.push_back({directions[i].z(), i});
       }
+      if (order.empty()) continue;
       std::sort(order.begin(), order.end());
       // Step 1 (4.2.5): the view-independent component by backward search.
       Hit hit{kInfinity, -1, -1};
       for (const auto& [cosine, i] : order)
-        March(i, origins[i], directions[i], options.depth_tolerance_px, &hit);
+        March(i, views[i].origin, directions[i], options.depth_tolerance_px, &hit);
       if (hit.texture < 0) continue;
       const LayeredDepthImage& ldi = object_.textures[hit.texture].ldi;
       float colour[3] = {float(ldi.rgb[3 * hit.layer]), float(ldi.rgb[3 * hit.layer + 1]),
@@ -151,7 +252,7 @@ void SpiralRenderer::Render(const PinholeCamera& camera, const SpiralRenderOptio
         // Step 2: the texture whose rectangle the ray enters sampled the hit from this side.
         int source = order.front().second;
         for (const auto& [cosine, i] : order) {
-          const Vec3 p = origins[i] + hit.t * directions[i];
+          const Vec3 p = views[i].origin + hit.t * directions[i];
           const double back = p.z() / directions[i].z();
           const double ex = p.x() - back * directions[i].x(), ey = p.y() - back * directions[i].y();
           const double slack = 1e-6 * frames_[i].width_m;
@@ -164,7 +265,7 @@ void SpiralRenderer::Render(const PinholeCamera& camera, const SpiralRenderOptio
         const TextureFrame& frame = frames_[source];
         const SpiralTextureData& texture = object_.textures[source];
         const raysets::SpiralDirections& spiral = texture.geometry.directions();
-        const Vec3 p = origins[source] + hit.t * directions[source];
+        const Vec3 p = views[source].origin + hit.t * directions[source];
         const raysets::SpiralDirections::Neighbours around = spiral.Nearest4(-directions[source]);
         float vd[3] = {0, 0, 0};
         for (int n = 0; n < 4; ++n) {

@@ -38,10 +38,19 @@ class SpiralRenderer {
               ImageU8* mask = nullptr) const;
 
  private:
+  // The textures' frames and, per layered depth image, what the backward search reads: the
+  // depth codes' range over blocks of kBlockPx × kBlockPx pixels, to leap over empty space.
+  static constexpr int kBlockPx = 8;
   struct TextureFrame {
     Mat3 local_from_world;
     Vec3 origin;
     double width_m = 0, height_m = 0, pitch_x_m = 0, pitch_y_m = 0;
+    // Metres of depth per depth code.
+    double code_m = 0;
+    int blocks_x = 0, blocks_y = 0;
+    // Lowest and highest depth code of each block (lowest > highest: no layer).
+    std::vector<std::uint8_t> block_low, block_high;
+    std::uint8_t low = 255, high = 0;
     std::vector<double> scale_x, scale_y;  // R_x, R_y of every spiral sample
   };
   struct Hit {
