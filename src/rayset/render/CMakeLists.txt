@@ -12,6 +12,7 @@ rayset_library(render
     image_metrics.cc
     plane_sweep.cc
     synthetic_field.cc
+    tile_max_map.cc
     # Plenoptic sampling (3.3.1): light slabs and concentric mosaics rendered backward.
     light_slab_layout.cc
     light_slab_renderer.cc
@@ -26,6 +27,8 @@ rayset_library(render
   TESTS
     camera_field_render_test.cc
     camera_field_views_test.cc
+    disparity_search_test.cc
+    tile_max_map_test.cc
     image_metrics_test.cc
     light_slab_renderer_test.cc
     light_slab_evaluation_test.cc

@@ -92,8 +92,7 @@ FieldRendering RenderSearch(const CameraField& field, const PinholeCamera& camer
   FieldRendering out{ImageF(w, h, 3, 0.f), ImageU8(w, h, 1, 0), ImageU8(w, h, 1, 0)};
   const FieldRayBuilder builder(field, camera);
   ParallelFor(0, h, [&](std::int64_t y) {
-    std::vector<FieldRay> rays(w);
-    builder.Row(int(y), rays.data());
+    const FieldRay* rays = builder.Row(int(y));
     float* dst = out.color.row(int(y));
     std::uint8_t* holes = out.holes.row(int(y));
     std::uint8_t* no_data = out.no_data.row(int(y));

@@ -79,6 +79,7 @@ CameraField::CameraField(const std::vector<PinholeCamera>& cameras, std::vector<
     focal_sum += cameras[i].intrinsics().fx;
     if (disparities.empty()) continue;
     view.disparity = std::move(disparities[i]);
+    view.disparity_bound = TileMaxMap(view.disparity);
     for (int y = 0; y < view.disparity.height(); ++y) {
       const float* row = view.disparity.row(y);
       for (int x = 0; x < view.disparity.width(); ++x) {

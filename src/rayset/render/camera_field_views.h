@@ -10,6 +10,7 @@
 #include "rayset/core/io/transforms.h"
 #include "rayset/raysets/camera_field.h"
 #include "rayset/raysets/camera_field_fit.h"
+#include "rayset/render/tile_max_map.h"
 
 namespace rayset {
 
@@ -26,6 +27,8 @@ struct FieldView {
   // as `rayset scene field` and `rayset mvs` write it). Non-finite: no value. Empty when the
   // field has no disparity maps.
   ImageF disparity;
+  // Bounds of `disparity` that let disparity searching skip steps; empty without a map.
+  TileMaxMap disparity_bound;
 };
 
 // A sampled camera field (chapter 6): the support surface and grid of the rayset, and one

@@ -81,12 +81,21 @@ bool SearchReference(const FieldRayReference& ref, double kappa, double lo, doub
   const float fs0 = float(sigma0 + first * dsigma);
   const float fdx = float(dx), fdy = float(dy), fds = float(dsigma);
   const float threshold = float(threshold_px);
-  float f_previous = 1, d_previous = 0;
-  for (int k = 0; k <= last - first; ++k) {
+  auto sample = [&](int k) {
     const float x = fx0 + float(k) * fdx, y = fy0 + float(k) * fdy;
-    const float d = data[std::ptrdiff_t(y) * stride + std::ptrdiff_t(x)];
+    return data[std::ptrdiff_t(y) * stride + std::ptrdiff_t(x)];
+  };
+  auto ray_disparity = [&](int k) { return fs0 + float(k) * fds; };
+  // Steps of at most one pixel per axis: the kSkip samples after sample k lie within
+  // kSkip + rounding < kTileSize pixels of it, where the tile bound holds.
+  constexpr int kSkip = TileMaxMap::kTileSize - 1;
+  const TileMaxMap& bound = ref.view->disparity_bound;
+  const int n = last - first;
+  float f_previous = 1, d_previous = 0;
+  for (int k = 0; k <= n; ++k) {
+    const float d = sample(k);
     // Eq. 6-13 / 6-16: F_u(p_u) = δ_u(p_u) − (the ray's disparity at p_u).
-    const float f = d - (fs0 + float(k) * fds);
+    const float f = d - ray_disparity(k);
     if (f >= 0 && f_previous < 0 && std::abs(d - d_previous) <= threshold) {
       const double alpha = double(f_previous) / (double(f_previous) - f);
       const double at = first + k - 1 + alpha;
@@ -98,6 +107,16 @@ bool SearchReference(const FieldRayReference& ref, double kappa, double lo, doub
     }
     f_previous = f;
     d_previous = d;
+    // When the map near sample k lies below the ray over the next kSkip samples, F < 0 at
+    // all of them and none can be a crossing: go on from the last of them.
+    const int j = k + kSkip;
+    if (j <= n && !bound.empty() &&
+        bound.Near(fx0 + float(k) * fdx, fy0 + float(k) * fdy) <
+            std::min(ray_disparity(k + 1), ray_disparity(j))) {
+      d_previous = sample(j);
+      f_previous = d_previous - ray_disparity(j);
+      k = j;
+    }
   }
   return false;
 }

@@ -27,8 +27,7 @@ ImageF RenderDrlf(const CameraField& field, const PinholeCamera& camera, const D
   const bool periodic = field.surface().periodic_columns();
   const int reach = int(std::ceil(options.aperture));
   ParallelFor(0, h, [&](std::int64_t y) {
-    std::vector<FieldRay> rays(w);
-    builder.Row(int(y), rays.data());
+    const FieldRay* rays = builder.Row(int(y));
     float* dst = out.row(int(y));
     for (int x = 0; x < w; ++x) {
       const FieldRay& ray = rays[x];

@@ -66,7 +66,11 @@ void FieldRayBuilder::Row(int y, FieldRay* rays) const {
   const double baseline = field_.baseline(), focal = field_.focal_px();
   for (int x = 0; x < w; ++x) {
     FieldRay& ray = rays[x];
-    ray = FieldRay();
+    // Only what a ray outside the field reads is reset: zeroing whole rays costs more than
+    // building them.
+    ray.in_field = false;
+    ray.count = 0;
+    ray.lambda_max = std::numeric_limits<double>::infinity();
     if (!crossings[x]) continue;
     const raysets::SurfaceCrossing& c = *crossings[x];
     int c0, c1, r0, r1;
@@ -94,6 +98,13 @@ void FieldRayBuilder::Row(int y, FieldRay* rays) const {
                                         ray.direction, baseline, float(weights[i]));
     }
   }
+}
+
+const FieldRay* FieldRayBuilder::Row(int y) const {
+  thread_local std::vector<FieldRay> rays;
+  rays.resize(std::size_t(width()));
+  Row(y, rays.data());
+  return rays.data();
 }
 
 }  // namespace rayset

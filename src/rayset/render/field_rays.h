@@ -35,7 +35,8 @@ struct FieldRayReference {
 };
 
 struct FieldRay {
-  // False when the line misses the surface or crosses it outside the field's cell range.
+  // False when the line misses the surface or crosses it outside the field's cell range; the
+  // other members hold values only when it is true.
   bool in_field = false;
   // D = kappa · λ.
   double kappa = 0;
@@ -56,8 +57,12 @@ struct FieldRay {
 class FieldRayBuilder {
  public:
   FieldRayBuilder(const CameraField& field, const PinholeCamera& camera);
-  // Fills `rays` (width() entries) for image row y; thread-safe.
+  // Fills `rays` (width() entries, which may hold the rays of another row) for image row y;
+  // thread-safe.
   void Row(int y, FieldRay* rays) const;
+  // Row y built into a buffer of the calling thread, valid until that thread's next call: a
+  // row of rays is ~0.25 MB, too much to allocate and zero per row.
+  const FieldRay* Row(int y) const;
   // The reference entry of `view` for a ray with crossing C and unit direction d̂.
   static FieldRayReference Reference(const FieldView& view, const Vec3& crossing,
                                      const Vec3& direction, double baseline, float weight);

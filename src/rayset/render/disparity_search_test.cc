@@ -1,0 +1,58 @@
+#include "rayset/render/disparity_search.h"
+
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "rayset/render/camera_field_render.h"
+#include "rayset/render/synthetic_field.h"
+
+namespace rayset {
+namespace {
+
+// The tile bound is an acceleration only: searching with it must find exactly what the plain
+// one-pixel walk of Fig. 6-9 finds, for cameras in front of, on and behind the surface.
+TEST(DisparitySearch, SkippingByTheTileBoundChangesNoRay) {
+  Intrinsics k;
+  k.width = 96;
+  k.height = 72;
+  k.fx = k.fy = 72;
+  k.cx = 48;
+  k.cy = 36;
+  const CameraField field =
+      MakeSyntheticField(SyntheticFieldScene::Layers(), PlanarGridCameras(3, 3, 0.5, k), true);
+  // The same views without their bounds.
+  std::vector<FieldView> plain = field.views();
+  for (FieldView& view : plain) view.disparity_bound = TileMaxMap();
+  const DisparityRange range = ResolveDisparityRange(field, FieldRenderOptions());
+  const DisparitySearchOptions options;
+  int found = 0, compared = 0;
+  for (const double depth : {-1.0, 0.0, 0.7}) {
+    PinholeCamera camera = field.Rayset().IdealCamera(0.6, 1.3);
+    camera = PinholeCamera(camera.intrinsics(),
+                           LookAt(camera.center() + Vec3(0, 0, depth) + Vec3(0.1, -0.05, 0),
+                                  camera.center() + Vec3(0.3, 0.2, 4), -Vec3::UnitY()));
+    const FieldRayBuilder builder(field, camera);
+    std::vector<FieldRay> rays(builder.width());
+    for (int y = 0; y < builder.height(); ++y) {
+      builder.Row(y, rays.data());
+      for (FieldRay& ray : rays) {
+        if (!ray.in_field) continue;
+        float with_bound[3] = {-1, -1, -1}, without[3] = {-1, -1, -1};
+        const bool a = DisparitySearchRay(ray, range, options, with_bound);
+        for (int i = 0; i < ray.count; ++i)
+          ray.refs[i].view = &plain[std::size_t(ray.refs[i].view - field.views().data())];
+        const bool b = DisparitySearchRay(ray, range, options, without);
+        ASSERT_EQ(a, b) << "pixel row " << y;
+        for (int c = 0; c < 3; ++c) ASSERT_EQ(with_bound[c], without[c]);
+        found += a;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 10000);
+  EXPECT_GT(found, compared / 2);
+}
+
+}  // namespace
+}  // namespace rayset
