@@ -14,6 +14,7 @@ rayset_library(morph
     morph_regions_from_geometry.cc
     morph_synthetic_scene.cc
     region_scanline.cc
+    vertex_path_blending.cc
   PUBLIC_DEPS
     rayset_core
   TESTS
@@ -27,6 +28,7 @@ rayset_library(morph
     morph_regions_from_geometry_test.cc
     morph_regions_test.cc
     region_scanline_test.cc
+    vertex_path_blending_test.cc
 )
 
 # The evaluation on a ray-traced scene, which needs scene/.

@@ -29,7 +29,7 @@ ImageI32 LayerMorph::RegionsAt(double t) const {
   std::vector<int> priorities;
   for (const MorphLayer& layer : regions_.layers) {
     for (const MorphRegion& region : layer.regions) {
-      shapes.push_back(region.ShapeAt(t));
+      shapes.push_back(region.ShapeAt(t, options_.outline));
       priorities.push_back(region.priority);
     }
   }
@@ -43,7 +43,7 @@ ImageU8 LayerMorph::Render(double t) const {
   std::vector<RegionWarp> w0, w1;
   for (std::size_t n = 0; n < regions_.layers.size(); ++n) {
     for (const MorphRegion& region : regions_.layers[n].regions) {
-      const PolygonWithHoles shape = region.ShapeAt(t);
+      const PolygonWithHoles shape = region.ShapeAt(t, options_.outline);
       const std::vector<Segment2> features = region.FeaturesAt(t);
       w0.emplace_back(shape, features, region.a, region.features_a, options_.warp);
       w1.emplace_back(shape, features, region.b, region.features_b, options_.warp);

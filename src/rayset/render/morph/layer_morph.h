@@ -13,6 +13,8 @@ struct LayerMorphOptions {
   LayeredImageOptions layers;
   // The region warps W_0 and W_1 of Eq. 4-19.
   FieldWarpOptions warp;
+  // How the regions' outlines move from A to B (4.3.1).
+  OutlineBlend outline = OutlineBlend::kLinear;
 
   void Check() const;
 };
@@ -25,9 +27,9 @@ class LayerMorph {
   LayerMorph(const ImageU8& a, const ImageU8& b, MorphRegions regions,
              const LayerMorphOptions& options = {});
 
-  // Fig. 4-19: regions at t by interpolation; per pixel h the region R_m of highest priority
-  // (scanline), its layer L_n, W_0(h) and W_1(h) by the region's warps, and Eq. 4-19:
-  // I(h) = I_n^0(W_0(h)) + (I_n^1(W_1(h)) − I_n^0(W_0(h))) t. Pixels in no region are
+  // Fig. 4-19: regions at t by interpolation (options.outline); per pixel h the region R_m of
+  // highest priority (scanline), its layer L_n, W_0(h) and W_1(h) by the region's warps, and Eq.
+  // 4-19: I(h) = I_n^0(W_0(h)) + (I_n^1(W_1(h)) − I_n^0(W_0(h))) t. Pixels in no region are
   // cross-dissolved. Throws InputError unless t ∈ [0, 1].
   ImageU8 Render(double t) const;
 

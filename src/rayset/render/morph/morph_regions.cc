@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rayset/core/error.h"
+#include "rayset/render/morph/vertex_path_blending.h"
 
 namespace rayset {
 namespace {
@@ -190,11 +191,15 @@ std::vector<Segment2> PolygonWithHoles::BoundarySegments() const {
   return segments;
 }
 
-PolygonWithHoles MorphRegion::ShapeAt(double t) const {
+PolygonWithHoles MorphRegion::ShapeAt(double t, OutlineBlend blend) const {
+  auto ring_at = [&](const Polygon2& ring_a, const Polygon2& ring_b) {
+    return blend == OutlineBlend::kLinear ? Lerp(ring_a, ring_b, t)
+                                          : BlendPolygonVertexPaths(ring_a, ring_b, t);
+  };
   PolygonWithHoles shape;
-  shape.outline = Lerp(a.outline, b.outline, t);
+  shape.outline = ring_at(a.outline, b.outline);
   for (std::size_t h = 0; h < a.holes.size(); ++h)
-    shape.holes.push_back(Lerp(a.holes[h], b.holes[h], t));
+    shape.holes.push_back(ring_at(a.holes[h], b.holes[h]));
   return shape;
 }
 

@@ -39,6 +39,15 @@ bool PolygonContains(const Polygon2& polygon, const Point2& point);
 // True when two non-adjacent edges of the ring intersect, or two adjacent edges overlap.
 bool PolygonSelfIntersects(const Polygon2& polygon);
 
+// How a region's outline and holes move from A to B (4.3.1).
+enum class OutlineBlend {
+  // (1 − t) a + t b per vertex: exact for parallel views, "easy to use".
+  kLinear,
+  // Sederberg et al.'s intrinsic blending of edge lengths and angles (vertex_path_blending.h),
+  // for outlines that turn.
+  kVertexPath,
+};
+
 // One region given in both reference images with corresponding vertices (4.3.1): `a` in image A
 // (I_0), `b` in image B (I_1), and extra control features with local effect inside the region.
 struct MorphRegion {
@@ -50,9 +59,9 @@ struct MorphRegion {
   std::vector<Segment2> features_a;
   std::vector<Segment2> features_b;
 
-  // The region in the in-between frame at t by linear interpolation of corresponding vertices
-  // (4.3.1): (1 − t) a + t b; and its features likewise.
-  PolygonWithHoles ShapeAt(double t) const;
+  // The region in the in-between frame at t (4.3.1), by default by linear interpolation of
+  // corresponding vertices, (1 − t) a + t b; its features always linearly.
+  PolygonWithHoles ShapeAt(double t, OutlineBlend blend = OutlineBlend::kLinear) const;
   std::vector<Segment2> FeaturesAt(double t) const;
 };
 
