@@ -1,6 +1,14 @@
-// Backward light slab rendering (3.3.1): a 640×480 camera from a 32×32×256×256 slab.
+// Backward light slab rendering (3.3.1): a 640×480 camera from a 32×32×256×256 slab, per
+// interpolation, on /threads:1 and /threads:2. The peer, BM_LightSlabReference, renders the
+// quadrilinear image the straightforward way (per pixel: the camera's ray, the slab's reverse
+// mapping, 16 samples read from the attribute store in lattice order); the ratio against it
+// is printed at the end. CPU time is the process's, all threads together.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <memory>
+#include <string>
 
 #include <benchmark/benchmark.h>
 
@@ -15,6 +23,7 @@ namespace {
 struct SlabFixture {
   LightSlabLayout layout;
   std::unique_ptr<raysets::LightSlab> slab;
+  AttributeStore store;
   std::unique_ptr<LightSlabRenderer> renderer;
   PinholeCamera camera;
 
@@ -27,7 +36,7 @@ struct SlabFixture {
     const Lattice& lattice = slab->lattice();
     // Procedural attributes (the cost of a lookup does not depend on them): a checker on the
     // focal plane, tinted by the camera.
-    AttributeStore store(lattice.size());
+    store = AttributeStore(lattice.size());
     AttributeChannel& color = store.Add(channel::kColor, 3);
     AttributeChannel& depth = store.Add(channel::kDepth, 1);
     const std::int64_t cameras = 32 * 32;
@@ -56,8 +65,59 @@ SlabFixture& Fixture() {
   return fixture;
 }
 
+// The peer: quadrilinear interpolation written directly from Eq. 3-10's reverse mapping and the
+// lattice, one pixel at a time, with the rows in parallel.
+ImageF RenderReference(const SlabFixture& fixture) {
+  const raysets::LightSlab& slab = *fixture.slab;
+  const Lattice& lattice = slab.lattice();
+  const AttributeChannel& color = fixture.store.Get(channel::kColor);
+  const PinholeCamera& camera = fixture.camera;
+  ImageF image(camera.width(), camera.height(), 3);
+  ParallelFor(0, camera.height(), [&](std::int64_t y) {
+    for (int x = 0; x < camera.width(); ++x) {
+      const std::optional<Params> p = slab.Reverse(camera.PixelRay(x + 0.5, y + 0.5));
+      if (!p) continue;
+      const Params ci = lattice.ContinuousIndex(*p);
+      int i0[4];
+      double w[4];
+      bool inside = true;
+      for (int d = 0; d < 4; ++d) {
+        const int n = lattice.axis(d).count;
+        inside = inside && ci[d] >= -0.5 && ci[d] <= n - 0.5;
+        const double c = std::clamp(ci[d], 0.0, double(n - 1));
+        i0[d] = std::min(int(c), n - 2);
+        w[d] = c - i0[d];
+      }
+      if (!inside) continue;
+      float* out = image.pixel(x, int(y));
+      for (int corner = 0; corner < 16; ++corner) {
+        double weight = 1;
+        std::vector<int> index(4);
+        for (int d = 0; d < 4; ++d) {
+          const int bit = (corner >> d) & 1;
+          index[d] = i0[d] + bit;
+          weight *= bit ? w[d] : 1 - w[d];
+        }
+        const float* c = color.at(lattice.Flatten(index));
+        for (int k = 0; k < 3; ++k) out[k] += float(weight * c[k]);
+      }
+    }
+  });
+  return image;
+}
+
+// Median real and CPU time per benchmark name, for the ratios.
+struct Median {
+  double real, cpu;
+};
+std::map<std::string, Median>& Medians() {
+  static std::map<std::string, Median> medians;
+  return medians;
+}
+
 void BM_LightSlabRender(benchmark::State& state, SlabInterpolation interpolation, bool filter) {
   SlabFixture& fixture = Fixture();
+  SetNumThreads(int(state.range(0)));
   LightSlabRenderOptions options;
   options.interpolation = interpolation;
   if (filter)
@@ -67,12 +127,12 @@ void BM_LightSlabRender(benchmark::State& state, SlabInterpolation interpolation
     BackwardRendering image = fixture.renderer->Render(fixture.camera, options);
     benchmark::DoNotOptimize(image.color.row(0));
   }
-  state.counters["threads"] = NumThreads();
   state.SetItemsProcessed(state.iterations() * 640 * 480);
 }
 
 void BM_LightSlabDrlf(benchmark::State& state) {
   SlabFixture& fixture = Fixture();
+  SetNumThreads(int(state.range(0)));
   DrlfOptions drlf;
   drlf.focal_depth = 4;
   drlf.aperture = 2;
@@ -83,32 +143,68 @@ void BM_LightSlabDrlf(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 640 * 480);
 }
 
-BENCHMARK_CAPTURE(BM_LightSlabRender, 640x480_32x32x256x256_nearest, SlabInterpolation::kNearest,
-                  false)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK_CAPTURE(BM_LightSlabRender, 640x480_32x32x256x256_bilinear_st,
-                  SlabInterpolation::kBilinearSt, false)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK_CAPTURE(BM_LightSlabRender, 640x480_32x32x256x256_quadrilinear,
-                  SlabInterpolation::kQuadrilinear, false)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK_CAPTURE(BM_LightSlabRender, 640x480_32x32x256x256_quadrilinear_ripple_h,
-                  SlabInterpolation::kQuadrilinear, true)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK_CAPTURE(BM_LightSlabRender, 640x480_32x32x256x256_depth,
-                  SlabInterpolation::kDepthCorrected, false)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK(BM_LightSlabDrlf)
-    ->Name("BM_LightSlabDrlf/640x480_32x32x256x256_aperture2")
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+void BM_LightSlabReference(benchmark::State& state) {
+  SlabFixture& fixture = Fixture();
+  SetNumThreads(int(state.range(0)));
+  for (auto _ : state) {
+    ImageF image = RenderReference(fixture);
+    benchmark::DoNotOptimize(image.row(0));
+  }
+  state.SetItemsProcessed(state.iterations() * 640 * 480);
+}
+
+void Register(const std::string& name, const std::function<void(benchmark::State&)>& body) {
+  benchmark::RegisterBenchmark(name.c_str(), body)
+      ->ArgName("threads")
+      ->Arg(1)
+      ->Arg(2)
+      ->Unit(benchmark::kMillisecond)
+      ->MeasureProcessCPUTime()
+      ->UseRealTime();
+}
+
+// Reports as usual and keeps each median, to print each renderer's ratio against the peer.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs)
+      if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "median")
+        Medians()[run.run_name.str()] = {run.GetAdjustedRealTime(), run.GetAdjustedCPUTime()};
+  }
+};
 
 }  // namespace
 }  // namespace rayset
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  using rayset::SlabInterpolation;
+  const std::string size = "/640x480_32x32x256x256";
+  rayset::Register("BM_LightSlabReference" + size + "_quadrilinear", rayset::BM_LightSlabReference);
+  for (const auto& [name, mode] : {std::pair{"nearest", SlabInterpolation::kNearest},
+                                   std::pair{"bilinear_st", SlabInterpolation::kBilinearSt},
+                                   std::pair{"quadrilinear", SlabInterpolation::kQuadrilinear},
+                                   std::pair{"depth", SlabInterpolation::kDepthCorrected}})
+    rayset::Register(
+        "BM_LightSlabRender" + size + "_" + name,
+        [mode = mode](benchmark::State& state) { rayset::BM_LightSlabRender(state, mode, false); });
+  rayset::Register("BM_LightSlabRender" + size + "_quadrilinear_ripple_h",
+                   [](benchmark::State& state) {
+                     rayset::BM_LightSlabRender(state, SlabInterpolation::kQuadrilinear, true);
+                   });
+  rayset::Register("BM_LightSlabDrlf" + size + "_aperture2", rayset::BM_LightSlabDrlf);
+  benchmark::Initialize(&argc, argv);
+  rayset::RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  // The peer's median over each renderer's, same thread count (with --benchmark_repetitions).
+  for (const auto& [name, median] : rayset::Medians()) {
+    const std::string peer =
+        "BM_LightSlabReference" + size + "_quadrilinear" + name.substr(name.find("/threads:"));
+    const auto found = rayset::Medians().find(peer);
+    if (found == rayset::Medians().end() || found->first == name) continue;
+    std::printf("ratio %s: reference / this = %.1f (real), %.1f (CPU)\n", name.c_str(),
+                found->second.real / median.real, found->second.cpu / median.cpu);
+  }
+  benchmark::Shutdown();
+  return 0;
+}

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Core>
+
 #include "rayset/core/error.h"
 #include "rayset/core/parallel.h"
 
@@ -12,14 +14,18 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// Rows render in bands: each band is one task of ParallelFor and allocates its parameter
+// buffer once.
+constexpr int kBandRows = 8;
+
+inline bool InRange(double index, int count) { return index >= -0.5 && index <= count - 0.5; }
+
 // One axis of an interpolation: the two samples around a continuous index and the weight of
 // the second, the index clamped to the samples first.
 struct Tap {
   int i0, i1;
   float w;
 };
-
-inline bool InRange(double index, int count) { return index >= -0.5 && index <= count - 0.5; }
 
 inline Tap MakeTap(double index, int count) {
   const double c = std::clamp(index, 0.0, double(count - 1));
@@ -31,15 +37,35 @@ inline int NearestIndex(double index, int count) {
   return std::min(int(std::clamp(index, 0.0, double(count - 1)) + 0.5), count - 1);
 }
 
-// Bilinear lookup on one camera's (s, t) image of RGB floats, ns samples per row.
-inline void BilinearSt(const float* image, int ns, const Tap& s, const Tap& t, float* out) {
-  const float* r0 = image + 3 * std::int64_t(t.i0) * ns;
-  const float* r1 = image + 3 * std::int64_t(t.i1) * ns;
-  for (int k = 0; k < 3; ++k) {
-    const float top = r0[3 * s.i0 + k] + s.w * (r0[3 * s.i1 + k] - r0[3 * s.i0 + k]);
-    const float bottom = r1[3 * s.i0 + k] + s.w * (r1[3 * s.i1 + k] - r1[3 * s.i0 + k]);
-    out[k] = top + t.w * (bottom - top);
-  }
+// A sample's RGB and, in the fourth lane, the next sample's red, which is ignored: one
+// unaligned vector load per sample (the colour buffer has one float of padding at its end).
+using Rgbx = Eigen::Array4f;
+inline Rgbx LoadRgbx(const float* rgb) { return Eigen::Map<const Rgbx>(rgb); }
+inline Rgbx Lerp(const Rgbx& a, const Rgbx& b, float w) { return a + w * (b - a); }
+inline void StoreRgb(const Rgbx& c, float* out) {
+  out[0] = c[0];
+  out[1] = c[1];
+  out[2] = c[2];
+}
+
+// A bilinear lookup on the (s, t) images of the cameras, the same for each camera: the offset
+// of the first sample in floats, the offsets to its s and t neighbours, and the weights.
+struct StTaps {
+  std::int64_t first, ds, dt;
+  float ws, wt;
+};
+
+inline StTaps MakeStTaps(double si, double ti, int ns, int nt) {
+  const Tap s = MakeTap(si, ns), t = MakeTap(ti, nt);
+  return {3 * (std::int64_t(t.i0) * ns + s.i0), 3 * std::int64_t(s.i1 - s.i0),
+          3 * std::int64_t(t.i1 - t.i0) * ns, s.w, t.w};
+}
+
+inline Rgbx BilinearSt(const float* image, const StTaps& st) {
+  const float* p = image + st.first;
+  const Rgbx top = Lerp(LoadRgbx(p), LoadRgbx(p + st.ds), st.ws);
+  const Rgbx bottom = Lerp(LoadRgbx(p + st.dt), LoadRgbx(p + st.dt + st.ds), st.ws);
+  return Lerp(top, bottom, st.wt);
 }
 
 }  // namespace
@@ -106,7 +132,7 @@ LightSlabRenderer::LightSlabRenderer(const raysets::LightSlab& slab,
       camera_centers_.push_back(
           slab.uv_plane().At(lattice.axis(0).Value(i), lattice.axis(1).Value(j)));
 
-  colors_.resize(std::size_t(3 * lattice.size()));
+  colors_.resize(std::size_t(3 * lattice.size() + 1));
   const AttributeChannel* depth =
       attributes.Has(channel::kDepth) ? &attributes.Get(channel::kDepth) : nullptr;
   if (depth) heights_.resize(std::size_t(lattice.size()));
@@ -152,44 +178,61 @@ BackwardRendering LightSlabRenderer::RenderRows(const PinholeCamera& camera,
                          p.a_dual.dot(c - p.origin),    p.b_dual.dot(c - p.origin)};
   };
   const PlaneInCamera uv = in_camera(uv_), st = in_camera(st_);
+  // The parameters of one ray from its direction's dot products with each plane's n, a*, b*.
+  const auto map_ray = [&](double nd_uv, double ad_uv, double bd_uv, double nd_st, double ad_st,
+                           double bd_st, double* p) {
+    const double lambda_uv = uv.n_offset / nd_uv, lambda_st = st.n_offset / nd_st;
+    // The line must cross both planes, from UV to ST (the slab's own ray orientation).
+    if (!(std::isfinite(lambda_uv) && std::isfinite(lambda_st) && lambda_st > lambda_uv)) {
+      p[0] = p[1] = p[2] = p[3] = std::numeric_limits<double>::quiet_NaN();
+      return;
+    }
+    p[0] = uv.a_offset + lambda_uv * ad_uv;
+    p[1] = uv.b_offset + lambda_uv * bd_uv;
+    p[2] = st.a_offset + lambda_st * ad_st;
+    p[3] = st.b_offset + lambda_st * bd_st;
+  };
   const float background[3] = {float(options.background_rgb[0]), float(options.background_rgb[1]),
                                float(options.background_rgb[2])};
 
   BackwardRendering result;
   result.color = ImageF(w, h, 3);
   std::vector<std::int64_t> covered(h, 0);
-  ParallelFor(0, h, [&](std::int64_t row) {
-    const int y = int(row);
+  ParallelFor(0, (h + kBandRows - 1) / kBandRows, [&](std::int64_t band) {
     std::vector<double> params(4 * std::size_t(w));
-    for (int x = 0; x < w; ++x) {
-      const Vec3 d = in.has_distortion()
-                         ? camera.PixelDirectionCam(x + 0.5, y + 0.5)
-                         : Vec3((x + 0.5 - in.cx) / in.fx, (y + 0.5 - in.cy) / in.fy, 1.0);
-      const double nd_uv = uv.n.dot(d), nd_st = st.n.dot(d);
-      const double lambda_uv = uv.n_offset / nd_uv, lambda_st = st.n_offset / nd_st;
-      double* p = params.data() + 4 * x;
-      // The line must cross both planes, from UV to ST (the slab's own ray orientation).
-      if (!(std::isfinite(lambda_uv) && std::isfinite(lambda_st) && lambda_st > lambda_uv)) {
-        p[0] = p[1] = p[2] = p[3] = std::numeric_limits<double>::quiet_NaN();
-        continue;
-      }
-      p[0] = uv.a_offset + lambda_uv * uv.a.dot(d);
-      p[1] = uv.b_offset + lambda_uv * uv.b.dot(d);
-      p[2] = st.a_offset + lambda_st * st.a.dot(d);
-      p[3] = st.b_offset + lambda_st * st.b.dot(d);
-    }
-    if (options.filter) options.filter->Apply(params.data(), w, 4);
-    float* out = result.color.row(y);
-    for (int x = 0; x < w; ++x) {
-      const double* p = params.data() + 4 * x;
-      const double ci[4] = {axes_[0].Index(p[0]), axes_[1].Index(p[1]), axes_[2].Index(p[2]),
-                            axes_[3].Index(p[3])};
-      const bool in_slab = InRange(ci[0], axes_[0].count) && InRange(ci[1], axes_[1].count) &&
-                           InRange(ci[2], axes_[2].count) && InRange(ci[3], axes_[3].count);
-      if (in_slab && shade(p, ci, out + 3 * x)) {
-        ++covered[y];
+    for (int y = int(band) * kBandRows; y < std::min(h, int(band + 1) * kBandRows); ++y) {
+      if (in.has_distortion()) {
+        for (int x = 0; x < w; ++x) {
+          const Vec3 d = camera.PixelDirectionCam(x + 0.5, y + 0.5);
+          map_ray(uv.n.dot(d), uv.a.dot(d), uv.b.dot(d), st.n.dot(d), st.a.dot(d), st.b.dot(d),
+                  &params[4 * x]);
+        }
       } else {
-        std::copy(background, background + 3, out + 3 * x);
+        // Pinhole: d = d0 + x (1/fx, 0, 0) along the row, so each dot product q·d is
+        // q·d0 + x q_x/fx.
+        const Vec3 d0((0.5 - in.cx) / in.fx, (y + 0.5 - in.cy) / in.fy, 1.0);
+        const double dx = 1 / in.fx;
+        const double n_uv = uv.n.dot(d0), a_uv = uv.a.dot(d0), b_uv = uv.b.dot(d0);
+        const double n_st = st.n.dot(d0), a_st = st.a.dot(d0), b_st = st.b.dot(d0);
+        const double n_uv_x = uv.n.x() * dx, a_uv_x = uv.a.x() * dx, b_uv_x = uv.b.x() * dx;
+        const double n_st_x = st.n.x() * dx, a_st_x = st.a.x() * dx, b_st_x = st.b.x() * dx;
+        for (int x = 0; x < w; ++x)
+          map_ray(n_uv + x * n_uv_x, a_uv + x * a_uv_x, b_uv + x * b_uv_x, n_st + x * n_st_x,
+                  a_st + x * a_st_x, b_st + x * b_st_x, &params[4 * x]);
+      }
+      if (options.filter) options.filter->Apply(params.data(), w, 4);
+      float* out = result.color.row(y);
+      for (int x = 0; x < w; ++x) {
+        const double* p = params.data() + 4 * x;
+        const double ci[4] = {axes_[0].Index(p[0]), axes_[1].Index(p[1]), axes_[2].Index(p[2]),
+                              axes_[3].Index(p[3])};
+        const bool in_slab = InRange(ci[0], axes_[0].count) && InRange(ci[1], axes_[1].count) &&
+                             InRange(ci[2], axes_[2].count) && InRange(ci[3], axes_[3].count);
+        if (in_slab && shade(p, ci, out + 3 * x)) {
+          ++covered[y];
+        } else {
+          std::copy(background, background + 3, out + 3 * x);
+        }
       }
     }
   });
@@ -205,30 +248,25 @@ BackwardRendering LightSlabRenderer::Render(const PinholeCamera& camera,
       return RenderRows(camera, options, [&](const double*, const double* ci, float* out) {
         const int u = NearestIndex(ci[0], nu), v = NearestIndex(ci[1], nv);
         const int s = NearestIndex(ci[2], ns), t = NearestIndex(ci[3], nt);
-        const float* c = CameraColors(u, v) + 3 * (std::int64_t(t) * ns + s);
-        std::copy(c, c + 3, out);
+        StoreRgb(LoadRgbx(CameraColors(u, v) + 3 * (std::int64_t(t) * ns + s)), out);
         return true;
       });
     case SlabInterpolation::kBilinearSt:
       return RenderRows(camera, options, [&](const double*, const double* ci, float* out) {
-        BilinearSt(CameraColors(NearestIndex(ci[0], nu), NearestIndex(ci[1], nv)), ns,
-                   MakeTap(ci[2], ns), MakeTap(ci[3], nt), out);
+        StoreRgb(BilinearSt(CameraColors(NearestIndex(ci[0], nu), NearestIndex(ci[1], nv)),
+                            MakeStTaps(ci[2], ci[3], ns, nt)),
+                 out);
         return true;
       });
     case SlabInterpolation::kQuadrilinear:
       return RenderRows(camera, options, [&](const double*, const double* ci, float* out) {
         const Tap u = MakeTap(ci[0], nu), v = MakeTap(ci[1], nv);
-        const Tap s = MakeTap(ci[2], ns), t = MakeTap(ci[3], nt);
-        float c00[3], c10[3], c01[3], c11[3];
-        BilinearSt(CameraColors(u.i0, v.i0), ns, s, t, c00);
-        BilinearSt(CameraColors(u.i1, v.i0), ns, s, t, c10);
-        BilinearSt(CameraColors(u.i0, v.i1), ns, s, t, c01);
-        BilinearSt(CameraColors(u.i1, v.i1), ns, s, t, c11);
-        for (int k = 0; k < 3; ++k) {
-          const float top = c00[k] + u.w * (c10[k] - c00[k]);
-          const float bottom = c01[k] + u.w * (c11[k] - c01[k]);
-          out[k] = top + v.w * (bottom - top);
-        }
+        const StTaps st = MakeStTaps(ci[2], ci[3], ns, nt);
+        const Rgbx top = Lerp(BilinearSt(CameraColors(u.i0, v.i0), st),
+                              BilinearSt(CameraColors(u.i1, v.i0), st), u.w);
+        const Rgbx bottom = Lerp(BilinearSt(CameraColors(u.i0, v.i1), st),
+                                 BilinearSt(CameraColors(u.i1, v.i1), st), u.w);
+        StoreRgb(Lerp(top, bottom, v.w), out);
         return true;
       });
     case SlabInterpolation::kDepthCorrected:
@@ -291,8 +329,7 @@ double LightSlabRenderer::BlendFocused(double cu, double cv, const Focus& focus,
                                                  : !std::isfinite(stored_h);
         if (!same) continue;
       }
-      float c[3];
-      BilinearSt(CameraColors(i, j), ns, MakeTap(si, ns), MakeTap(ti, nt), c);
+      const Rgbx c = BilinearSt(CameraColors(i, j), MakeStTaps(si, ti, ns, nt));
       for (int k = 0; k < 3; ++k) sum[k] += weight * c[k];
       total += weight;
     }

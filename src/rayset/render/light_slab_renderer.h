@@ -51,7 +51,8 @@ struct LightSlabRenderOptions {
 // the reverse mapping of Eq. 3-10 (where the pixel's ray line meets the UV and ST planes), an
 // optional distortion filter, then the lookup. The attributes are repacked on construction into
 // one contiguous (s, t) image per camera (u, v), colour as RGB floats and, when the store holds
-// depth, each sample's surface as its distance from the UV plane; rows render in parallel.
+// depth, each sample's surface as its distance from the UV plane; bands of rows render in
+// parallel, the ray parameters computed incrementally along each row.
 class LightSlabRenderer {
  public:
   // Throws InputError when `attributes` does not hold one sample per lattice sample or lacks a
@@ -114,7 +115,8 @@ class LightSlabRenderer {
   double separation_ = 1;
   // Camera (i, j) of the UV lattice at camera_centers_[j · nu + i].
   std::vector<Vec3> camera_centers_;
-  // Sample (u, v, s, t) at ((v · nu + u) · nt + t) · ns + s: RGB, and the height of its surface
+  // Sample (u, v, s, t) at ((v · nu + u) · nt + t) · ns + s: RGB (plus one float of padding at
+  // the end, so that each sample loads as one 4-float vector), and the height of its surface
   // above the UV plane along its normal (+inf: none).
   std::vector<float> colors_;
   std::vector<float> heights_;
