@@ -181,6 +181,41 @@ void SpiralRenderer::March(int index, const Vec3& o, const Vec3& r, double toler
   } while (block.Advance());
 }
 
+void SpiralRenderer::Diffuse(const Hit& hit, const Vec3& p, double tolerance_px,
+                             float rgb[3]) const {
+  const TextureFrame& frame = frames_[hit.texture];
+  const LayeredDepthImage& ldi = object_.textures[hit.texture].ldi;
+  const double tolerance =
+      tolerance_px * std::max(frame.pitch_x_m, frame.pitch_y_m) / frame.code_m + 0.5;
+  const double code = -p.z() / frame.code_m - 0.5;
+  // Bilinear weights over the four pixel centres around the hit.
+  const double u = p.x() / frame.pitch_x_m - 0.5, v = p.y() / frame.pitch_y_m - 0.5;
+  const int x0 = int(std::floor(u)), y0 = int(std::floor(v));
+  const double fx = u - x0, fy = v - y0;
+  double sum[3] = {0, 0, 0}, total = 0;
+  for (int corner = 0; corner < 4; ++corner) {
+    const int x = x0 + (corner & 1), y = y0 + (corner >> 1);
+    const double weight = ((corner & 1) ? fx : 1 - fx) * ((corner >> 1) ? fy : 1 - fy);
+    if (x < 0 || y < 0 || x >= ldi.width || y >= ldi.height || weight <= 0) continue;
+    // The pixel's layer nearest the hit in depth, if it is the same surface.
+    const std::size_t pixel = std::size_t(y) * ldi.width + x;
+    int nearest = -1;
+    double nearest_error = tolerance;
+    for (std::uint32_t l = ldi.offsets[pixel]; l < ldi.offsets[pixel + 1]; ++l) {
+      const double error = std::abs(ldi.depth_code[l] - code);
+      if (error <= nearest_error) {
+        nearest_error = error;
+        nearest = int(l);
+      }
+    }
+    if (nearest < 0) continue;
+    for (int c = 0; c < 3; ++c) sum[c] += weight * ldi.rgb[3 * nearest + c];
+    total += weight;
+  }
+  for (int c = 0; c < 3; ++c)
+    rgb[c] = total > 0 ? float(sum[c] / total) : float(ldi.rgb[3 * hit.layer + c]);
+}
+
 void SpiralRenderer::Render(const PinholeCamera& camera, const SpiralRenderOptions& options,
                             ImageU8* rgb, ImageU8* mask) const {
   options.Check();
@@ -245,9 +280,9 @@ void SpiralRenderer::Render(const PinholeCamera& camera, const SpiralRenderOptio
       for (const auto& [cosine, i] : order)
         March(i, views[i].origin, directions[i], options.depth_tolerance_px, &hit);
       if (hit.texture < 0) continue;
-      const LayeredDepthImage& ldi = object_.textures[hit.texture].ldi;
-      float colour[3] = {float(ldi.rgb[3 * hit.layer]), float(ldi.rgb[3 * hit.layer + 1]),
-                         float(ldi.rgb[3 * hit.layer + 2])};
+      float colour[3];
+      Diffuse(hit, views[hit.texture].origin + hit.t * directions[hit.texture],
+              options.depth_tolerance_px, colour);
       if (options.view_dependent) {
         // Step 2: the texture whose rectangle the ray enters sampled the hit from this side.
         int source = order.front().second;

@@ -61,6 +61,10 @@ class SpiralRenderer {
   // The first layer along the ray (local frame of texture `index`) with t < hit->t.
   void March(int index, const Vec3& origin, const Vec3& direction, double tolerance_px,
              Hit* hit) const;
+  // The diffuse colour at hit point `p` (local frame of the hit's texture), interpolated
+  // bilinearly over the neighbouring pixels' layers of the same surface (within the tolerance of
+  // the search in depth): a nearest-pixel lookup would show the layered depth image's pixels.
+  void Diffuse(const Hit& hit, const Vec3& p, double tolerance_px, float rgb[3]) const;
 
   const SpiralObject& object_;
   std::vector<TextureFrame> frames_;
