@@ -59,6 +59,9 @@ struct Box2 {
 void OccmRenderOptions::Check() const {
   CheckInput(std::isfinite(max_depth_slope) && max_depth_slope >= 0,
              "OCCM max_depth_slope {} is negative", max_depth_slope);
+  CheckInput(std::isfinite(max_riser_slope) && max_riser_slope >= max_depth_slope,
+             "OCCM max_riser_slope {} is below max_depth_slope {}", max_riser_slope,
+             max_depth_slope);
   CheckInput(std::isfinite(intermediate_scale) && intermediate_scale > 0,
              "OCCM intermediate_scale {} is not positive", intermediate_scale);
   CheckInput(max_intermediate_size >= 16, "OCCM max_intermediate_size {} is below 16",
@@ -205,6 +208,7 @@ void OccmRenderer::WarpColumns(const IntermediateGeometry& g, const DepthCode* d
   const double row_step = rayset.row_step_m();
   const double levels = double((1 << occm_.depth_bits()) - 1);
   const double max_step = options_.max_depth_slope * row_step;
+  const double max_riser = options_.max_riser_slope * row_step;
   const std::uint8_t* bg = options_.background.data();
   const std::uint32_t background = PackRgba(bg, 0);
   const std::uint8_t* colors = occm_.color_bytes().data();
@@ -216,11 +220,13 @@ void OccmRenderer::WarpColumns(const IntermediateGeometry& g, const DepthCode* d
   const double* heights = height_m_.data();
   const int height = g.height;
 
-  // Step 2, forward 1D warping of the stored column (i, j) into `column`: each sample, placed in
-  // 3D by its depth along the stored ray, covers the rows between its edges, which are the
-  // midpoints to its neighbours where they are the same surface, else half a row away.
-  auto warp = [&](int i, int j, std::uint32_t* column) {
-    std::fill(column, column + height, background);
+  // Step 2, forward 1D warping of the stored column (i, j) into `column` (colour, alpha 255 where
+  // covered) and `depth` (intermediate depth): each sample, placed in 3D by its depth along the
+  // stored ray, covers the rows between its edges. What hides a point lies between it and the
+  // viewer, so at heights between theirs: drawing from the column's ends towards the viewer's
+  // height is occlusion-compatible. With `depth_test` a sample is drawn only where it is nearer
+  // than what the column holds (the reverse column, drawn behind the near side).
+  auto warp = [&](int i, int j, bool depth_test, std::uint32_t* column, float* depth) {
     // The stored ray (Eq. 4-1): a point at depth t along it has intermediate depth a + b · t.
     const double r_i = radius_m_[i], alpha_j = rayset.Angle(j);
     const double start_angle = alpha_j + std::acos(std::clamp(r_i / radius, -1.0, 1.0));
@@ -239,20 +245,61 @@ void OccmRenderer::WarpColumns(const IntermediateGeometry& g, const DepthCode* d
       if (codes[k] == 0) return;
       const double t = depth_of(k);
       const double zc = a + b * t;
-      double top, bottom;
-      if (k > 0 && codes[k - 1] != 0 && std::abs(depth_of(k - 1) - t) <= max_step) {
-        top = project((heights[k] + heights[k - 1]) / 2, zc + b * (depth_of(k - 1) - t) / 2);
-      } else {
-        top = project(heights[k] + row_step / 2, zc);
-      }
-      if (k + 1 < rows && codes[k + 1] != 0 && std::abs(depth_of(k + 1) - t) <= max_step) {
-        bottom = project((heights[k] + heights[k + 1]) / 2, zc + b * (depth_of(k + 1) - t) / 2);
-      } else {
-        bottom = project(heights[k] - row_step / 2, zc);
-      }
-      const int first = std::max(0, int(std::ceil(top - 0.5)));
-      const int end = std::min(height, int(std::ceil(bottom - 0.5)));
-      if (first < end) std::fill(column + first, column + end, PackRgba(rgb + 3 * k, 255));
+      // The edge shared with neighbour n (k ± 1): the 3D midpoint when they are one surface, or
+      // when their separate edges would leave a gap (a step whose riser faces the viewer, the
+      // grazing surface the horizontal rays sample sparsely); else the sample's own half row.
+      struct Edge {
+        double y;
+        bool joined;
+      };
+      auto edge = [&](int n, double own_z) {
+        const double own = project(own_z, zc);
+        if (n < 0 || n >= rows || codes[n] == 0) return Edge{own, false};
+        const double tn = depth_of(n);
+        const double joined = project((heights[k] + heights[n]) / 2, zc + b * (tn - t) / 2);
+        if (std::abs(tn - t) <= max_step) return Edge{joined, true};
+        if (std::abs(tn - t) > max_riser) return Edge{own, false};
+        const double other = project(own_z, a + b * tn);
+        const bool gap = n < k ? other < own : other > own;
+        return gap ? Edge{joined, true} : Edge{own, false};
+      };
+      const Edge top = edge(k - 1, heights[k] + row_step / 2);
+      const Edge bottom = edge(k + 1, heights[k] - row_step / 2);
+      const int first = std::max(0, int(std::ceil(top.y - 0.5)));
+      const int end = std::min(height, int(std::ceil(bottom.y - 0.5)));
+      if (first >= end) return;
+      // The colour runs linearly from the sample's own (at its projection) to the midpoint
+      // colour of a joined edge, so that a magnified surface is interpolated, not stepped.
+      const double centre = project(heights[k], zc);
+      const std::uint8_t* own = rgb + 3 * k;
+      const std::uint8_t* above = top.joined ? rgb + 3 * (k - 1) : own;
+      const std::uint8_t* below = bottom.joined ? rgb + 3 * (k + 1) : own;
+      const float z = float(zc);
+      // Each half is a linear ramp in y: from the edge's mixed colour (half way to the
+      // neighbour's) to the sample's own at its projection.
+      auto ramp = [&](int y_begin, int y_end, const std::uint8_t* toward, double edge_y) {
+        if (y_begin >= y_end) return;
+        const float span = float(std::max(std::abs(centre - edge_y), 1e-6));
+        float colour[3], step[3];
+        for (int ch = 0; ch < 3; ++ch) {
+          const float delta = 0.5f * (float(toward[ch]) - float(own[ch])) / span;
+          const float distance = std::abs(float(y_begin + 0.5 - centre));
+          step[ch] = y_begin + 0.5 < centre ? -delta : delta;
+          colour[ch] = float(own[ch]) + 0.5f + delta * distance;
+        }
+        for (int y = y_begin; y < y_end; ++y) {
+          if (!depth_test || depth[y] > z) {
+            const std::uint8_t mixed[3] = {std::uint8_t(colour[0]), std::uint8_t(colour[1]),
+                                           std::uint8_t(colour[2])};
+            column[y] = PackRgba(mixed, 255);
+            depth[y] = z;
+          }
+          for (int ch = 0; ch < 3; ++ch) colour[ch] += step[ch];
+        }
+      };
+      const int middle = std::clamp(int(std::ceil(centre - 0.5)), first, end);
+      ramp(first, middle, above, top.y);
+      ramp(middle, end, below, bottom.y);
     };
     for (int k = 0; k <= last_upper; ++k) splat(k);
     for (int k = rows - 1; k > last_upper; --k) splat(k);
@@ -281,13 +328,25 @@ void OccmRenderer::WarpColumns(const IntermediateGeometry& g, const DepthCode* d
     const int j0 = int(((std::int64_t(j_floor) % size.angles) + size.angles) % size.angles);
     const int j1 = (j0 + 1) % size.angles;
     thread_local std::vector<std::uint32_t> scratch;
+    thread_local std::vector<float> scratch_depth;
     scratch.resize(std::size_t(4) * height);
+    scratch_depth.resize(std::size_t(4) * height);
     const int is[4] = {i0, std::min(i0 + 1, size.mosaics - 1), i0,
                        std::min(i0 + 1, size.mosaics - 1)};
     const int js[4] = {j0, j0, j1, j1};
     const float weights[4] = {float((1 - wi) * (1 - wj)), float(wi * (1 - wj)),
                               float((1 - wi) * wj), float(wi * wj)};
-    for (int n = 0; n < 4; ++n) warp(is[n], js[n], scratch.data() + std::size_t(n) * height);
+    for (int n = 0; n < 4; ++n) {
+      std::uint32_t* warped = scratch.data() + std::size_t(n) * height;
+      float* depth = scratch_depth.data() + std::size_t(n) * height;
+      std::fill(warped, warped + height, background);
+      std::fill(depth, depth + height, INFINITY);
+      // Each stored column's lines are also stored in the reverse direction, (−r, α + π): its
+      // rays see the far side, which a viewer above or below a row sees past the near side's
+      // top or bottom. It is warped into the same column behind the near side (depth test).
+      warp(is[n], js[n], false, warped, depth);
+      warp(size.mosaics - 1 - is[n], (js[n] + size.angles / 2) % size.angles, true, warped, depth);
+    }
     for (int y = 0; y < height; ++y) {
       float sum[3] = {0, 0, 0}, coverage = 0;
       for (int n = 0; n < 4; ++n) {

@@ -22,13 +22,19 @@ struct OccmRenderOptions {
   // up to atan(4) ≈ 76° from facing the rays); a larger step is an occlusion edge, where each
   // sample covers only its own row.
   double max_depth_slope = 4;
+  // A larger step, up to this many row spacings, is joined too when the two samples' own rows
+  // would leave a gap between them in the view: seen from above (below), a step whose upper
+  // (lower) sample is farther shows its riser, the grazing surface between them that horizontal
+  // rays sample sparsely. Beyond it the step is taken for a gap between separate parts.
+  double max_riser_slope = 16;
   // The intermediate image's focal length relative to the output's larger focal length.
   double intermediate_scale = 1;
   // The largest side of the intermediate image, in pixels; a wide-angle view close to the
   // cylinder lowers the intermediate focal length to stay within it.
   int max_intermediate_size = 4096;
 
-  // Throws InputError for a negative slope, a scale that is not positive, or a size below 16.
+  // Throws InputError for a negative slope, a riser slope below the depth slope, a scale that
+  // is not positive, or a size below 16.
   void Check() const;
 };
 
@@ -52,7 +58,10 @@ struct OccmView {
 //  2. forward 1D warping within the column: the column's samples, placed in 3D by their depth,
 //     are projected into the intermediate column in occlusion-compatible order (from the ends
 //     of the column towards the viewer's height, so nearer points are drawn last and no
-//     Z-buffer is needed);
+//     Z-buffer is needed), each covering the rows up to its neighbours' when they are one
+//     surface, with its colour interpolated towards theirs; then the same lines' reverse
+//     column, (−r, α + π), which sees the far side, is warped behind it (a depth test): a
+//     viewer above or below a row sees that side past the near side's top or bottom;
 //  3. post-warping: the rotation from the intermediate camera to the wanted one is a projective
 //     map of the image plane, applied by inverse mapping, scanline by scanline.
 // Columns and scanlines run in parallel (core/parallel.h). The renderer keeps its buffers
