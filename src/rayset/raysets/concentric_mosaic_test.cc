@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
 
 #include "rayset/core/error.h"
 #include "rayset/raysets/panorama.h"
@@ -89,6 +90,56 @@ TEST(ConcentricMosaicTest, WithFixedAngleItIsASemiParallelImage) {
     other[0] = radius(rng);
     EXPECT_LT((mosaic.Support(other).direction - ray.direction).norm(), 1e-12);
   }
+}
+
+// Shum and He's spacing: 9 evenly spaced signed squared radii w from 0 to R² = 0.64 m² are
+// the circles of radius R √(k/8) (thesis 4.1.2), each ray starting on its circle.
+ConcentricMosaic SquareRootMosaic() {
+  return ConcentricMosaic(
+      kCenter, kFocal,
+      Lattice({{"r2", 9, 0, 0.64 / 8}, {"alpha", 16, 0, 2 * kPi / 16, true}, {"v", 7, -3, 1}}),
+      RadialSpacing::kSquareRoot);
+}
+
+TEST(ConcentricMosaicTest, SquareRootSpacingPutsSampleKOnTheCircleOfRadiusRTimesRootKOverN) {
+  const ConcentricMosaic mosaic = SquareRootMosaic();
+  mosaic.ForEachSample([&](std::int64_t index, const Params& u, const Ray& ray) {
+    const int k = mosaic.lattice().Unflatten(index)[0];
+    const Vec3 radial(std::cos(u[1]), std::sin(u[1]), 0);
+    EXPECT_LT((ray.origin - (kCenter + 0.8 * std::sqrt(k / 8.0) * radial)).norm(), 1e-12);
+    EXPECT_NEAR(ray.direction.dot(radial), 0, 1e-12);
+  });
+  // A negative w is the clockwise tangent of the circle of radius √|w|.
+  Params u(3);
+  u << -0.25, 0.4, 1;
+  const Ray ray = mosaic.Support(u);
+  const Vec3 radial(std::cos(0.4), std::sin(0.4), 0);
+  EXPECT_LT((ray.origin - (kCenter - 0.5 * radial)).norm(), 1e-12);
+}
+
+TEST(ConcentricMosaicTest, SquareRootSpacingReverseInvertsSupportWhereverTheRayStarts) {
+  testing::ExpectReverseInvertsSupport(SquareRootMosaic(), 1e-9);
+  const ConcentricMosaic mosaic = SquareRootMosaic();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> radial(-0.64, 0.64), angle(0, 5.5), height(-4, 4);
+  for (int n = 0; n < 100; ++n) {
+    Params u(3);
+    u << radial(rng), angle(rng), height(rng);
+    const Ray ray = mosaic.Support(u);
+    const auto back = mosaic.Reverse(Ray(ray.At(2.5), ray.direction));
+    ASSERT_TRUE(back.has_value());
+    EXPECT_NEAR((*back - u).norm(), 0, 1e-9);
+  }
+}
+
+TEST(ConcentricMosaicTest, JsonKeepsTheRadialSpacing) {
+  const nlohmann::json json = SquareRootMosaic().ToJson();
+  EXPECT_EQ(ConcentricMosaic::FromJson(json).radial_spacing(), RadialSpacing::kSquareRoot);
+  nlohmann::json old = json;
+  old.erase("radial_spacing");
+  EXPECT_EQ(ConcentricMosaic::FromJson(old).radial_spacing(), RadialSpacing::kUniform);
+  old["radial_spacing"] = "log";
+  EXPECT_THROW(ConcentricMosaic::FromJson(old), InputError);
 }
 
 TEST(ConcentricMosaicTest, RejectsAPartialPeriodicAngle) {
