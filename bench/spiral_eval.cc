@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -27,37 +26,9 @@ struct Truth {
   Image<std::int32_t> ids;
 };
 
-double ObjectPsnr(const ImageU8& image, const Truth& truth) {
-  double sum = 0;
-  std::int64_t count = 0;
-  for (int y = 0; y < image.height(); ++y)
-    for (int x = 0; x < image.width(); ++x) {
-      if (truth.ids.at(x, y) < 0) continue;
-      for (int c = 0; c < 3; ++c) {
-        const double d = double(image.at(x, y, c)) - truth.rgb.at(x, y, c);
-        sum += d * d;
-      }
-      count += 3;
-    }
-  return 10 * std::log10(255.0 * 255.0 / std::max(1e-9, sum / double(count)));
-}
-
-// Held-out views: random directions (not the photos' Fibonacci lattice), 320 × 320.
 std::vector<Truth> RenderTruth(const scene::Scene& scene, int count) {
-  std::mt19937 rng(2003);
-  std::normal_distribution<double> normal;
-  const Vec3 centre = scene.bounds().center();
-  const double radius = 0.5 * scene.bounds().diagonal().norm();
-  Intrinsics intrinsics;
-  intrinsics.width = intrinsics.height = 320;
-  intrinsics.fx = intrinsics.fy = 160 / std::tan(1.1 * std::asin(1 / 2.5));
-  intrinsics.cx = intrinsics.cy = 160;
   std::vector<Truth> views;
-  for (int i = 0; i < count; ++i) {
-    const Vec3 d = Vec3(normal(rng), normal(rng), normal(rng)).normalized();
-    const PinholeCamera camera(intrinsics,
-                               LookAt(centre + 2.5 * radius * d, centre,
-                                      std::abs(d.z()) > 0.99 ? Vec3::UnitY() : Vec3::UnitZ()));
+  for (const PinholeCamera& camera : spiral::HeldOutCameras(scene.bounds(), count, 320)) {
     const scene::RenderedView view = scene::RenderPinhole(scene, camera, {});
     views.push_back({camera, LinearToSrgb8(view.color), view.object_id});
   }
@@ -122,13 +93,13 @@ int main(int argc, char** argv) {
       for (const Truth& view : truth) {
         ImageU8 rgb;
         spiral::SpiralRenderer(raw).Render(view.camera, vi_only, &rgb);
-        vi += ObjectPsnr(rgb, view) / double(truth.size());
+        vi += spiral::ObjectPsnr(rgb, view.rgb, view.ids) / double(truth.size());
         spiral::SpiralRenderer(raw).Render(view.camera, {}, &rgb);
-        full_raw += ObjectPsnr(rgb, view) / double(truth.size());
+        full_raw += spiral::ObjectPsnr(rgb, view.rgb, view.ids) / double(truth.size());
         spiral::SpiralRenderer(palette).Render(view.camera, {}, &rgb);
-        full_palette += ObjectPsnr(rgb, view) / double(truth.size());
+        full_palette += spiral::ObjectPsnr(rgb, view.rgb, view.ids) / double(truth.size());
         spiral::SpiralRenderer(vq).Render(view.camera, {}, &rgb);
-        full_vq += ObjectPsnr(rgb, view) / double(truth.size());
+        full_vq += spiral::ObjectPsnr(rgb, view.rgb, view.ids) / double(truth.size());
       }
       std::int64_t samples = 0;
       double two_plane = 0;

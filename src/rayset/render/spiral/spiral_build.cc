@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <random>
 
 #include <nlohmann/json.hpp>
 
@@ -539,6 +540,42 @@ std::vector<Photo> RenderPhotosAround(const scene::Scene& scene, const PhotoRigO
     progress.Advance();
   }
   return photos;
+}
+
+std::vector<PinholeCamera> HeldOutCameras(const Bounds3& bounds, int count, int size_px,
+                                          unsigned seed) {
+  CheckInput(count > 0 && size_px > 0, "held-out views: {} views of {} px must be positive", count,
+             size_px);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> normal;
+  const Vec3 centre = bounds.center();
+  const double radius = 0.5 * bounds.diagonal().norm();
+  Intrinsics intrinsics;
+  intrinsics.width = intrinsics.height = size_px;
+  intrinsics.fx = intrinsics.fy = 0.5 * size_px / std::tan(1.1 * std::asin(1 / 2.5));
+  intrinsics.cx = intrinsics.cy = 0.5 * size_px;
+  std::vector<PinholeCamera> cameras;
+  for (int i = 0; i < count; ++i) {
+    const Vec3 d = Vec3(normal(rng), normal(rng), normal(rng)).normalized();
+    cameras.emplace_back(intrinsics,
+                         LookAt(centre + 2.5 * radius * d, centre,
+                                std::abs(d.z()) > 0.99 ? Vec3::UnitY() : Vec3::UnitZ()));
+  }
+  return cameras;
+}
+
+scene::Scene IsolateMeshObject(const scene::Scene& scene, int object_id) {
+  CheckInput(object_id >= 0 && object_id < int(scene.objects().size()),
+             "object {} is not in the scene", object_id);
+  const scene::Scene::Object& object = scene.objects()[object_id];
+  CheckInput(object.kind == scene::Scene::ObjectKind::kMesh,
+             "object '{}' is not a mesh: spiral textures are built of a mesh object", object.name);
+  scene::Scene isolated;
+  isolated.AddMesh(scene.meshes()[object.index], object.material, object.name);
+  for (const scene::Light& light : scene.lights()) isolated.AddLight(light);
+  isolated.SetAmbient(scene.ambient());
+  isolated.Commit();
+  return isolated;
 }
 
 void BuildOptions::Check() const {

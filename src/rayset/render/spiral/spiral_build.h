@@ -84,6 +84,16 @@ struct BuildOptions {
 SpiralObject BuildSpiralObject(const scene::Scene& scene, const std::vector<SupportRect>& rects,
                                const std::vector<Photo>& photos, const BuildOptions& options);
 
+// `count` cameras of `size_px` × `size_px` from random directions about the centre of `bounds`
+// (normally distributed, seeded: not the photo rig's Fibonacci lattice) at 2.5 radii of its
+// bounding sphere, framing it: views held out from creation, to compare with ray-traced truth.
+std::vector<PinholeCamera> HeldOutCameras(const scene::Bounds3& bounds, int count, int size_px,
+                                          unsigned seed = 2003);
+
+// The object `object_id` of a scene on its own, with the scene's lights and ambient light: spiral
+// textures represent one object. Throws InputError unless it is a mesh.
+scene::Scene IsolateMeshObject(const scene::Scene& scene, int object_id);
+
 // The isolated shiny object the CLI and the evaluations build from a mesh: the mesh stood up
 // (its `up_axis` onto +z, 1 m tall, base centred at the origin) with a glossy material (a noise
 // albedo between two tones, white Blinn-Phong highlights of exponent 60), lit by two point

@@ -325,4 +325,21 @@ void SpiralRenderer::Render(const PinholeCamera& camera, const SpiralRenderOptio
   });
 }
 
+double ObjectPsnr(const ImageU8& image, const ImageU8& truth,
+                  const Image<std::int32_t>& object_ids) {
+  double sum = 0;
+  std::int64_t count = 0;
+  for (int y = 0; y < truth.height(); ++y)
+    for (int x = 0; x < truth.width(); ++x) {
+      if (object_ids.at(x, y) < 0) continue;
+      for (int c = 0; c < 3; ++c) {
+        const double d = double(image.at(x, y, c)) - truth.at(x, y, c);
+        sum += d * d;
+      }
+      count += 3;
+    }
+  return 10 *
+         std::log10(255.0 * 255.0 / std::max(1e-9, sum / double(std::max<std::int64_t>(count, 1))));
+}
+
 }  // namespace rayset::spiral

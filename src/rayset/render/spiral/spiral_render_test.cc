@@ -13,22 +13,6 @@
 namespace rayset::spiral {
 namespace {
 
-// PSNR over the pixels where the truth sees the object.
-double ObjectPsnr(const ImageU8& image, const ImageU8& truth, const Image<std::int32_t>& ids) {
-  double sum = 0;
-  std::int64_t count = 0;
-  for (int y = 0; y < truth.height(); ++y)
-    for (int x = 0; x < truth.width(); ++x) {
-      if (ids.at(x, y) < 0) continue;
-      for (int c = 0; c < 3; ++c) {
-        const double d = double(image.at(x, y, c)) - truth.at(x, y, c);
-        sum += d * d;
-      }
-      count += 3;
-    }
-  return 10 * std::log10(255.0 * 255.0 / std::max(1e-9, sum / double(count)));
-}
-
 class SpiralRenderTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
