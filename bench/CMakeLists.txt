@@ -33,7 +33,9 @@ add_executable(camera_field_bench camera_field_bench.cc)
 target_link_libraries(camera_field_bench PRIVATE rayset_render benchmark::benchmark_main
                                                  rayset_warnings)
 
-# OCCM rendering (4.1.3) at the Happy Buddha sampling, 175 x 540 x 336:
-# BM_OccmRender/640x480/{far_telephoto,middle,close_wide} on all threads (docs/occm.md).
+# OCCM rendering (4.1.3) at the Happy Buddha sampling, 175 x 540 x 336, against ray tracing the
+# same views: BM_OccmRender and BM_RayTraceView/{far_telephoto,middle,close_wide}/threads:{1,2}
+# (docs/occm.md).
 add_executable(occm_bench occm_bench.cc)
-target_link_libraries(occm_bench PRIVATE rayset_render benchmark::benchmark_main rayset_warnings)
+target_link_libraries(occm_bench PRIVATE rayset_render rayset_scene benchmark::benchmark_main
+                                         rayset_warnings)

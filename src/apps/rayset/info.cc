@@ -18,6 +18,7 @@
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/io/transforms.h"
 #include "rayset/core/taxonomy.h"
+#include "rayset/raysets/occm.h"
 #include "rayset/raysets/perspective.h"
 #include "rayset/raysets/rayset_file.h"
 
@@ -40,6 +41,36 @@ void InfoContainer(const std::string& path) {
     channels += fmt::format("{}{} ({})", channels.empty() ? "" : ", ", c.name, c.components);
   fmt::print("attributes: {}\n", channels.empty() ? "none" : channels);
   PrintTaxonomy(info.rayset->taxonomy());
+}
+
+// An .occm file (4.1, docs/formats.md): read and verified whole (checksum included), then
+// described: its lattice, depth codes, bounding cylinder and how many rays meet the object.
+void InfoOccm(const std::string& path) {
+  const raysets::Occm occm = raysets::ReadOccm(path);
+  const raysets::OccmRayset& rayset = occm.rayset();
+  const raysets::OccmSize& size = occm.size();
+  const raysets::OccmCylinder& cylinder = rayset.cylinder();
+  std::int64_t hits = 0;
+  for (int j = 0; j < size.angles; ++j)
+    for (int i = 0; i < size.mosaics; ++i)
+      for (int k = 0; k < size.rows; ++k) hits += occm.depth_code(i, j, k) != 0;
+  fmt::print("{}: object centred concentric mosaics (4.1), {} bytes\n", path, fs::file_size(path));
+  fmt::print(
+      "size: {} mosaics x {} angles x {} rows = {} rays, sRGB colour, {}-bit depth (Eq. 4-2)\n",
+      size.mosaics, size.angles, size.rows, size.samples(), occm.depth_bits());
+  const Vec3 center = cylinder.world_from_cylinder.translation();
+  const Vec3 axis = cylinder.world_from_cylinder.linear().col(2);
+  fmt::print(
+      "bounding cylinder: radius {:.6g} m, height {:.6g} m, centre ({:.6g}, {:.6g}, {:.6g}), axis "
+      "({:.4g}, {:.4g}, {:.4g})\n",
+      cylinder.radius_m, cylinder.height_m, center.x(), center.y(), center.z(), axis.x(), axis.y(),
+      axis.z());
+  fmt::print("spacing: radial {:.4g} m, angular {:.4g} deg, vertical {:.4g} m\n",
+             rayset.radius_step_m(), rayset.angle_step_rad() * 180 / 3.14159265358979323846,
+             rayset.row_step_m());
+  fmt::print("rays meeting the object: {} ({:.1f} %)\n", hits,
+             100.0 * double(hits) / double(std::max<std::int64_t>(size.samples(), 1)));
+  PrintTaxonomy(rayset.taxonomy());
 }
 
 void InfoImage(const std::string& path) {
@@ -137,6 +168,7 @@ void RunInfo(const std::string& input) {
   std::string extension = fs::path(path).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return char(std::tolower(c)); });
+  if (raysets::HasOccmMagic(path) || extension == ".occm") return InfoOccm(path);
   if (extension == ".json") return InfoTransforms(path);
   try {
     InfoImage(path);
@@ -152,8 +184,10 @@ void AddInfo(CLI::App& app) {
   CLI::App* info = app.add_subcommand(
       "info", "Where a rayset or dataset stands in the rayset taxonomy (chapter 3)");
   auto path = std::make_shared<std::string>();
-  info->add_option("PATH", *path,
-                   "A rayset container, a single image, a transforms.json or a folder holding one")
+  info->add_option(
+          "PATH", *path,
+          "A rayset container, an .occm file, a single image, a transforms.json or a folder "
+          "holding one")
       ->required();
   info->callback([path] { RunInfo(*path); });
 }

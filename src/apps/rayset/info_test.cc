@@ -9,6 +9,7 @@
 #include "rayset/core/image.h"
 #include "rayset/core/io/image_io.h"
 #include "rayset/raysets/light_slab.h"
+#include "rayset/raysets/occm.h"
 #include "rayset/raysets/rayset_file.h"
 
 namespace rayset::cli {
@@ -26,6 +27,22 @@ std::string WriteSlab(const std::string& dir) {
   attributes.Add("color", 3, 0.5f);
   const std::string path = JoinPath(dir, "slab.rayset");
   raysets::WriteRaysetFile(path, slab, attributes);
+  return path;
+}
+
+// A 4 x 8 x 5 OCCM (16-bit depth) about a cylinder of radius 0.5 m and height 2 m centred at
+// (1, 2, 3), with 3 rays meeting the object.
+std::string WriteOccm(const std::string& dir) {
+  raysets::OccmCylinder cylinder;
+  cylinder.radius_m = 0.5;
+  cylinder.height_m = 2;
+  cylinder.world_from_cylinder.translation() = Vec3(1, 2, 3);
+  raysets::Occm occm(raysets::OccmRayset(cylinder, {4, 8, 5}), 16);
+  occm.set_depth_code(0, 0, 0, 100);
+  occm.set_depth_code(1, 2, 3, 200);
+  occm.set_depth_code(3, 7, 4, 65535);
+  const std::string path = JoinPath(dir, "object.occm");
+  raysets::WriteOccm(path, occm);
   return path;
 }
 
@@ -54,6 +71,36 @@ TEST(InfoTest, RaysetContainerIsA4dContinuousLightSlab) {
   EXPECT_TRUE(Contains(result.output, "continuity: continuous")) << result.output;
   EXPECT_TRUE(Contains(result.output, "plenoptic sampling")) << result.output;
   EXPECT_TRUE(Contains(result.output, "color (3)")) << result.output;
+}
+
+TEST(InfoTest, OccmFileShowsItsSizeDepthCodesAndCylinder) {
+  const std::string dir = testing::FreshTempDir("info_occm");
+  const testing::CommandResult result = testing::RunRayset("info " + WriteOccm(dir));
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_TRUE(Contains(result.output, "4 mosaics x 8 angles x 5 rows = 160 rays")) << result.output;
+  EXPECT_TRUE(Contains(result.output, "16-bit depth")) << result.output;
+  EXPECT_TRUE(Contains(result.output, "radius 0.5 m, height 2 m, centre (1, 2, 3), axis (0, 0, 1)"))
+      << result.output;
+  EXPECT_TRUE(Contains(result.output, "angular 45 deg")) << result.output;
+  EXPECT_TRUE(Contains(result.output, "rays meeting the object: 3 (1.9 %)")) << result.output;
+  EXPECT_TRUE(Contains(result.output, "dimension: 3D")) << result.output;
+  EXPECT_TRUE(Contains(result.output, "object centered concentric mosaics")) << result.output;
+}
+
+TEST(InfoTest, CorruptOrForeignOccmIsOneLineAndExitCodeTwo) {
+  const std::string dir = testing::FreshTempDir("info_occm_bad");
+  std::ifstream in(WriteOccm(dir), std::ios::binary);
+  std::string bytes(std::istreambuf_iterator<char>(in), {});
+  const std::string truncated = JoinPath(dir, "truncated.occm");
+  std::ofstream(truncated, std::ios::binary) << bytes.substr(0, bytes.size() - 3);
+  testing::ExpectOneLineError("info " + truncated, "truncated");
+  bytes[bytes.size() - 20] ^= 0x5a;  // a depth code: only the checksum can tell
+  const std::string corrupt = JoinPath(dir, "corrupt.occm");
+  std::ofstream(corrupt, std::ios::binary) << bytes;
+  testing::ExpectOneLineError("info " + corrupt, "checksum");
+  const std::string foreign = JoinPath(dir, "foreign.occm");
+  std::ofstream(foreign) << "ply\nformat ascii 1.0\n";
+  testing::ExpectOneLineError("info " + foreign, "not an .occm file");
 }
 
 TEST(InfoTest, SingleImageIsA2dPerspectiveImage) {

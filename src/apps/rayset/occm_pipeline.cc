@@ -173,6 +173,75 @@ Occm BuildOccmFromDepthParallelImages(const scene::Scene& scene, const OccmRayse
   return raysets::OccmFromDepthParallelImages(rayset, images, options.depth_bits);
 }
 
+OccmViewComparison CompareOccmViewWithRayTracing(const scene::Scene& scene, int object_id,
+                                                 const PinholeCamera& camera,
+                                                 const render::OccmView& view,
+                                                 const scene::ShadingOptions& shading,
+                                                 int supersampling) {
+  CheckInput(supersampling >= 1, "supersampling {} is below 1", supersampling);
+  const int width = camera.width(), height = camera.height(), n = supersampling;
+  CheckInput(view.color.width() == width && view.color.height() == height &&
+                 view.mask.width() == width && view.mask.height() == height,
+             "the OCCM view is not {}x{}", width, height);
+  Intrinsics fine = camera.intrinsics();
+  CheckInput(!fine.has_distortion(), "the comparison needs an ideal pinhole");
+  fine.width *= n;
+  fine.height *= n;
+  fine.fx *= n;
+  fine.fy *= n;
+  fine.cx *= n;
+  fine.cy *= n;
+  const scene::RenderedView traced =
+      scene::RenderPinhole(scene, PinholeCamera(fine, camera.world_from_cam()), shading);
+  ImageF truth(width, height, 3, 0.f);
+  ImageU8 truth_mask(width, height, 1);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      int hits = 0;
+      Vec3 sum = Vec3::Zero();
+      for (int sy = 0; sy < n; ++sy) {
+        for (int sx = 0; sx < n; ++sx) {
+          if (traced.object_id.at(x * n + sx, y * n + sy) != object_id) continue;
+          ++hits;
+          for (int ch = 0; ch < 3; ++ch) sum[ch] += traced.color.at(x * n + sx, y * n + sy, ch);
+        }
+      }
+      truth_mask.at(x, y) = 2 * hits >= n * n ? 255 : 0;
+      for (int ch = 0; ch < 3; ++ch) truth.at(x, y, ch) = hits > 0 ? float(sum[ch] / hits) : 0.f;
+    }
+  }
+  const ImageU8 truth8 = LinearToSrgb8(truth);
+  OccmViewComparison result;
+  double both_squared = 0, silhouette_squared = 0;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const bool in_truth = truth_mask.at(x, y) != 0, in_view = view.mask.at(x, y) != 0;
+      result.truth_pixels += in_truth;
+      result.occm_pixels += in_view;
+      if (!in_truth) continue;
+      double squared = 0;
+      for (int ch = 0; ch < 3; ++ch) {
+        const double e = double(truth8.at(x, y, ch)) - double(view.color.at(x, y, ch));
+        squared += e * e;
+      }
+      silhouette_squared += squared;
+      if (in_view) {
+        both_squared += squared;
+        ++result.both_pixels;
+      }
+    }
+  }
+  auto psnr = [](double squared, std::int64_t pixels) {
+    if (pixels == 0) return 0.0;
+    return 10 * std::log10(255.0 * 255.0 * 3.0 * double(pixels) / std::max(squared, 1e-12));
+  };
+  result.psnr_db = psnr(both_squared, result.both_pixels);
+  result.silhouette_psnr_db = psnr(silhouette_squared, result.truth_pixels);
+  const std::int64_t either = result.truth_pixels + result.occm_pixels - result.both_pixels;
+  result.iou = either == 0 ? 1 : double(result.both_pixels) / double(either);
+  return result;
+}
+
 void OrbitOptions::Check() const {
   CheckInput(frames >= 1, "orbit frames {} must be at least 1", frames);
   CheckInput(width_px > 0 && height_px > 0, "orbit image size {}x{} must be positive", width_px,

@@ -62,6 +62,27 @@ raysets::Occm BuildOccmFromDepthParallelImages(const scene::Scene& scene,
                                                const raysets::OccmRayset& rayset,
                                                const OccmBuildOptions& options);
 
+// An OCCM view against direct ray tracing of the same scene (the accuracy targets).
+// The truth is scene::RenderPinhole at `supersampling`² rays per pixel: a pixel belongs to the
+// object's silhouette when at least half of its rays hit the object, and its colour is the mean
+// of those rays (linear, then sRGB), so neither image is compared with the other's aliasing.
+struct OccmViewComparison {
+  // PSNR over the pixels both silhouettes hold (colours where both see the object).
+  double psnr_db = 0;
+  // PSNR over the ray-traced silhouette, the OCCM's background where it sees nothing.
+  double silhouette_psnr_db = 0;
+  // Intersection over union of the silhouettes.
+  double iou = 0;
+  std::int64_t truth_pixels = 0;
+  std::int64_t occm_pixels = 0;
+  std::int64_t both_pixels = 0;
+};
+OccmViewComparison CompareOccmViewWithRayTracing(const scene::Scene& scene, int object_id,
+                                                 const PinholeCamera& camera,
+                                                 const render::OccmView& view,
+                                                 const scene::ShadingOptions& shading,
+                                                 int supersampling = 4);
+
 // A turn-around path: `frames` cameras evenly spaced on a circle about the cylinder's axis,
 // `distance_radii` radii from it, at `height_fraction` of the half height above mid-height
 // (within ±1), looking at the axis at the same height with image-up along the axis, and a focal

@@ -546,6 +546,13 @@ void WriteOccm(const std::string& path, const Occm& occm) {
   CheckInput(bool(out), "writing '{}' failed", path);
 }
 
+bool HasOccmMagic(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char magic[8] = {};
+  in.read(magic, 8);
+  return bool(in) && std::memcmp(magic, kMagic, 8) == 0;
+}
+
 Occm ReadOccm(const std::string& path) {
   std::error_code error;
   const std::uintmax_t file_size = std::filesystem::file_size(path, error);

@@ -230,5 +230,7 @@ Occm OccmFromDepthParallelImages(const OccmRayset& rayset,
 // unsupported version, truncated, or corrupt.
 void WriteOccm(const std::string& path, const Occm& occm);
 Occm ReadOccm(const std::string& path);
+// Whether the file at `path` starts with the .occm magic (false when it cannot be read).
+bool HasOccmMagic(const std::string& path);
 
 }  // namespace rayset::raysets
