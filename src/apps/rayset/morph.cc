@@ -23,7 +23,7 @@ namespace rayset::cli {
 namespace {
 
 struct MorphArgs {
-  std::string a, b, regions, output, method = "layer", layers_dir;
+  std::string a, b, regions, output, method = "layer", layers_dir, outline = "linear";
   double t = 0.5;
   int frames = 0;
   double fps = 12;
@@ -35,7 +35,9 @@ class Morpher {
   Morpher(const MorphArgs& args, const ImageU8& a, const ImageU8& b,
           std::optional<MorphRegions> regions)
       : method_(args.method), a_(a), b_(b), regions_(std::move(regions)) {
-    if (method_ == "layer") layer_.emplace(a, b, *regions_);
+    LayerMorphOptions options;
+    if (args.outline == "vertex-path") options.outline = OutlineBlend::kVertexPath;
+    if (method_ == "layer") layer_.emplace(a, b, *regions_, options);
   }
   ImageU8 Render(double t) const {
     if (method_ == "layer") return layer_->Render(t);
@@ -148,6 +150,11 @@ void AddMorph(CLI::App& app) {
                   "layer: layer-based (4.3); feature: one Beier-Neely warp with all segments; "
                   "dissolve: cross-dissolve")
       ->check(CLI::IsMember({"layer", "feature", "dissolve"}))
+      ->capture_default_str();
+  cmd->add_option("--outline", args->outline,
+                  "How region outlines move (layer method): linear, or vertex-path (Sederberg "
+                  "et al.'s blending of edge lengths and angles, for turning outlines)")
+      ->check(CLI::IsMember({"linear", "vertex-path"}))
       ->capture_default_str();
   cmd->add_option("--layers", args->layers_dir,
                   "Also write each reference's layer images and support images to this folder");

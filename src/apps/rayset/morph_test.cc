@@ -52,12 +52,32 @@ TEST_F(MorphCliTest, EvaluationPrintsAllThreeMethods) {
   }
 }
 
+TEST_F(MorphCliTest, TracedEvaluationWritesThePicturesAndTheTable) {
+  const std::string out = Path("traced");
+  const testing::CommandResult result =
+      testing::RunRayset("morph-eval --scene traced --width 64 -o " + out);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("64x48, traced scene"), std::string::npos) << result.output;
+  for (const char* name : {"a", "b", "truth", "one_view_only", "a_layer0", "layer", "layer_diff",
+                           "feature", "feature_diff", "dissolve", "dissolve_diff"})
+    EXPECT_TRUE(fs::exists(JoinPath(out, std::string(name) + ".png"))) << name;
+  EXPECT_TRUE(fs::exists(JoinPath(out, "psnr.txt")));
+  EXPECT_EQ(ReadImageRgb(JoinPath(out, "truth.png")).width(), 64);
+}
+
 TEST_F(MorphCliTest, LayerMorphOfTheFilesMatchesTheTrueView) {
   const std::string out = Path("mid.png");
   const testing::CommandResult result =
       testing::RunRayset("morph " + Inputs() + Regions() + " --t 0.5 -o " + out);
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_GT(MaskedPsnrDb(ReadImageRgb(out), ReadImageRgb(Path("truth.png"))), 28.0);
+  // The box does not turn, so vertex paths give the same in-between outlines.
+  const std::string paths = Path("mid_paths.png");
+  ASSERT_EQ(
+      testing::RunRayset("morph " + Inputs() + Regions() + " --outline vertex-path -o " + paths)
+          .exit_code,
+      0);
+  EXPECT_GT(MaskedPsnrDb(ReadImageRgb(paths), ReadImageRgb(Path("truth.png"))), 28.0);
 }
 
 TEST_F(MorphCliTest, BaselinesAndLayerImages) {
@@ -113,6 +133,11 @@ TEST_F(MorphCliTest, BadArguments) {
   testing::ExpectOneLineError(
       "morph " + Path("none.png") + " " + Path("b.png") + Regions() + " -o " + Path("x.png"),
       "none.png");
+  testing::ExpectOneLineError(
+      "morph " + Inputs() + Regions() + " --outline spline -o " + Path("x.png"), "spline");
+  testing::ExpectOneLineError("morph-eval --scene nowhere -o " + Path("e"), "nowhere");
+  testing::ExpectOneLineError("morph-eval --scene traced --width 8 -o " + Path("e"), "at least 16");
+  testing::ExpectOneLineError("morph-eval --t 2 -o " + Path("e"), "outside [0, 1]");
 }
 
 TEST_F(MorphCliTest, ImagesOfDifferentSizes) {

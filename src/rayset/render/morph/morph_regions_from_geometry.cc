@@ -12,14 +12,27 @@
 namespace rayset {
 namespace {
 
+Point2 ProjectPoint(const Vec3& point, const ScenePolygon& polygon, const PinholeCamera& view,
+                    int view_index) {
+  Vec2 pixel;
+  CheckInput(view.Project(point, &pixel), "polygon '{}' has a point behind view {}", polygon.name,
+             view_index);
+  return pixel;
+}
+
 Polygon2 ProjectPolygon(const ScenePolygon& polygon, const PinholeCamera& view, int view_index) {
   Polygon2 projected;
-  for (const Vec3& vertex : polygon.vertices) {
-    Vec2 pixel;
-    CheckInput(view.Project(vertex, &pixel), "polygon '{}' has a vertex behind view {}",
-               polygon.name, view_index);
-    projected.push_back(pixel);
-  }
+  for (const Vec3& vertex : polygon.vertices)
+    projected.push_back(ProjectPoint(vertex, polygon, view, view_index));
+  return projected;
+}
+
+std::vector<Segment2> ProjectFeatures(const ScenePolygon& polygon, const PinholeCamera& view,
+                                      int view_index) {
+  std::vector<Segment2> projected;
+  for (const auto& [p, q] : polygon.features)
+    projected.push_back(
+        {ProjectPoint(p, polygon, view, view_index), ProjectPoint(q, polygon, view, view_index)});
   return projected;
 }
 
@@ -139,6 +152,8 @@ MorphRegions MorphRegionsFromPolygons(const std::vector<ScenePolygon>& polygons,
     region.priority = n - rank;
     region.a.outline = ProjectPolygon(polygons[p], views.front(), 0);
     region.b.outline = ProjectPolygon(polygons[p], views.back(), int(views.size()) - 1);
+    region.features_a = ProjectFeatures(polygons[p], views.front(), 0);
+    region.features_b = ProjectFeatures(polygons[p], views.back(), int(views.size()) - 1);
     CheckInput(SignedArea(region.a.outline) * SignedArea(region.b.outline) > 0,
                "polygon '{}' is mirrored between the first and the last view (it faces away from "
                "one of them)",

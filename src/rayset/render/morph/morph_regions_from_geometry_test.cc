@@ -34,8 +34,10 @@ ScenePolygon FacingSquare(const std::string& name, const Vec3& center, double si
 TEST(MorphRegionsFromGeometryTest, NearerPolygonIsInFrontAndInAnUpperLayer) {
   const std::vector<PinholeCamera> views = TwoViews();
   // Listed back first: the order must come from the geometry, not the list.
-  const std::vector<ScenePolygon> polygons = {FacingSquare("back", Vec3(0, 5, 0), 8),
-                                              FacingSquare("front", Vec3(0, 2, 0), 0.5)};
+  std::vector<ScenePolygon> polygons = {FacingSquare("back", Vec3(0, 5, 0), 8),
+                                        FacingSquare("front", Vec3(0, 2, 0), 0.5)};
+  const Vec3 feature_p(-0.1, 2, 0), feature_q(0.2, 2, 0.1);
+  polygons[1].features = {{feature_p, feature_q}};
   const MorphRegions regions = MorphRegionsFromPolygons(polygons, views);
   ASSERT_EQ(regions.layers.size(), 2u);
   ASSERT_EQ(regions.layers[0].regions.size(), 1u);
@@ -53,6 +55,14 @@ TEST(MorphRegionsFromGeometryTest, NearerPolygonIsInFrontAndInAnUpperLayer) {
     EXPECT_LT((front.a.outline[i] - a).norm(), 1e-9);
     EXPECT_LT((front.b.outline[i] - b).norm(), 1e-9);
   }
+  // So are the features.
+  ASSERT_EQ(front.features_a.size(), 1u);
+  ASSERT_EQ(front.features_b.size(), 1u);
+  Vec2 pa, qb;
+  ASSERT_TRUE(views[0].Project(feature_p, &pa));
+  ASSERT_TRUE(views[1].Project(feature_q, &qb));
+  EXPECT_LT((front.features_a[0].p - pa).norm(), 1e-9);
+  EXPECT_LT((front.features_b[0].q - qb).norm(), 1e-9);
 }
 
 TEST(MorphRegionsFromGeometryTest, PolygonsThatNeverOverlapShareALayer) {

@@ -41,6 +41,16 @@ std::vector<Vec3> Corners(const Rectangle& r) {
   return {r.corner, r.corner + r.edge_u, r.corner + r.edge_u + r.edge_v, r.corner + r.edge_v};
 }
 
+// The control features of a box face: its two mid-lines. A face turned away from the image plane
+// maps from A to B by a homography, which Beier–Neely warping with the boundary segments alone
+// follows only approximately (at 160x120 the mid-lines raise the morph by 1.5 dB; the diagonals
+// as well add 0.04 dB).
+std::vector<std::pair<Vec3, Vec3>> MidLines(const Rectangle& r) {
+  const Vec3 centre = r.corner + 0.5 * (r.edge_u + r.edge_v);
+  return {{centre - 0.5 * r.edge_u, centre + 0.5 * r.edge_u},
+          {centre - 0.5 * r.edge_v, centre + 0.5 * r.edge_v}};
+}
+
 // The camera at x with the given intrinsics, looking along +y with z up in the image.
 PinholeCamera CameraAtX(const Intrinsics& intrinsics, double x) {
   const Vec3 center(x, kCameraY, kCameraZ);
@@ -109,8 +119,9 @@ ImageU8 MorphTracedScene::OneViewOnlyMask(double t) const {
                          pixel.y() < options.height;
         const Vec3 to_point = hit.point - reference->center();
         const double distance = to_point.norm();
+        // Embree tests occlusion in single precision: stop 0.1 mm per metre short of the point.
         hidden = hidden ||
-                 scene.Occluded(reference->center(), to_point / distance, distance * (1 - 1e-7));
+                 scene.Occluded(reference->center(), to_point / distance, distance * (1 - 1e-4));
       }
       if (in_both_frames && hidden) mask.at(x, int(y)) = 255;
     }
@@ -152,7 +163,8 @@ MorphTracedScene MakeTracedMorphScene(const TracedMorphSceneOptions& options) {
     for (int f = 0; f < 6; ++f) {
       const Rectangle face = box->Face(f);
       if (face.normal().dot(view_a.center() - face.corner) > 0)
-        traced.polygons.push_back({fmt::format("{} face {}", name, f), Corners(face)});
+        traced.polygons.push_back(
+            {fmt::format("{} face {}", name, f), Corners(face), MidLines(face)});
     }
   }
   traced.polygons.push_back({"wall", Corners(wall)});

@@ -36,7 +36,8 @@ struct TracedMorphSceneOptions {
 struct MorphTracedScene {
   TracedMorphSceneOptions options;
   scene::Scene scene;
-  // The faces that camera A sees the front of (box faces and the wall), their corners in order.
+  // The faces that camera A sees the front of (box faces, with their mid-lines as features, and
+  // the wall), their corners in order.
   std::vector<ScenePolygon> polygons;
   ImageU8 a;
   ImageU8 b;
