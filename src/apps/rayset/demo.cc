@@ -169,10 +169,16 @@ std::vector<Stage> MakeStages(const DemoArgs& args) {
   stages.push_back(
       {"morph",
        "Layer-based morphing (4.3)",
-       "Two views of a scene with a visibility change; the in-between frame by the layer-based "
-       "morph, the feature-based morph and the cross-dissolve, against the true in-between view.",
-       {{"morph-eval", "-o", at("morph")}},
-       {{"morph", "morph", ".png", 12, 4, 240}}});
+       "Two views of a scene with a visibility change; the in-between frame (t = 0.5) by the "
+       "layer-based morph, the feature-based morph and the cross-dissolve, against the true "
+       "in-between view: first a scene drawn analytically, then a ray-traced one whose regions "
+       "are its faces projected into both views and ordered by depth (diff: |morph - truth| x 4; "
+       "a_layer: the layer images of A, hidden parts recovered).",
+       {{"morph-eval", "-o", at("morph")},
+        {"morph-eval", "--scene", "traced", "-o", at("morph/traced"), "--width",
+         args.quick ? "160" : "320"}},
+       {{"morph", "analytic scene", ".png", 12, 4, 240},
+        {"morph/traced", "ray-traced scene", ".png", 16, 4, 240}}});
 
   return stages;
 }
