@@ -239,12 +239,21 @@ void OccmRenderer::WarpColumns(const IntermediateGeometry& g, const DepthCode* d
     const DepthCode* codes = depth_codes + offset;
     const std::uint8_t* rgb = colors + offset * 3;
     auto depth_of = [&](int k) { return (levels - double(codes[k])) * depth_step; };
-    // Intermediate row coordinate of the point at height z and intermediate depth `zc`.
-    auto project = [&](double z, double zc) { return focal * (eye_z - z) / zc - y0; };
+    // Intermediate row coordinate of the point at height z and intermediate depth 1 / inverse.
+    auto project = [&](double z, double inverse) { return focal * (eye_z - z) * inverse - y0; };
+    // Each sample's intermediate depth and its inverse, once (the edges share them).
+    thread_local std::vector<double> depths, inverses;
+    depths.resize(rows);
+    inverses.resize(rows);
+    for (int k = 0; k < rows; ++k) {
+      if (codes[k] == 0) continue;
+      depths[k] = a + b * depth_of(k);
+      inverses[k] = 1 / depths[k];
+    }
     auto splat = [&](int k) {
       if (codes[k] == 0) return;
       const double t = depth_of(k);
-      const double zc = a + b * t;
+      const double zc = depths[k], inverse = inverses[k];
       // The edge shared with neighbour n (k ± 1): the 3D midpoint when they are one surface, or
       // when their separate edges would leave a gap (a step whose riser faces the viewer, the
       // grazing surface the horizontal rays sample sparsely); else the sample's own half row.
@@ -253,13 +262,13 @@ void OccmRenderer::WarpColumns(const IntermediateGeometry& g, const DepthCode* d
         bool joined;
       };
       auto edge = [&](int n, double own_z) {
-        const double own = project(own_z, zc);
+        const double own = project(own_z, inverse);
         if (n < 0 || n >= rows || codes[n] == 0) return Edge{own, false};
         const double tn = depth_of(n);
-        const double joined = project((heights[k] + heights[n]) / 2, zc + b * (tn - t) / 2);
+        const double joined = project((heights[k] + heights[n]) / 2, 2 / (zc + depths[n]));
         if (std::abs(tn - t) <= max_step) return Edge{joined, true};
         if (std::abs(tn - t) > max_riser) return Edge{own, false};
-        const double other = project(own_z, a + b * tn);
+        const double other = project(own_z, inverses[n]);
         const bool gap = n < k ? other < own : other > own;
         return gap ? Edge{joined, true} : Edge{own, false};
       };
@@ -270,7 +279,7 @@ void OccmRenderer::WarpColumns(const IntermediateGeometry& g, const DepthCode* d
       if (first >= end) return;
       // The colour runs linearly from the sample's own (at its projection) to the midpoint
       // colour of a joined edge, so that a magnified surface is interpolated, not stepped.
-      const double centre = project(heights[k], zc);
+      const double centre = project(heights[k], inverse);
       const std::uint8_t* own = rgb + 3 * k;
       const std::uint8_t* above = top.joined ? rgb + 3 * (k - 1) : own;
       const std::uint8_t* below = bottom.joined ? rgb + 3 * (k + 1) : own;
