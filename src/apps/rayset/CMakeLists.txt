@@ -8,6 +8,7 @@ add_executable(rayset
   info.cc
   lightfield.cc
   mosaic.cc
+  plenoptic_cli.cc
   morph.cc
   morph_eval.cc
   scene.cc

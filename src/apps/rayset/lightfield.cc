@@ -1,6 +1,6 @@
 // rayset lightfield: light slabs (3.2.3, 3.3.1) built from a ray-traced scene and rendered
 // backward, with the distortion and re-shading filters of 3.4.
-#include <array>
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -11,14 +11,13 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/rayset/cli_util.h"
+#include "apps/rayset/plenoptic_cli.h"
 #include "apps/rayset/subcommands.h"
 #include "rayset/core/error.h"
 #include "rayset/core/io/image_io.h"
-#include "rayset/core/io/transforms.h"
-#include "rayset/core/parallel.h"
 #include "rayset/core/progress.h"
-#include "rayset/edit/filter_spec.h"
-#include "rayset/raysets/rayset_file.h"
+#include "rayset/edit/image_warp.h"
+#include "rayset/raysets/perspective.h"
 #include "rayset/render/filter_gallery.h"
 #include "rayset/render/light_slab_layout.h"
 #include "rayset/render/light_slab_renderer.h"
@@ -29,41 +28,23 @@ namespace rayset::cli {
 namespace {
 
 struct BuildArgs {
-  std::string scene = "default";
-  std::string output;
-  std::string mesh_up = "y";
+  SceneBuildArgs scene;
   int uv_samples = 16;
   int st_samples = 128;
   double uv_size_m = 0.5;
   double st_size_m = 3;
   double distance_m = 0;
   bool normals = false;
-  bool no_shadows = false;
-  int threads = 0;
 };
 
 struct RenderArgs {
-  std::string slab;
-  std::string cameras;
-  std::string output_dir;
-  std::string size = "640x480";
+  ViewArgs views;
+  EditArgs edits;
   std::string interpolation = "quadrilinear";
-  std::vector<std::string> filters;
-  std::vector<std::string> reshades;
   double focal_depth_m = 0;
   double aperture = 1;
   bool gallery = false;
-  int threads = 0;
 };
-
-std::array<int, 2> ParseSize(const std::string& text) {
-  int a = 0, b = 0;
-  char x = 0, rest = 0;
-  const int n = std::sscanf(text.c_str(), "%d%c%d%c", &a, &x, &b, &rest);
-  CheckInput(n == 3 && (x == 'x' || x == 'X') && a > 0 && b > 0,
-             "--size '{}' must look like 640x480 (two positive integers)", text);
-  return {a, b};
-}
 
 // The store with only the named channels (the sampler traces them all).
 AttributeStore KeepChannels(const AttributeStore& all, const std::vector<std::string>& names) {
@@ -76,12 +57,7 @@ AttributeStore KeepChannels(const AttributeStore& all, const std::vector<std::st
 }
 
 void RunBuild(const BuildArgs& args) {
-  CheckInput(args.mesh_up.size() == 1, "--mesh-up '{}' must be x, y or z", args.mesh_up);
-  std::vector<std::string> inputs;
-  if (args.scene != "default" && !args.scene.empty()) inputs.push_back(args.scene);
-  CheckNotAnInput(args.output, inputs);
-  SetNumThreads(args.threads);
-  const scene::SceneSetup setup = scene::LoadScene(args.scene, args.mesh_up[0]);
+  const scene::SceneSetup setup = LoadBuildScene(args.scene);
 
   LightSlabLayout layout;
   layout.focal_center = setup.view_target;
@@ -93,79 +69,45 @@ void RunBuild(const BuildArgs& args) {
   const raysets::LightSlab slab = MakeLightSlab(layout);
 
   scene::ShadingOptions shading;
-  shading.shadows = !args.no_shadows;
+  shading.shadows = !args.scene.no_shadows;
   std::vector<std::string> channels = {channel::kColor, channel::kDepth};
   if (args.normals) channels.push_back(channel::kNormal);
   const AttributeStore attributes =
       KeepChannels(scene::SampleRayset(setup.scene, slab, shading, "lightfield build"), channels);
-  raysets::WriteRaysetFile(args.output, slab, attributes);
+  raysets::WriteRaysetFile(args.scene.output, slab, attributes);
   std::printf(
       "%s: %dx%d cameras over %.3g m x %dx%d samples over %.3g m, %.3g m apart, of the %s "
       "(%s)\n",
-      args.output.c_str(), args.uv_samples, args.uv_samples, args.uv_size_m, args.st_samples,
+      args.scene.output.c_str(), args.uv_samples, args.uv_samples, args.uv_size_m, args.st_samples,
       args.st_samples, args.st_size_m, layout.distance_m, setup.description.c_str(),
       fmt::format("{}", fmt::join(channels, ", ")).c_str());
 }
 
-// Reads the slab file; InputError unless it holds a light slab.
-raysets::RaysetFile ReadSlab(const std::string& path) {
-  raysets::RaysetFile file = raysets::ReadRaysetFile(path);
-  CheckInput(dynamic_cast<const raysets::LightSlab*>(file.rayset.get()) != nullptr,
-             "{}: holds a '{}' rayset, not a light slab", path, file.rayset->type());
-  return file;
-}
-
 void RunRender(const RenderArgs& args) {
   // Everything that can be checked before the (large) slab is read.
-  std::vector<edit::FilterSpec> filter_specs, reshade_specs;
-  for (const std::string& text : args.filters) {
-    filter_specs.push_back(edit::ParseFilterSpec(text));
-    edit::CheckDistortionFilterSpec(filter_specs.back());
-  }
-  for (const std::string& text : args.reshades) {
-    reshade_specs.push_back(edit::ParseFilterSpec(text));
-    edit::CheckReshadingFilterSpec(reshade_specs.back());
-  }
+  const Edits edits(args.edits);
   const SlabInterpolation interpolation = ParseSlabInterpolation(args.interpolation);
-  const auto [width, height] = ParseSize(args.size);
+  const auto [width, height] = ParseViewSize(args.views.size);
   DrlfOptions drlf;
   if (args.focal_depth_m > 0) {
     drlf.focal_depth = args.focal_depth_m;
     drlf.aperture = args.aperture;
     drlf.Check();
   }
-  std::vector<std::string> inputs = {args.slab};
-  if (!args.cameras.empty()) inputs.push_back(args.cameras);
-  PrepareOutputDir(args.output_dir, inputs);
-  SetNumThreads(args.threads);
+  const std::vector<std::string> inputs = PrepareViews(args.views);
+  const std::string& path = args.views.input;
 
-  raysets::RaysetFile file = ReadSlab(args.slab);
+  raysets::RaysetFile file = ReadRaysetFileOf<raysets::LightSlab>(path, "a light slab");
   const auto& slab = static_cast<const raysets::LightSlab&>(*file.rayset);
-  std::vector<edit::ReshadingFilterPtr> reshading;
-  for (const edit::FilterSpec& spec : reshade_specs)
-    reshading.push_back(edit::MakeReshadingFilter(spec, slab.lattice()));
-  edit::ApplyReshading(reshading, slab, file.attributes);
-  std::vector<edit::DistortionFilterPtr> filters;
-  for (const edit::FilterSpec& spec : filter_specs)
-    filters.push_back(edit::MakeDistortionFilter(spec, slab.lattice()));
-
   LightSlabRenderOptions options;
   options.interpolation = interpolation;
-  if (!filters.empty()) options.filter = std::make_shared<edit::ComposedFilter>(filters);
+  options.filter = edits.Apply(slab, &file.attributes);
   const LightSlabRenderer renderer(slab, file.attributes);
   file.attributes = AttributeStore();  // the renderer holds its own copy
   CheckInput(interpolation != SlabInterpolation::kDepthCorrected || renderer.has_depth(),
-             "{}: --interpolation depth needs a slab with depth", args.slab);
-
-  std::vector<PinholeCamera> cameras;
-  const PinholeCamera centre = SlabCentreCamera(slab, width, height);
-  if (args.cameras.empty()) {
-    cameras.push_back(centre);
-  } else {
-    const CameraSet set = ReadTransforms(args.cameras, &centre.intrinsics());
-    CheckInput(!set.frames.empty(), "{}: no frames", args.cameras);
-    for (const CameraFrame& frame : set.frames) cameras.push_back(frame.camera);
-  }
+             "{}: --interpolation depth needs a slab with depth", path);
+  const std::vector<PinholeCamera> cameras =
+      ReadViewCameras(args.views, SlabCentreCamera(slab, width, height));
 
   Progress progress("lightfield render", std::int64_t(cameras.size()));
   for (std::size_t i = 0; i < cameras.size(); ++i) {
@@ -175,24 +117,59 @@ void RunRender(const RenderArgs& args) {
     CheckInput(image.covered_pixels > 0,
                "camera {} sees nothing of the light slab in {}: its rays miss the sampled "
                "planes",
-               i, args.slab);
-    const std::string png = JoinPath(args.output_dir, fmt::format("{:04d}.png", i));
-    CheckNotAnInput(png, inputs);
-    WriteImage(png, LinearToSrgb8(image.color));
+               i, path);
+    WriteImage(ViewPath(args.views, i, inputs), LinearToSrgb8(image.color));
     progress.Advance();
   }
   if (args.gallery) {
-    const std::string png = JoinPath(args.output_dir, "gallery.png");
+    const std::string png = JoinPath(args.views.output_dir, "gallery.png");
     CheckNotAnInput(png, inputs);
     LightSlabRenderOptions base = options;
     WriteImage(png, ComposeGallery(RenderFilterGallery(renderer, cameras.front(),
                                                        DefaultGalleryFilters(), base)));
   }
   std::printf(
-      "%s: %zu view%s of %s (%s%s%s)%s\n", args.output_dir.c_str(), cameras.size(),
-      cameras.size() == 1 ? "" : "s", args.slab.c_str(),
-      args.focal_depth_m > 0 ? "drlf" : ToString(interpolation), filters.empty() ? "" : ", filter ",
+      "%s: %zu view%s of %s (%s%s%s)%s\n", args.views.output_dir.c_str(), cameras.size(),
+      cameras.size() == 1 ? "" : "s", path.c_str(),
+      args.focal_depth_m > 0 ? "drlf" : ToString(interpolation), options.filter ? ", filter " : "",
       options.filter ? options.filter->name().c_str() : "", args.gallery ? ", gallery.png" : "");
+}
+
+struct ImageArgs {
+  std::string input;
+  std::string output;
+  EditArgs edits;
+};
+
+// An image file edited as a 2D rayset (3.4): the perspective image of its pixel centres,
+// re-shaded, then rendered backward through the distortion filters (Eq. 3-12's warp among
+// them).
+void RunImage(const ImageArgs& args) {
+  const Edits edits(args.edits);
+  CheckNotAnInput(args.output, {args.input});
+  const ImageF linear = Srgb8ToLinear(ReadImageRgb(args.input));
+  const int w = linear.width(), h = linear.height();
+  Intrinsics intrinsics;
+  intrinsics.width = w;
+  intrinsics.height = h;
+  intrinsics.fx = intrinsics.fy = w;
+  intrinsics.cx = 0.5 * w;
+  intrinsics.cy = 0.5 * h;
+  const raysets::PerspectiveImage image =
+      raysets::PerspectiveImage::FromCamera(PinholeCamera(intrinsics, Isometry3::Identity()));
+  // The lattice's order is the image's: x fastest.
+  AttributeStore store(image.lattice().size());
+  AttributeChannel& color = store.Add(channel::kColor, 3);
+  for (int y = 0; y < h; ++y)
+    std::copy(linear.row(y), linear.row(y) + 3 * w, color.at(std::int64_t(y) * w));
+  const edit::DistortionFilterPtr filter = edits.Apply(image, &store);
+  ImageF edited(w, h, 3);
+  for (int y = 0; y < h; ++y)
+    std::copy(color.at(std::int64_t(y) * w), color.at(std::int64_t(y + 1) * w), edited.row(y));
+  WriteImage(args.output,
+             LinearToSrgb8(filter ? edit::RenderFilteredImage(edited, *filter) : edited));
+  std::printf("%s: %dx%d image %s%s%s\n", args.output.c_str(), w, h, args.input.c_str(),
+              filter ? ", filter " : "", filter ? filter->name().c_str() : "");
 }
 
 }  // namespace
@@ -205,11 +182,7 @@ void AddLightfield(CLI::App& app) {
   auto build = std::make_shared<BuildArgs>();
   CLI::App* build_cmd = lightfield->add_subcommand(
       "build", "Sample a light slab (uv camera plane x st focal plane) from a ray-traced scene");
-  build_cmd
-      ->add_option("SCENE", build->scene,
-                   "'default' (the built-in scene), a mesh (.ply, .obj, ...) or a .json")
-      ->capture_default_str();
-  build_cmd->add_option("-o,--output", build->output, "Output slab file (.slab)")->required();
+  AddSceneBuildOptions(build_cmd, &build->scene, "Output slab file (.slab)");
   build_cmd->add_option("--uv-samples", build->uv_samples, "Cameras per side of the uv plane")
       ->capture_default_str();
   build_cmd->add_option("--st-samples", build->st_samples, "Samples per side of the st plane")
@@ -223,39 +196,18 @@ void AddLightfield(CLI::App& app) {
                    "Distance between the planes (m; 0: the scene's view distance)")
       ->capture_default_str();
   build_cmd->add_flag("--normals", build->normals, "Also store normals (for relighting)");
-  build_cmd->add_option("--mesh-up", build->mesh_up, "Up axis of a mesh file: x, y or z")
-      ->check(CLI::IsMember({"x", "y", "z"}))
-      ->capture_default_str();
-  build_cmd->add_flag("--no-shadows", build->no_shadows, "Do not trace shadow rays");
-  build_cmd->add_option("--threads", build->threads, "Worker threads (0: one per core)");
   build_cmd->callback([build] { RunBuild(*build); });
 
   auto render = std::make_shared<RenderArgs>();
   CLI::App* render_cmd = lightfield->add_subcommand(
       "render", "Render views of a light slab: DIR/0000.png, 0001.png ... one per camera");
-  render_cmd->add_option("SLAB", render->slab, "Light slab file (from lightfield build)")
-      ->required();
-  render_cmd->add_option("--cameras", render->cameras,
-                         "Cameras (transforms.json; default: one at the slab's centre)");
-  render_cmd->add_option("-o,--output", render->output_dir, "Output folder")->required();
-  render_cmd->add_option("--size", render->size, "Size WxH of the default camera")
-      ->capture_default_str();
+  AddViewOptions(render_cmd, &render->views, "Light slab file (from lightfield build)", "640x480",
+                 "at the slab's centre");
   render_cmd
       ->add_option("--interpolation", render->interpolation,
                    "nearest, bilinear-st, quadrilinear or depth (lumigraph-style)")
       ->capture_default_str();
-  render_cmd
-      ->add_option("--filter", render->filters,
-                   "Distortion filter NAME[:k=..,lambda=..] (random, wide-angle, ripple-h, "
-                   "ripple-v, ripple-circular); repeat to compose, in order")
-      ->take_all()
-      ->expected(1);
-  render_cmd
-      ->add_option("--reshade", render->reshades,
-                   "Re-shading filter NAME[:key=value,..] (gamma, brightness-contrast, "
-                   "color-matrix, lut, paint, cut, relight); repeat to apply in order")
-      ->take_all()
-      ->expected(1);
+  AddEditOptions(render_cmd, &render->edits);
   render_cmd->add_option("--focal-depth", render->focal_depth_m,
                          "Dynamically reparameterised rendering focused this far from the uv "
                          "plane (m; 0: off)");
@@ -266,8 +218,17 @@ void AddLightfield(CLI::App& app) {
   render_cmd->add_flag("--gallery", render->gallery,
                        "Also write gallery.png: the first camera plain and under each filter "
                        "(Fig. 3-12)");
-  render_cmd->add_option("--threads", render->threads, "Worker threads (0: one per core)");
   render_cmd->callback([render] { RunRender(*render); });
+
+  auto image = std::make_shared<ImageArgs>();
+  CLI::App* image_cmd = lightfield->add_subcommand(
+      "image",
+      "Edit an image file as a 2D rayset: --reshade, then --filter (random, ripple-h, "
+      "ripple-circular, warp: Eq. 3-12's velocity field on a grid)");
+  image_cmd->add_option("IMAGE", image->input, "Image file (.png, .jpg, ...)")->required();
+  image_cmd->add_option("-o,--output", image->output, "Output image (.png)")->required();
+  AddEditOptions(image_cmd, &image->edits);
+  image_cmd->callback([image] { RunImage(*image); });
 }
 
 }  // namespace rayset::cli

@@ -93,6 +93,31 @@ TEST(LightfieldCliTest, RendersTheCamerasOfACamsFile) {
   EXPECT_EQ(ReadImageRgb(dir + "/out/0001.png").width(), 32);
 }
 
+// Eq. 3-12 from the command line: a warp whose velocity is a constant 4 px to the right shows
+// each pixel's neighbour 4 columns right (the rendered view as the image file).
+TEST(LightfieldCliTest, ImageWarpsAnImageFileByItsVelocityField) {
+  const std::string dir = FreshTempDir("lightfield_image");
+  ASSERT_EQ(
+      RunRayset("lightfield render " + SmallSlab() + " -o " + dir + "/v --size 40x30").exit_code,
+      0);
+  const std::string view = dir + "/v/0000.png";
+  const CommandResult warp = RunRayset("lightfield image " + view + " -o " + dir +
+                                       "/w.png --filter \"warp:grid=2 2,dx=4 4 4 4,dy=0 0 0 0\"");
+  ASSERT_EQ(warp.exit_code, 0) << warp.output;
+  const ImageU8 a = ReadImageRgb(view), b = ReadImageRgb(dir + "/w.png");
+  ASSERT_EQ(b.width(), 40);
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x + 4 < 40; ++x)
+      for (int k = 0; k < 3; ++k) ASSERT_NEAR(b.at(x, y, k), a.at(x + 4, y, k), 1) << x << "," << y;
+  ExpectOneLineError(RunRayset("lightfield image " + view + " -o " + dir +
+                               "/x.png --filter \"warp:grid=2 2,dx=1 1 1,dy=0 0 0 0\""),
+                     "dx needs 4 numbers");
+  ExpectOneLineError(
+      RunRayset("lightfield image " + view + " -o " + dir + "/x.png --filter wide-angle"),
+      "does not apply to a 2D rayset");
+  ExpectOneLineError(RunRayset("lightfield image " + view + " -o " + view), "input");
+}
+
 TEST(LightfieldCliTest, BadInputGivesOneLine) {
   const std::string dir = FreshTempDir("lightfield_bad");
   ExpectOneLineError(

@@ -1,23 +1,18 @@
 // rayset mosaic: concentric mosaics (Shum and He; Eq. 3-11) built from a ray-traced scene and
 // rendered by the backward column lookup for viewpoints inside the circle (3.3.1).
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
-#include "apps/rayset/cli_util.h"
+#include "apps/rayset/plenoptic_cli.h"
 #include "apps/rayset/subcommands.h"
 #include "rayset/core/error.h"
 #include "rayset/core/io/image_io.h"
-#include "rayset/core/io/transforms.h"
-#include "rayset/core/parallel.h"
 #include "rayset/core/progress.h"
-#include "rayset/raysets/rayset_file.h"
 #include "rayset/render/concentric_mosaic_renderer.h"
 #include "rayset/scene/rayset_sampler.h"
 #include "rayset/scene/scene_loader.h"
@@ -26,35 +21,23 @@ namespace rayset::cli {
 namespace {
 
 struct BuildArgs {
-  std::string scene = "default";
-  std::string output;
-  std::string mesh_up = "y";
+  SceneBuildArgs scene;
   double radius_m = 0.5;
-  int radial_samples = 64;
+  int radial_samples = 65;
   int angular_samples = 1440;
   int vertical_samples = 240;
   double fov_deg = 50;
-  bool no_shadows = false;
-  int threads = 0;
 };
 
 struct RenderArgs {
-  std::string mosaic;
-  std::string cameras;
-  std::string output_dir;
-  std::string size = "480x360";
+  ViewArgs views;
+  EditArgs edits;
   double assumed_depth_m = 0;
   bool nearest = false;
-  int threads = 0;
 };
 
 void RunBuild(const BuildArgs& args) {
-  CheckInput(args.mesh_up.size() == 1, "--mesh-up '{}' must be x, y or z", args.mesh_up);
-  std::vector<std::string> inputs;
-  if (args.scene != "default" && !args.scene.empty()) inputs.push_back(args.scene);
-  CheckNotAnInput(args.output, inputs);
-  SetNumThreads(args.threads);
-  const scene::SceneSetup setup = scene::LoadScene(args.scene, args.mesh_up[0]);
+  const scene::SceneSetup setup = LoadBuildScene(args.scene);
 
   // The circles stand in front of the scene (the module's cameras look along +y), a quarter of
   // the view distance short of the cameras' plane, at the view target's height.
@@ -67,40 +50,40 @@ void RunBuild(const BuildArgs& args) {
   layout.vertical_fov_deg = args.fov_deg;
   const raysets::ConcentricMosaic mosaic = MakeConcentricMosaic(layout);
   scene::ShadingOptions shading;
-  shading.shadows = !args.no_shadows;
+  shading.shadows = !args.scene.no_shadows;
   AttributeStore all = scene::SampleRayset(setup.scene, mosaic, shading, "mosaic build");
   AttributeStore colour(all.num_samples());
   colour.Add(channel::kColor, 3).values = std::move(all.Get(channel::kColor).values);
-  raysets::WriteRaysetFile(args.output, mosaic, colour);
+  raysets::WriteRaysetFile(args.scene.output, mosaic, colour);
   std::printf(
       "%s: concentric mosaics of the %s, radius %.3g m about (%.3g, %.3g, %.3g), %d x %d "
       "x %d samples\n",
-      args.output.c_str(), setup.description.c_str(), args.radius_m, layout.center.x(),
+      args.scene.output.c_str(), setup.description.c_str(), args.radius_m, layout.center.x(),
       layout.center.y(), layout.center.z(), args.radial_samples, args.angular_samples,
       args.vertical_samples);
 }
 
 void RunRender(const RenderArgs& args) {
-  int width = 0, height = 0;
-  char x = 0, rest = 0;
-  CheckInput(std::sscanf(args.size.c_str(), "%d%c%d%c", &width, &x, &height, &rest) == 3 &&
-                 (x == 'x' || x == 'X') && width > 0 && height > 0,
-             "--size '{}' must look like 480x360 (two positive integers)", args.size);
+  // Everything that can be checked before the mosaics are read.
+  const Edits edits(args.edits);
+  const auto [width, height] = ParseViewSize(args.views.size);
   CheckInput(args.assumed_depth_m >= 0, "--assumed-depth {} must be >= 0", args.assumed_depth_m);
-  std::vector<std::string> inputs = {args.mosaic};
-  if (!args.cameras.empty()) inputs.push_back(args.cameras);
-  PrepareOutputDir(args.output_dir, inputs);
-  SetNumThreads(args.threads);
+  const std::vector<std::string> inputs = PrepareViews(args.views);
+  const std::string& path = args.views.input;
 
-  raysets::RaysetFile file = raysets::ReadRaysetFile(args.mosaic);
-  const auto* mosaic = dynamic_cast<const raysets::ConcentricMosaic*>(file.rayset.get());
-  CheckInput(mosaic != nullptr, "{}: holds a '{}' rayset, not concentric mosaics", args.mosaic,
-             file.rayset->type());
+  raysets::RaysetFile file =
+      ReadRaysetFileOf<raysets::ConcentricMosaic>(path, "concentric mosaics");
+  const auto* mosaic = static_cast<const raysets::ConcentricMosaic*>(file.rayset.get());
+  MosaicRenderOptions options;
+  options.nearest = args.nearest;
+  if (args.assumed_depth_m > 0) options.assumed_depth_m = args.assumed_depth_m;
+  options.filter = edits.Apply(*mosaic, &file.attributes);
   const ConcentricMosaicRenderer renderer(*mosaic, file.attributes);
   file.attributes = AttributeStore();
   const LatticeAxis& r_axis = mosaic->lattice().axis(0);
-  const double radius = std::max(std::abs(r_axis.first), std::abs(r_axis.Value(r_axis.count - 1))) +
-                        0.5 * std::abs(r_axis.step);
+  const double radius =
+      mosaic->RadiusOf(std::max(std::abs(r_axis.first), std::abs(r_axis.Value(r_axis.count - 1))) +
+                       0.5 * std::abs(r_axis.step));
 
   // The default camera: at the centre, looking along +y, level, with the slit's vertical field
   // of view.
@@ -112,19 +95,11 @@ void RunRender(const RenderArgs& args) {
   intrinsics.fx = intrinsics.fy = 0.5 * height * mosaic->focal() / half_v;
   intrinsics.cx = 0.5 * width;
   intrinsics.cy = 0.5 * height;
-  std::vector<PinholeCamera> cameras;
-  if (args.cameras.empty()) {
-    cameras.emplace_back(intrinsics,
-                         LookAt(mosaic->center(), mosaic->center() + Vec3::UnitY(), Vec3::UnitZ()));
-  } else {
-    const CameraSet set = ReadTransforms(args.cameras, &intrinsics);
-    CheckInput(!set.frames.empty(), "{}: no frames", args.cameras);
-    for (const CameraFrame& frame : set.frames) cameras.push_back(frame.camera);
-  }
+  const std::vector<PinholeCamera> cameras = ReadViewCameras(
+      args.views,
+      PinholeCamera(intrinsics,
+                    LookAt(mosaic->center(), mosaic->center() + Vec3::UnitY(), Vec3::UnitZ())));
 
-  MosaicRenderOptions options;
-  options.nearest = args.nearest;
-  if (args.assumed_depth_m > 0) options.assumed_depth_m = args.assumed_depth_m;
   Progress progress("mosaic render", std::int64_t(cameras.size()));
   for (std::size_t i = 0; i < cameras.size(); ++i) {
     const Vec3 offset = cameras[i].center() - mosaic->center();
@@ -134,14 +109,13 @@ void RunRender(const RenderArgs& args) {
                "{:.3g} m)",
                i, distance, radius);
     const BackwardRendering image = renderer.Render(cameras[i], options);
-    const std::string png = JoinPath(args.output_dir, fmt::format("{:04d}.png", i));
-    CheckNotAnInput(png, inputs);
-    WriteImage(png, LinearToSrgb8(image.color));
+    WriteImage(ViewPath(args.views, i, inputs), LinearToSrgb8(image.color));
     progress.Advance();
   }
-  std::printf("%s: %zu view%s of %s (%s)\n", args.output_dir.c_str(), cameras.size(),
-              cameras.size() == 1 ? "" : "s", args.mosaic.c_str(),
-              options.nearest ? "nearest" : "trilinear");
+  std::printf("%s: %zu view%s of %s (%s%s%s)\n", args.views.output_dir.c_str(), cameras.size(),
+              cameras.size() == 1 ? "" : "s", path.c_str(),
+              options.nearest ? "nearest" : "trilinear", options.filter ? ", filter " : "",
+              options.filter ? options.filter->name().c_str() : "");
 }
 
 }  // namespace
@@ -154,14 +128,12 @@ void AddMosaic(CLI::App& app) {
   auto build = std::make_shared<BuildArgs>();
   CLI::App* build_cmd =
       mosaic->add_subcommand("build", "Sample concentric mosaics from a ray-traced scene");
-  build_cmd
-      ->add_option("SCENE", build->scene,
-                   "'default' (the built-in scene), a mesh (.ply, .obj, ...) or a .json")
-      ->capture_default_str();
-  build_cmd->add_option("-o,--output", build->output, "Output file (.cmos)")->required();
+  AddSceneBuildOptions(build_cmd, &build->scene, "Output file (.cmos)");
   build_cmd->add_option("--radius", build->radius_m, "Radius of the largest circle (m)")
       ->capture_default_str();
-  build_cmd->add_option("--radial-samples", build->radial_samples, "Circles across [-R, R]")
+  build_cmd
+      ->add_option("--radial-samples", build->radial_samples,
+                   "Circles across [-R, R], radii R sqrt(k/n)")
       ->capture_default_str();
   build_cmd->add_option("--angular-samples", build->angular_samples, "Columns per turn")
       ->capture_default_str();
@@ -169,26 +141,17 @@ void AddMosaic(CLI::App& app) {
       ->capture_default_str();
   build_cmd->add_option("--fov", build->fov_deg, "Vertical field of view (degrees)")
       ->capture_default_str();
-  build_cmd->add_option("--mesh-up", build->mesh_up, "Up axis of a mesh file: x, y or z")
-      ->check(CLI::IsMember({"x", "y", "z"}))
-      ->capture_default_str();
-  build_cmd->add_flag("--no-shadows", build->no_shadows, "Do not trace shadow rays");
-  build_cmd->add_option("--threads", build->threads, "Worker threads (0: one per core)");
   build_cmd->callback([build] { RunBuild(*build); });
 
   auto render = std::make_shared<RenderArgs>();
   CLI::App* render_cmd = mosaic->add_subcommand(
       "render", "Render views inside the circle: DIR/0000.png, 0001.png ... one per camera");
-  render_cmd->add_option("MOSAIC", render->mosaic, "Mosaic file (from mosaic build)")->required();
-  render_cmd->add_option("--cameras", render->cameras,
-                         "Cameras (transforms.json; default: one at the centre looking +y)");
-  render_cmd->add_option("-o,--output", render->output_dir, "Output folder")->required();
-  render_cmd->add_option("--size", render->size, "Size WxH of the default camera")
-      ->capture_default_str();
+  AddViewOptions(render_cmd, &render->views, "Mosaic file (from mosaic build)", "480x360",
+                 "at the centre looking +y");
+  AddEditOptions(render_cmd, &render->edits);
   render_cmd->add_option("--assumed-depth", render->assumed_depth_m,
                          "Constant-depth correction of the vertical distortion (m; 0: off)");
   render_cmd->add_flag("--nearest", render->nearest, "Nearest sample instead of trilinear");
-  render_cmd->add_option("--threads", render->threads, "Worker threads (0: one per core)");
   render_cmd->callback([render] { RunRender(*render); });
 }
 

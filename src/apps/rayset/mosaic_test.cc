@@ -54,6 +54,32 @@ TEST(MosaicCliTest, BuildsAndRendersInsideTheCircle) {
   ExpectOneLineError(RunRayset("mosaic build -o " + dir + "/x.cmos --radius -1"), "radius");
 }
 
+// The edits of 3.4 apply to concentric mosaics as to light slabs: ripple-h ripples the columns
+// by height, gamma re-shades; a light slab's filter does not apply.
+TEST(MosaicCliTest, RendersThroughDistortionAndReshadingFilters) {
+  const std::string dir = FreshTempDir("mosaic_filters");
+  const std::string file = dir + "/small.cmos";
+  ASSERT_EQ(RunRayset("mosaic build -o " + file +
+                      " --radial-samples 9 --angular-samples 180 --vertical-samples 24")
+                .exit_code,
+            0);
+  const std::string render = "mosaic render " + file + " --size 32x24 -o " + dir;
+  ASSERT_EQ(RunRayset(render + "/plain").exit_code, 0);
+  const CommandResult edited =
+      RunRayset(render + "/edited --filter ripple-h:k=0.2,lambda=2 --reshade gamma");
+  ASSERT_EQ(edited.exit_code, 0) << edited.output;
+  EXPECT_NE(edited.output.find("filter ripple-h"), std::string::npos) << edited.output;
+  const ImageU8 a = ReadImageRgb(dir + "/plain/0000.png");
+  const ImageU8 b = ReadImageRgb(dir + "/edited/0000.png");
+  int differ = 0;
+  for (int y = 0; y < 24; ++y)
+    for (int x = 0; x < 32; ++x) differ += a.at(x, y, 1) != b.at(x, y, 1);
+  EXPECT_GT(differ, 32 * 24 / 2);
+  ExpectOneLineError(RunRayset(render + "/bad --filter wide-angle"),
+                     "does not apply to a 3D rayset");
+  ExpectOneLineError(RunRayset(render + "/bad --reshade sepia"), "unknown re-shading filter");
+}
+
 TEST(MosaicCliTest, RefusesALightSlab) {
   const std::string dir = FreshTempDir("mosaic_slab");
   ASSERT_EQ(

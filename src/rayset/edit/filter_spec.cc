@@ -9,6 +9,7 @@
 #include <fmt/ranges.h>
 
 #include "rayset/core/error.h"
+#include "rayset/edit/image_warp.h"
 #include "rayset/edit/light_slab_filters.h"
 #include "rayset/edit/local_reshading.h"
 
@@ -96,7 +97,8 @@ const std::vector<std::pair<std::string, Keys>>& DistortionTable() {
       {"wide-angle", {"k"}},
       {"ripple-h", {"k", "lambda"}},
       {"ripple-v", {"k", "lambda"}},
-      {"ripple-circular", {"k", "lambda"}}};
+      {"ripple-circular", {"k", "lambda"}},
+      {"warp", {"grid", "dx", "dy"}}};
   return table;
 }
 
@@ -150,6 +152,32 @@ ParamRegion RegionFrom(const FilterSpec& spec, const SpecReader& reader, const L
   return region;
 }
 
+// Eq. 3-12's velocity field F sampled on a grid of nx × ny nodes spanning the lattice (corner
+// nodes on the corner samples), dx and dy row by row; bilinear between the nodes.
+ImageWarpFilter WarpFromSpec(const FilterSpec& spec, const SpecReader& reader,
+                             const Lattice& lattice) {
+  for (const char* key : {"grid", "dx", "dy"}) reader.Require(key);
+  const std::vector<double> grid = reader.Numbers("grid", 2);
+  const bool whole = grid[0] == std::floor(grid[0]) && grid[1] == std::floor(grid[1]);
+  CheckInput(whole && grid[0] >= 2 && grid[1] >= 2 && grid[0] * grid[1] <= 1e6,
+             "filter '{}': grid must be two whole numbers >= 2", spec.text);
+  const int nx = int(grid[0]), ny = int(grid[1]);
+  const std::vector<double> dx = reader.Numbers("dx", std::size_t(nx) * ny);
+  const std::vector<double> dy = reader.Numbers("dy", std::size_t(nx) * ny);
+  ImageF field(nx, ny, 2);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      field.at(i, j, 0) = float(dx[std::size_t(j) * nx + i]);
+      field.at(i, j, 1) = float(dy[std::size_t(j) * nx + i]);
+    }
+  const auto node_axis = [](const LatticeAxis& axis, int nodes) {
+    return LatticeAxis{axis.name, nodes, axis.first,
+                       Span(axis) / (nodes - 1) * (axis.step < 0 ? -1 : 1)};
+  };
+  return ImageWarpFilter::FromSampledField(field, node_axis(lattice.axis(0), nx),
+                                           node_axis(lattice.axis(1), ny));
+}
+
 }  // namespace
 
 FilterSpec ParseFilterSpec(const std::string& text) {
@@ -201,12 +229,22 @@ DistortionFilterPtr MakeDistortionFilter(const FilterSpec& spec, const Lattice& 
     return std::make_shared<RandomFilter>(reader.Number("k", 2 * MeanStep(lattice)),
                                           std::uint64_t(seed));
   }
-  CheckInput(slab || (dimension == 2 && name != "wide-angle" && name != "ripple-v"),
+  if (name == "warp") {
+    CheckInput(dimension == 2, "filter 'warp' does not apply to a {}D rayset (it warps an image)",
+               dimension);
+    return std::make_shared<ImageWarpFilter>(WarpFromSpec(spec, reader, lattice));
+  }
+  // A 3D rayset's axes are (r, α, v) (concentric mosaics): its columns ripple in α by the
+  // height v; a circle in (α, v) would mix radians with pixels.
+  const bool mosaic = dimension == 3 && name == "ripple-h";
+  CheckInput(slab || mosaic || (dimension == 2 && name != "wide-angle" && name != "ripple-v"),
              "filter '{}' does not apply to a {}D rayset ({})", name, dimension,
              name == "wide-angle" || name == "ripple-v" ? "it needs a light slab's camera plane"
-                                                        : "it needs a light slab or a 2D rayset");
-  // The image-plane axes: (s, t) of a slab, the two axes of a 2D rayset.
-  const int a = slab ? kSlabS : 0, b = slab ? kSlabT : 1;
+             : name == "ripple-h" ? "it needs a light slab, concentric mosaics or a 2D rayset"
+                                  : "it needs a light slab or a 2D rayset");
+  // The image-plane axes: (s, t) of a slab, (α, v) of concentric mosaics, the two axes of a
+  // 2D rayset.
+  const int a = slab ? kSlabS : mosaic ? 1 : 0, b = slab ? kSlabT : mosaic ? 2 : 1;
   const LatticeAxis &axis_a = lattice.axis(a), &axis_b = lattice.axis(b);
   if (name == "wide-angle")
     return std::make_shared<WideObjectAngleFilter>(

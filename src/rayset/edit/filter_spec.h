@@ -30,10 +30,15 @@ FilterSpec ParseFilterSpec(const std::string& text);
 //   ripple-v         k, lambda  Eq. 3-16 (4D only)    default k: span(v) / 4, lambda as ripple-h
 //   ripple-circular  k, lambda  Eq. 3-17              default k: span(s) / 100,
 //                                                     lambda: span(s) / 16π (eight periods)
+//   warp             grid, dx, dy  Eq. 3-12 (2D only) the velocity field F on a grid of
+//                                                     "NX NY" nodes spanning the lattice, dx
+//                                                     and dy NX·NY numbers each, row by row
+//                                                     (required; bilinear between nodes)
 // span(a) is the extent of the lattice's axis a. On a light slab the axes are (u, v, s, t); on
 // a 2D rayset (an image) ripple-h and ripple-circular act on its two axes as on (s, t), and the
-// circular ripple is centred on the middle of the lattice in both cases. Other dimensions
-// take the random filter only.
+// circular ripple is centred on the middle of the lattice in both cases. On a 3D rayset
+// (r, α, v), concentric mosaics, ripple-h acts on (α, v). Other dimensions take the random
+// filter only.
 const std::vector<std::string>& DistortionFilterNames();
 // Throws InputError for an unknown name or parameter key, listing the known ones.
 void CheckDistortionFilterSpec(const FilterSpec& spec);

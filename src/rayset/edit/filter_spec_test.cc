@@ -112,9 +112,42 @@ TEST(MakeDistortionFilterTest, TwoDimensionalRaysetsTakeTheImageFilters) {
       MessageOf([&] { MakeDistortionFilter(ParseFilterSpec("wide-angle"), image); });
   EXPECT_NE(wide.find("does not apply to a 2D rayset"), std::string::npos) << wide;
   EXPECT_THROW(MakeDistortionFilter(ParseFilterSpec("ripple-v"), image), InputError);
+}
+
+// Eq. 3-12 on a 2×2 grid spanning a 65×49 image: bilinear between the corner velocities.
+TEST(MakeDistortionFilterTest, WarpSamplesItsVelocityFieldOnAGridOverTheImage) {
+  const Lattice image({{"x", 65, 0.5, 1}, {"y", 49, 0.5, 1}});
+  const DistortionFilterPtr warp =
+      MakeDistortionFilter(ParseFilterSpec("warp:grid=2 2,dx=0 8 0 8,dy=0 0 4 4"), image);
+  for (const auto& [x, y] : {std::pair{0.5, 0.5}, {64.5, 48.5}, {32.5, 12.5}}) {
+    Params p(2);
+    p << x, y;
+    const Params q = (*warp)(p);
+    EXPECT_NEAR(q[0], x + 8 * (x - 0.5) / 64, 1e-5) << x;
+    EXPECT_NEAR(q[1], y + 4 * (y - 0.5) / 48, 1e-5) << y;
+  }
+  EXPECT_THROW(MakeDistortionFilter(ParseFilterSpec("warp:grid=2 2,dx=0 8 0,dy=0 0 4 4"), image),
+               InputError);
+  EXPECT_THROW(MakeDistortionFilter(ParseFilterSpec("warp:grid=1 2,dx=0 8,dy=0 0"), image),
+               InputError);
+  EXPECT_THROW(MakeDistortionFilter(ParseFilterSpec("warp:dx=0"), image), InputError);
+  EXPECT_THROW(
+      MakeDistortionFilter(ParseFilterSpec("warp:grid=2 2,dx=0 0 0 0,dy=0 0 0 0"), SlabLattice()),
+      InputError);
+}
+
+TEST(MakeDistortionFilterTest, ConcentricMosaicsRippleTheirColumnsByHeight) {
   const Lattice volume({{"r", 3, 0, 1}, {"a", 3, 0, 1}, {"v", 3, 0, 1}});
-  EXPECT_THROW(MakeDistortionFilter(ParseFilterSpec("ripple-h"), volume), InputError);
+  Params p(3);
+  p << 0.5, 1, 20;
+  const Params rippled =
+      (*MakeDistortionFilter(ParseFilterSpec("ripple-h:k=0.2,lambda=3"), volume))(p);
+  EXPECT_EQ(rippled[0], 0.5);
+  EXPECT_NEAR(rippled[1], 1 + 0.2 * std::sin(20 / 3.0), 1e-12);
+  EXPECT_EQ(rippled[2], 20);
   EXPECT_NO_THROW(MakeDistortionFilter(ParseFilterSpec("random"), volume));
+  for (const char* name : {"ripple-circular", "ripple-v", "wide-angle"})
+    EXPECT_THROW(MakeDistortionFilter(ParseFilterSpec(name), volume), InputError) << name;
 }
 
 TEST(MakeReshadingFilterTest, NamesKeysAndValuesAreChecked) {

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "rayset/core/error.h"
+#include "rayset/core/parallel.h"
 
 namespace rayset::edit {
 
@@ -32,6 +33,22 @@ void ImageWarpFilter::Apply(double* points, std::int64_t count, int dimension) c
     p[0] += velocity.x();
     p[1] += velocity.y();
   }
+}
+
+ImageF RenderFilteredImage(const ImageF& image, const DistortionFilter& filter) {
+  CheckFilterDimension(filter, 2);
+  ImageF result(image.width(), image.height(), image.channels());
+  ParallelFor(0, image.height(), [&](std::int64_t y) {
+    std::vector<double> points(2 * std::size_t(image.width()));
+    for (int x = 0; x < image.width(); ++x) {
+      points[2 * x] = x + 0.5;
+      points[2 * x + 1] = y + 0.5;
+    }
+    filter.Apply(points.data(), image.width(), 2);
+    for (int x = 0; x < image.width(); ++x)
+      image.SampleBilinear(points[2 * x], points[2 * x + 1], result.pixel(x, int(y)));
+  });
+  return result;
 }
 
 }  // namespace rayset::edit

@@ -34,4 +34,10 @@ class ImageWarpFilter final : public DistortionFilter {
   VelocityField velocity_;
 };
 
+// Backward rendering of an image, a 2D rayset in continuous pixel coordinates (the centre of
+// pixel (i, j) is (i + ½, j + ½)), under a distortion filter D: pixel (i, j) of the result
+// shows the image at D(i + ½, j + ½), bilinear and clamped at the border. Throws InputError
+// when the filter does not apply to 2D points.
+ImageF RenderFilteredImage(const ImageF& image, const DistortionFilter& filter);
+
 }  // namespace rayset::edit

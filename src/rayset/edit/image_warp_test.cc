@@ -1,10 +1,12 @@
 #include "rayset/edit/image_warp.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
 
 #include "rayset/core/error.h"
+#include "rayset/edit/light_slab_filters.h"
 
 namespace rayset::edit {
 namespace {
@@ -56,6 +58,23 @@ TEST(ImageWarpFilterTest, SampledFieldInterpolatesBetweenSamples) {
       EXPECT_NEAR(q[0], u + f.x(), 1e-5);
       EXPECT_NEAR(q[1], v + f.y(), 1e-5);
     }
+}
+
+// Backward: a constant velocity (2, −1) px shows each pixel's neighbour two columns right and
+// one row up; at the border the image is clamped.
+TEST(RenderFilteredImageTest, ConstantVelocityShiftsTheImage) {
+  ImageF image(7, 5, 3);
+  for (int y = 0; y < 5; ++y)
+    for (int x = 0; x < 7; ++x)
+      for (int c = 0; c < 3; ++c) image.at(x, y, c) = float(10 * x + y + 100 * c);
+  const ImageF shifted =
+      RenderFilteredImage(image, ImageWarpFilter([](double, double) { return Vec2(2, -1); }));
+  for (int y = 0; y < 5; ++y)
+    for (int x = 0; x < 7; ++x)
+      for (int c = 0; c < 3; ++c)
+        EXPECT_FLOAT_EQ(shifted.at(x, y, c), image.at(std::min(x + 2, 6), std::max(y - 1, 0), c))
+            << x << "," << y;
+  EXPECT_THROW(RenderFilteredImage(image, WideObjectAngleFilter(1)), InputError);
 }
 
 TEST(ImageWarpFilterTest, RejectsMismatchedFields) {

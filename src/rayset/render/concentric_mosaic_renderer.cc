@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "rayset/core/error.h"
@@ -36,17 +37,24 @@ raysets::ConcentricMosaic MakeConcentricMosaic(const ConcentricMosaicLayout& lay
   const double focal = 0.5 * layout.vertical_samples /
                        std::tan(0.5 * layout.vertical_fov_deg * std::numbers::pi / 180);
   const double step_alpha = 2 * std::numbers::pi / layout.angular_samples;
+  const double r2 = layout.radius_m * layout.radius_m;
+  const LatticeAxis radial = layout.radial_samples == 1
+                                 ? LatticeAxis{"r2", 1, 0, r2, false}
+                                 : LatticeAxis{"r2", layout.radial_samples, -r2,
+                                               2 * r2 / (layout.radial_samples - 1), false};
   return raysets::ConcentricMosaic(
       layout.center, focal,
-      Lattice({CentredAxis("r", layout.radial_samples, 2 * layout.radius_m),
+      Lattice({radial,
                {"alpha", layout.angular_samples, 0, step_alpha, true},
-               CentredAxis("v", layout.vertical_samples, layout.vertical_samples)}));
+               CentredAxis("v", layout.vertical_samples, layout.vertical_samples)}),
+      raysets::RadialSpacing::kSquareRoot);
 }
 
 void MosaicRenderOptions::Check() const {
   CheckInput(assumed_depth_m > 0 && !std::isnan(assumed_depth_m), "assumed depth {} m must be > 0",
              assumed_depth_m);
   CheckInput(background_rgb.allFinite(), "the background colour must be finite");
+  if (filter) edit::CheckFilterDimension(*filter, 3);
 }
 
 ConcentricMosaicRenderer::ConcentricMosaicRenderer(const raysets::ConcentricMosaic& mosaic,
@@ -88,13 +96,16 @@ BackwardRendering ConcentricMosaicRenderer::Render(const PinholeCamera& camera,
   std::vector<std::int64_t> covered(h, 0);
   ParallelFor(0, h, [&](std::int64_t row) {
     const int y = int(row);
-    float* out = result.color.row(y);
+    // The wanted rays' parameters (radial parameter, α, v), NaN for a vertical ray.
+    std::vector<double> params(3 * std::size_t(w));
     for (int x = 0; x < w; ++x) {
       const Vec3 d = camera.world_from_cam().linear() * camera.PixelDirectionCam(x + 0.5, y + 0.5);
       const double horizontal = std::hypot(d.x(), d.y());
-      float* dst = out + 3 * x;
-      std::copy(background, background + 3, dst);
-      if (horizontal <= 1e-12) continue;
+      double* u = params.data() + 3 * x;
+      if (horizontal <= 1e-12) {
+        u[0] = u[1] = u[2] = std::numeric_limits<double>::quiet_NaN();
+        continue;
+      }
       // The column: the ray's vertical plane is tangent to the circle of signed radius r at
       // angle α = θ − π/2 (Eq. 3-11 reversed).
       const double alpha = raysets::WrapAngleToAxis(Theta(d) - std::numbers::pi / 2, a_axis);
@@ -110,8 +121,18 @@ BackwardRendering ConcentricMosaicRenderer::Render(const PinholeCamera& camera,
         const double depth = options.assumed_depth_m;
         tan_mosaic = (depth * tan_phi + p.z() - o.z()) / (t_p + depth);
       }
-      const double ri = r_axis.Index(r), ai = a_axis.Index(alpha),
-                   vi = v_axis.Index(f * tan_mosaic);
+      u[0] = mosaic_.RadialOf(r);
+      u[1] = alpha;
+      u[2] = f * tan_mosaic;
+    }
+    if (options.filter) options.filter->Apply(params.data(), w, 3);
+    float* out = result.color.row(y);
+    for (int x = 0; x < w; ++x) {
+      const double* u = params.data() + 3 * x;
+      float* dst = out + 3 * x;
+      std::copy(background, background + 3, dst);
+      if (!std::isfinite(u[1])) continue;
+      const double ri = r_axis.Index(u[0]), ai = a_axis.Index(u[1]), vi = v_axis.Index(u[2]);
       if (!(ri >= -0.5 && ri <= nr - 0.5 && vi >= -0.5 && vi <= nv - 0.5)) continue;
       ++covered[y];
       const auto slit = [&](int a, int r_index) {

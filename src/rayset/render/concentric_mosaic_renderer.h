@@ -5,6 +5,7 @@
 
 #include "rayset/core/attributes.h"
 #include "rayset/core/camera.h"
+#include "rayset/edit/distortion_filter.h"
 #include "rayset/raysets/concentric_mosaic.h"
 #include "rayset/render/backward_rendering.h"
 
@@ -12,16 +13,18 @@ namespace rayset {
 
 // Where concentric mosaics (Shum and He 1999) stand and how densely they sample: circles about
 // `center` in its horizontal plane (z up), radii from −R to R (a negative radius is the
-// clockwise tangent ray, Eq. 3-11's convention), one turn of tangent angles, and a vertical
-// axis v = f tan φ in pixels of a slit camera with the given vertical field of view. Samples
-// are cell centres on the radial and vertical axes.
+// clockwise tangent ray, Eq. 3-11's convention) spaced as in the original, R √(k/n) (thesis
+// 4.1.2: evenly spaced signed squared radii from −R² to R², both ends included), one turn of
+// tangent angles, and a vertical axis v = f tan φ in pixels of a slit camera with the given
+// vertical field of view, sampled at cell centres.
 struct ConcentricMosaicLayout {
   // Centre of the circles (a point in front of the built-in scene, at its view height).
   Vec3 center = Vec3(0, -3, 0.8);
   // Radius R of the largest circle: viewpoints within it can be rendered.
   double radius_m = 0.5;
-  // Samples across [−R, R], around the turn, and up the slit.
-  int radial_samples = 64;
+  // Samples across [−R, R] (an odd count includes the centre's panorama, r = 0), around the
+  // turn, and up the slit.
+  int radial_samples = 65;
   int angular_samples = 1440;
   int vertical_samples = 240;
   // Vertical field of view of the slit, in degrees.
@@ -44,15 +47,20 @@ struct MosaicRenderOptions {
   double assumed_depth_m = std::numeric_limits<double>::infinity();
   // Colour (linear RGB) of pixels whose ray leaves the sampled region.
   Vec3 background_rgb = Vec3::Zero();
+  // Sec. 3.4.1: a distortion filter D applied to each wanted ray's parameters (radial
+  // parameter, α, v) before the lookup; null for none. It must apply to 3D parameter points.
+  edit::DistortionFilterPtr filter;
 
-  // Throws InputError for a non-positive assumed depth or a non-finite background.
+  // Throws InputError for a non-positive assumed depth, a non-finite background, or a filter
+  // that does not apply to 3D points.
   void Check() const;
 };
 
 // Backward column lookup of concentric mosaics (3.3.1): each pixel's ray lies in a vertical
 // plane, tangent to the circle of signed radius r at angle α (its column of the mosaics); v
-// comes from its elevation (or the constant-depth correction). Attributes are repacked as one
-// contiguous vertical slit per (r, α).
+// comes from its elevation (or the constant-depth correction). The interpolation is linear in
+// the mosaic's radial parameter (r, or r |r| under square-root spacing). Attributes are repacked as
+// one contiguous vertical slit per (r, α).
 class ConcentricMosaicRenderer {
  public:
   // Throws InputError when `attributes` does not match the lattice or lacks colour.

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "rayset/core/error.h"
+#include "rayset/edit/light_slab_filters.h"
 
 namespace rayset {
 namespace {
@@ -45,9 +46,9 @@ PinholeCamera LevelCamera(const Vec3& eye, double theta_rad) {
   return PinholeCamera(in, LookAt(eye, eye + DirectionFromAngles(theta_rad, 0), Vec3::UnitZ()));
 }
 
-// Attributes affine in (r, v) are reproduced at every pixel: the column lookup is exact and
-// the interpolation linear.
-TEST(ConcentricMosaicRendererTest, ReproducesAttributesAffineInRadiusAndHeight) {
+// Attributes affine in the parameters (r |r|, v) are reproduced at every pixel: the column
+// lookup is exact and the interpolation linear in them.
+TEST(ConcentricMosaicRendererTest, ReproducesAttributesAffineInSquaredRadiusAndHeight) {
   const raysets::ConcentricMosaic mosaic = MakeConcentricMosaic(SmallLayout());
   const auto affine = [](const Params& u) { return 0.5 + 0.4 * u[0] + 0.004 * u[2]; };
   const ConcentricMosaicRenderer renderer(mosaic, Sample(mosaic, affine));
@@ -105,6 +106,33 @@ TEST(ConcentricMosaicRendererTest, VerticalDistortionAwayFromTheCentre) {
   EXPECT_LT(centre, 0.02);
   EXPECT_GT(plain, 2 * centre) << plain << " vs " << centre;
   EXPECT_LT(depth, 0.5 * plain) << depth << " vs " << plain;
+}
+
+// A distortion filter maps each ray's parameters before the lookup (3.4.1): with attributes
+// affine in (r |r|, v) and a filter that ripples v by α, each pixel shows the attribute at the
+// filtered parameters of its ray.
+TEST(ConcentricMosaicRendererTest, DistortionFilterMapsParametersBeforeTheLookup) {
+  const raysets::ConcentricMosaic mosaic = MakeConcentricMosaic(SmallLayout());
+  const auto affine = [](const Params& u) { return 0.5 + 0.4 * u[0] + 0.004 * u[2]; };
+  const ConcentricMosaicRenderer renderer(mosaic, Sample(mosaic, affine));
+  MosaicRenderOptions options;
+  const auto ripple = std::make_shared<edit::RippleFilter>("v-by-alpha", 3, 0.05, 2, 1);
+  options.filter = ripple;
+  const PinholeCamera camera = LevelCamera(Vec3(0.6, -0.9, 1), 1.1);
+  const BackwardRendering image = renderer.Render(camera, options);
+  const BackwardRendering plain = renderer.Render(camera, {});
+  double changed = 0;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 48; ++x) {
+      const std::optional<Params> u = mosaic.Reverse(camera.PixelRay(x + 0.5, y + 0.5));
+      ASSERT_TRUE(u);
+      EXPECT_NEAR(image.color.at(x, y, 1), affine((*ripple)(*u)), 1e-4) << x << "," << y;
+      changed += std::abs(image.color.at(x, y, 1) - plain.color.at(x, y, 1));
+    }
+  EXPECT_GT(changed / (48 * 32), 0.004);
+  // A 4D filter does not apply.
+  options.filter = std::make_shared<edit::WideObjectAngleFilter>(1);
+  EXPECT_THROW(renderer.Render(camera, options), InputError);
 }
 
 TEST(ConcentricMosaicRendererTest, RejectsBadInput) {
