@@ -125,7 +125,8 @@ TEST(OccmPipelineTest, BunnyViewsMatchRayTracing) {
 }
 
 // A mesh the renderer was not tuned on. At this size it does not reach the targets
-// (docs/occm.md: 28.5-33 dB, IoU 0.975-0.983 at 240 pixels); the bounds hold what it reaches.
+// (docs/occm.md: 28.9-33.7 dB, IoU 0.970-0.972; IoU 0.979-0.985 at 300 pixels); the bounds
+// hold what it reaches.
 TEST(OccmPipelineTest, ParasaurolophusViewsNearRayTracing) {
   ExpectMeshMatchesRayTracing(
       "/usr/share/doc/opencv-doc/examples/surface_matching/data/parasaurolophus_6700.ply", 'x',
