@@ -4,6 +4,7 @@
 // in-between view, without ghosting where a surface is visible in one view only.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
 
 #include "rayset/render/morph/morph_evaluation.h"
@@ -55,7 +56,10 @@ TEST_F(MorphTracedEvaluationTest, RegionsFromGeometryAgreeWithTheRayTracer) {
                  object_of_region[region] == traced.scene.objects()[object].name;
       }
     }
-    EXPECT_GE(agree, 0.995 * labels.width() * labels.height()) << "t = " << t;
+    const int pixels = labels.width() * labels.height();
+    std::printf("t = %.1f: regions and ray tracer differ at %d of %d pixels\n", t, pixels - agree,
+                pixels);
+    EXPECT_GE(agree, 0.999 * pixels) << "t = " << t;
   }
 }
 
