@@ -123,8 +123,9 @@ class Builder {
     OrientMeshes(object);
     std::array<double, 3> sum = {0, 0, 0};
     std::int64_t layers = 0;
-    for (SpiralTextureData& texture : object.textures) {
-      BuildLayeredDepthImage(&texture);
+    for (std::size_t t = 0; t < object.textures.size(); ++t) {
+      SpiralTextureData& texture = object.textures[t];
+      BuildLayeredDepthImage(rects_[t].centre_of_projection, &texture);
       for (int l = 0; l < texture.ldi.num_layers(); ++l)
         for (int c = 0; c < 3; ++c) sum[c] += texture.ldi.rgb[3 * l + c];
       layers += texture.ldi.num_layers();
@@ -205,7 +206,7 @@ class Builder {
     return true;
   }
 
-  void BuildLayeredDepthImage(SpiralTextureData* texture) const {
+  void BuildLayeredDepthImage(const std::optional<Vec3>& centre, SpiralTextureData* texture) const {
     const raysets::SpiralTexture& geometry = texture->geometry;
     const raysets::ParametricPlane& rect = geometry.rectangle();
     const Mat3& frame = geometry.world_from_local();
@@ -226,27 +227,30 @@ class Builder {
     ldi.width = width;
     ldi.height = height;
     ldi.max_depth_m = max_depth * 1.001 + epsilon_m_;
+    if (centre) ldi.centre_local = frame.transpose() * (*centre - rect.origin);
     std::vector<std::vector<std::uint8_t>> codes(std::size_t(width) * height);
     std::vector<std::vector<std::uint8_t>> colours(codes.size());
     Progress progress("spiral: layered depth image", height);
     ParallelFor(0, height, [&](std::int64_t j) {
       for (int i = 0; i < width; ++i) {
         std::vector<Layer> layers;
-        Vec3 origin = rect.At((i + 0.5) / width, (j + 0.5) / height);
-        double travelled = 0;
+        const Vec3 start = rect.At((i + 0.5) / width, (j + 0.5) / height);
+        // The pixel's ray: along −normal, or from the centre of projection through the pixel.
+        const Vec3 direction = centre ? Vec3((start - *centre).normalized()) : inward;
+        const double depth_per_m = direction.dot(inward);
+        Vec3 origin = start;
         int hits = 0;
         while (int(layers.size()) < options_.max_layers && hits < 64) {
+          const double depth = inward.dot(origin - rect.origin);
           const scene::SurfaceHit hit =
-              scene_.Intersect(Ray(origin, inward), ldi.max_depth_m - travelled);
+              scene_.Intersect(Ray(origin, direction), (ldi.max_depth_m - depth) / depth_per_m);
           if (hit.object_id < 0) break;
           ++hits;
-          travelled += hit.distance;
           // Only surfaces facing the image plane (4.2.4); analytic solids by parity.
           const Vec3 winding = WindingNormal(hit);
-          const bool front = winding.isZero() ? hits % 2 == 1 : winding.dot(inward) < 0;
-          if (front) layers.push_back({travelled, hit.point, hit.normal});
-          origin = hit.point + epsilon_m_ * inward;
-          travelled += epsilon_m_;
+          const bool front = winding.isZero() ? hits % 2 == 1 : winding.dot(direction) < 0;
+          if (front) layers.push_back({inward.dot(hit.point - rect.origin), hit.point, hit.normal});
+          origin = hit.point + epsilon_m_ * direction;
         }
         const std::size_t p = std::size_t(j) * width + i;
         for (const Layer& layer : layers) {
@@ -286,7 +290,9 @@ class Builder {
     const Vec3 local = texture.geometry.world_from_local().transpose() * (point - rect.origin);
     const double pitch_x = rect.a_axis.norm() / ldi.width,
                  pitch_y = rect.b_axis.norm() / ldi.height;
-    const int px = int(std::floor(local.x() / pitch_x)), py = int(std::floor(local.y() / pitch_y));
+    const Vec2 on_rect = ldi.ImagePoint(local);
+    const int px = int(std::floor(on_rect.x() / pitch_x)),
+              py = int(std::floor(on_rect.y() / pitch_y));
     const double depth = -local.z();
     double best = std::numeric_limits<double>::infinity();
     for (int ring = 0; ring <= 1 && !std::isfinite(best); ++ring) {
@@ -430,6 +436,13 @@ std::vector<SupportRect> BoxSupportRects(const Bounds3& bounds, double margin,
   return rects;
 }
 
+void SetPerspectiveCentres(double distance_m, std::vector<SupportRect>* rects) {
+  CheckInput(std::isfinite(distance_m) && distance_m > 0,
+             "perspective centre distance {} m must be positive", distance_m);
+  for (SupportRect& rect : *rects)
+    rect.centre_of_projection = rect.rectangle.At(0.5, 0.5) + distance_m * rect.rectangle.normal();
+}
+
 std::vector<SupportRect> ReadSupportRects(const std::string& path) {
   std::ifstream file(path);
   CheckInput(file.good(), "{}: cannot open the support rectangles", path);
@@ -464,6 +477,8 @@ std::vector<SupportRect> ReadSupportRects(const std::string& path) {
                    node["resolution"].size() == 2 && node["resolution"][0].is_number_integer() &&
                    node["resolution"][1].is_number_integer(),
                "{}: needs \"resolution\": [M, N] in pixels", where);
+    if (node.contains("centre_of_projection"))
+      rect.centre_of_projection = ReadCorner(node["centre_of_projection"], where);
     rect.width_px = node["resolution"][0].get<int>();
     rect.height_px = node["resolution"][1].get<int>();
     CheckInput(
@@ -481,10 +496,19 @@ void CheckEnclosesObject(const std::vector<SupportRect>& rects, const scene::Sce
     const raysets::ParametricPlane& rect = rects[r].rectangle;
     const Vec3 normal = rect.normal();
     const double a2 = rect.a_axis.squaredNorm(), b2 = rect.b_axis.squaredNorm();
+    const std::optional<Vec3>& centre = rects[r].centre_of_projection;
+    const double centre_height = centre ? normal.dot(*centre - rect.origin) : 1;
+    CheckInput(centre_height > tolerance,
+               "support rectangle {}: the centre of projection lies {:.4g} m behind it, it must "
+               "lie in front",
+               r, -centre_height);
     for (const TriangleMesh& mesh : scene.meshes()) {
       for (const Vec3& v : mesh.vertices) {
-        const Vec3 offset = v - rect.origin;
-        const double in_front = normal.dot(offset);
+        const double in_front = normal.dot(v - rect.origin);
+        // The vertex's point on the rectangle's plane along its layered-depth-image ray.
+        const Vec3 on_plane =
+            centre ? Vec3(*centre + centre_height / (centre_height - in_front) * (v - *centre)) : v;
+        const Vec3 offset = on_plane - rect.origin;
         const double a = rect.a_axis.dot(offset) / a2, b = rect.b_axis.dot(offset) / b2;
         const double slack = tolerance / std::sqrt(std::min(a2, b2));
         CheckInput(

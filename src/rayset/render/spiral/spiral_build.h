@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,14 @@ struct SupportRect {
   raysets::ParametricPlane rectangle;
   int width_px = 0;
   int height_px = 0;
+  // The layered depth image's centre of projection (world, in front of the rectangle) for a
+  // perspective one; unset: parallel projection along −normal.
+  std::optional<Vec3> centre_of_projection;
 };
+
+// Gives every rectangle a perspective layered depth image whose centre of projection lies
+// `distance_m` in front of the rectangle's centre, along its normal.
+void SetPerspectiveCentres(double distance_m, std::vector<SupportRect>* rects);
 
 // The six faces of `bounds` grown by `margin` (a fraction of its diagonal) on every side, normals
 // outward, sampled at `pixels_per_m` (each side at least 1 pixel).
@@ -29,11 +37,14 @@ std::vector<SupportRect> BoxSupportRects(const scene::Bounds3& bounds, double ma
 // Reads support rectangles from JSON: {"rectangles": [{"corners": [p0, p1, p2, p3],
 // "resolution": [M, N]}, …]}, each corner [x, y, z]; p0 → p1 spans the width, p0 → p3 the
 // height, p2 = p1 + p3 − p0, and the normal (p1 − p0) × (p3 − p0) points away from the object.
+// An optional "centre_of_projection": [x, y, z] in front of the rectangle makes its layered depth
+// image perspective.
 // Throws InputError naming the file and the rectangle when it is malformed or not a rectangle.
 std::vector<SupportRect> ReadSupportRects(const std::string& path);
 
 // Throws InputError unless every vertex of every mesh of the scene lies behind every rectangle
-// (on the side opposite its normal) and projects into it: the rectangles must enclose the object.
+// (on the side opposite its normal) and projects into it (along −normal, or from the centre of
+// projection, which must lie in front): the rectangles must enclose the object.
 void CheckEnclosesObject(const std::vector<SupportRect>& rects, const scene::Scene& scene);
 
 // A calibrated photo of the object: its camera and its 8-bit sRGB pixels (RGB).

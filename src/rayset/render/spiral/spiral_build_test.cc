@@ -54,7 +54,9 @@ TEST(ReadSupportRects, ReadsCornersAndRejectsNonRectangles) {
 
 class SpiralBuildTest : public ::testing::Test {
  protected:
-  static SpiralObject BuildSphere(double specular, double k) {
+  // Perspective layered depth images when `centre_distance_m` > 0 (the centre of projection that
+  // far in front of each face's centre).
+  static SpiralObject BuildSphere(double specular, double k, double centre_distance_m = 0) {
     const scene::Scene scene = testing::MakeTestSphereScene(specular);
     PhotoRigOptions rig;
     rig.count = 40;
@@ -62,7 +64,9 @@ class SpiralBuildTest : public ::testing::Test {
     const std::vector<Photo> photos = RenderPhotosAround(scene, rig);
     BuildOptions options;
     options.k = k;
-    return BuildSpiralObject(scene, BoxSupportRects(scene.bounds(), 0.02, 24), photos, options);
+    std::vector<SupportRect> rects = BoxSupportRects(scene.bounds(), 0.02, 24);
+    if (centre_distance_m > 0) SetPerspectiveCentres(centre_distance_m, &rects);
+    return BuildSpiralObject(scene, rects, photos, options);
   }
 };
 
@@ -97,6 +101,60 @@ TEST_F(SpiralBuildTest, LayeredDepthImagesHoldTheSphereSurface) {
     }
     EXPECT_GT(covered, ldi.width * ldi.height / 2);
   }
+}
+
+TEST_F(SpiralBuildTest, PerspectiveLayeredDepthImagesHoldTheSphereSurface) {
+  const double distance_m = 1.5;
+  const SpiralObject object = BuildSphere(0, 1.0 / 4, distance_m);
+  for (const SpiralTextureData& texture : object.textures) {
+    const LayeredDepthImage& ldi = texture.ldi;
+    const raysets::ParametricPlane& rect = texture.geometry.rectangle();
+    const Vec3 inward = -rect.normal();
+    ASSERT_TRUE(ldi.centre_local.has_value());
+    const Vec3 centre = rect.At(0.5, 0.5) - distance_m * inward;
+    EXPECT_NEAR(
+        (texture.geometry.world_from_local() * *ldi.centre_local + rect.origin - centre).norm(), 0,
+        1e-9);
+    int covered = 0, layered = 0, missed = 0;
+    for (int y = 0; y < ldi.height; ++y) {
+      for (int x = 0; x < ldi.width; ++x) {
+        // The pixel's ray from the centre through the pixel against the analytic sphere.
+        const Vec3 p = rect.At((x + 0.5) / ldi.width, (y + 0.5) / ldi.height);
+        const Vec3 d = (p - centre).normalized();
+        const double b = p.dot(d), c = p.squaredNorm() - 0.25;
+        const double disc = b * b - c;
+        const std::size_t index = std::size_t(y) * ldi.width + x;
+        const int layers = int(ldi.offsets[index + 1] - ldi.offsets[index]);
+        layered += layers > 0;
+        if (disc < -0.01) {
+          EXPECT_EQ(layers, 0);
+        }
+        if (disc > 0.01) {
+          // A ray through the tessellated sphere's pole can slip between the triangles of its
+          // fan (the scene's own intersection misses it): count those instead of failing.
+          if (layers == 0) {
+            ++missed;
+            continue;
+          }
+          EXPECT_EQ(layers, 1) << "pixel " << x << "," << y;
+          // Depth below the rectangle's plane, not the distance along the ray.
+          const double truth = inward.dot(p + (-b - std::sqrt(disc)) * d - rect.origin);
+          EXPECT_NEAR(ldi.Depth(int(ldi.offsets[index])), truth, ldi.max_depth_m / 256 + 2e-3);
+          ++covered;
+        }
+      }
+    }
+    EXPECT_LE(missed, 2);
+    // The rays diverge: the sphere covers fewer pixels than in parallel projection (over half).
+    EXPECT_GT(covered, ldi.width * ldi.height / 4);
+    EXPECT_LT(layered, ldi.width * ldi.height * 3 / 4);
+  }
+  // A centre of projection behind a rectangle is refused.
+  const scene::Scene scene = testing::MakeTestSphereScene(0);
+  std::vector<SupportRect> rects = BoxSupportRects(scene.bounds(), 0.02, 24);
+  SetPerspectiveCentres(1, &rects);
+  rects[2].centre_of_projection = rects[2].rectangle.At(0.5, 0.5) - rects[2].rectangle.normal();
+  EXPECT_THROW(CheckEnclosesObject(rects, scene), InputError);
 }
 
 TEST_F(SpiralBuildTest, DiffuseObjectHasNoViewDependentPart) {

@@ -71,12 +71,16 @@ void WriteSpiralFile(const std::string& path, const SpiralObject& object) {
   std::vector<std::uint8_t> payload;
   for (const SpiralTextureData& texture : object.textures) {
     const LayeredDepthImage& ldi = texture.ldi;
-    header["textures"].push_back(
-        {{"rayset", texture.geometry.ToJson()},
-         {"ldi", {{"max_depth_m", ldi.max_depth_m}, {"layers", ldi.num_layers()}}},
-         {"view_dependent",
-          {{"encoding", ToString(texture.code.encoding)},
-           {"codebook_bytes", texture.code.codebook.size()}}}});
+    nlohmann::json ldi_node = {{"max_depth_m", ldi.max_depth_m}, {"layers", ldi.num_layers()}};
+    if (ldi.centre_local) {
+      ldi_node["centre_local"] = {ldi.centre_local->x(), ldi.centre_local->y(),
+                                  ldi.centre_local->z()};
+    }
+    header["textures"].push_back({{"rayset", texture.geometry.ToJson()},
+                                  {"ldi", ldi_node},
+                                  {"view_dependent",
+                                   {{"encoding", ToString(texture.code.encoding)},
+                                    {"codebook_bytes", texture.code.codebook.size()}}}});
     for (std::size_t p = 0; p + 1 < ldi.offsets.size(); ++p)
       payload.push_back(std::uint8_t(ldi.offsets[p + 1] - ldi.offsets[p]));
     payload.insert(payload.end(), ldi.depth_code.begin(), ldi.depth_code.end());
@@ -142,6 +146,10 @@ SpiralObject ReadSpiralFile(const std::string& path) {
       ldi.width = geometry.width_px();
       ldi.height = geometry.height_px();
       ldi.max_depth_m = node.at("ldi").at("max_depth_m").get<double>();
+      if (node.at("ldi").contains("centre_local")) {
+        const auto centre = node.at("ldi").at("centre_local").get<std::array<double, 3>>();
+        ldi.centre_local = Vec3(centre[0], centre[1], centre[2]);
+      }
       const std::int64_t layers = node.at("ldi").at("layers").get<std::int64_t>();
       CheckInput(layers >= 0, "{}: negative layer count", path);
       const std::vector<std::uint8_t> counts = reader.Take(std::uint64_t(ldi.width) * ldi.height);

@@ -24,6 +24,8 @@ SpiralObject RandomObject(VdEncoding encoding) {
     ldi.width = 12;
     ldi.height = 7;
     ldi.max_depth_m = 0.8;
+    // The second texture's layered depth image is a perspective one.
+    if (t == 1) ldi.centre_local = Vec3(0.4, 0.2, 1.5);
     ldi.offsets.push_back(0);
     for (int p = 0; p < 12 * 7; ++p) {
       const int layers = int(rng() % 3);
@@ -69,6 +71,7 @@ TEST(SpiralFile, RoundTripsEveryEncoding) {
       EXPECT_EQ(b.ldi.depth_code, a.ldi.depth_code);
       EXPECT_EQ(b.ldi.rgb, a.ldi.rgb);
       EXPECT_DOUBLE_EQ(b.ldi.max_depth_m, a.ldi.max_depth_m);
+      EXPECT_EQ(b.ldi.centre_local, a.ldi.centre_local);
       EXPECT_EQ(b.code.encoding, encoding);
       EXPECT_EQ(b.code.codebook, a.code.codebook);
       EXPECT_EQ(b.code.data, a.code.data);

@@ -11,10 +11,19 @@ std::uint8_t LayeredDepthImage::Quantise(double depth_m) const {
   return std::uint8_t(std::clamp(std::floor(depth_m / max_depth_m * 256.0), 0.0, 255.0));
 }
 
+Vec2 LayeredDepthImage::ImagePoint(const Vec3& local) const {
+  if (!centre_local) return local.head<2>();
+  const Vec3& centre = *centre_local;
+  const double scale = centre.z() / (centre.z() - local.z());
+  return centre.head<2>() + scale * (local.head<2>() - centre.head<2>());
+}
+
 void LayeredDepthImage::Check() const {
   CheckInput(width > 0 && height > 0 && std::isfinite(max_depth_m) && max_depth_m > 0,
              "layered depth image {}x{} with depth range {} m is invalid", width, height,
              max_depth_m);
+  CheckInput(!centre_local || (centre_local->allFinite() && centre_local->z() > 0),
+             "layered depth image: the centre of projection must lie in front of the rectangle");
   CheckInput(offsets.size() == std::size_t(width) * height + 1 && offsets.front() == 0 &&
                  offsets.back() == depth_code.size() && rgb.size() == 3 * depth_code.size(),
              "layered depth image {}x{}: layer tables do not fit together", width, height);

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "rayset/core/image.h"
@@ -10,13 +11,17 @@
 namespace rayset::spiral {
 
 // The view-independent component of a spiral texture (4.2.4): a layered depth image of the
-// support rectangle in parallel projection along −z of the rectangle's frame, one pixel per
-// perpendicular sample (M × N). Each pixel holds the front-facing intersections of its ray with
-// the object, in ascending depth, each with its depth quantised to 8 bits over
-// [0, max_depth_m] and its diffuse colour (8-bit sRGB).
+// support rectangle, one pixel per perpendicular sample (M × N), in parallel projection along −z
+// of the rectangle's frame or in perspective from a centre of projection in front of it. Each
+// pixel holds the front-facing intersections of its ray with the object, in ascending depth, each
+// with its depth below the rectangle's plane (−z) quantised to 8 bits over [0, max_depth_m] and
+// its diffuse colour (8-bit sRGB).
 struct LayeredDepthImage {
   int width = 0;
   int height = 0;
+  // Perspective projection: the centre in the rectangle's frame (z > 0); the ray of a pixel runs
+  // from it through the pixel's centre on the rectangle. Unset: parallel projection.
+  std::optional<Vec3> centre_local;
   // The depth range the 8-bit codes span: code c stands for (c + 0.5) / 256 · max_depth_m.
   double max_depth_m = 1;
   // Layers of pixel p = x + y · width are [offsets[p], offsets[p + 1]); width · height + 1 entries.
@@ -26,6 +31,9 @@ struct LayeredDepthImage {
   std::vector<std::uint8_t> rgb;
 
   int num_layers() const { return int(depth_code.size()); }
+  // Where a point of the rectangle's frame (z <= 0) lies on the rectangle along its pixel ray:
+  // (x, y) in metres of the rectangle's frame.
+  Vec2 ImagePoint(const Vec3& local) const;
   double Depth(int layer) const { return (depth_code[layer] + 0.5) / 256.0 * max_depth_m; }
   // The code nearest to `depth_m`, clamped to [0, 255].
   std::uint8_t Quantise(double depth_m) const;

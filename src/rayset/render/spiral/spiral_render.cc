@@ -120,37 +120,79 @@ SpiralRenderer::SpiralRenderer(const SpiralObject& object) : object_(object) {
   }
 }
 
-void SpiralRenderer::March(int index, const Vec3& o, const Vec3& r, double tolerance_px,
+SpiralRenderer::DepthWindows SpiralRenderer::WindowsFor(int index, double tolerance_px) const {
+  const TextureFrame& frame = frames_[index];
+  const LayeredDepthImage& ldi = object_.textures[index].ldi;
+  const double tolerance_m =
+      tolerance_px * std::max(frame.pitch_x_m, frame.pitch_y_m) + 0.5 * frame.code_m;
+  DepthWindows windows;
+  // Parallel: the depth code itself, −z / code − ½. Perspective: −1 / (h − z), h the centre's
+  // height, linear along the ray's image in the LDI as the pixel coordinates are.
+  const auto coordinate = [&](double depth_m) {
+    return ldi.centre_local ? -1 / std::max(ldi.centre_local->z() + depth_m, 1e-12)
+                            : depth_m / frame.code_m - 0.5;
+  };
+  for (int code = 0; code < 256; ++code) {
+    const double depth_m = (code + 0.5) * frame.code_m;
+    windows.centre[code] = coordinate(depth_m);
+    windows.low[code] = coordinate(depth_m - tolerance_m);
+    windows.high[code] = coordinate(depth_m + tolerance_m);
+  }
+  windows.near = coordinate(0);
+  windows.far = coordinate(ldi.max_depth_m);
+  return windows;
+}
+
+void SpiralRenderer::March(int index, const Vec3& o, const Vec3& r, const DepthWindows& windows,
                            Hit* hit) const {
   const TextureFrame& frame = frames_[index];
   const LayeredDepthImage& ldi = object_.textures[index].ldi;
   if (frame.low > frame.high) return;
-  // In pixels across the rectangle and depth codes below it: X = x / pitch, C = −z / code − ½,
-  // so that layer code c lies at C = c.
-  const double x0 = o.x() / frame.pitch_x_m, dx = r.x() / frame.pitch_x_m;
-  const double y0 = o.y() / frame.pitch_y_m, dy = r.y() / frame.pitch_y_m;
-  const double c0 = -o.z() / frame.code_m - 0.5, dc = -r.z() / frame.code_m;
-  const double tolerance =
-      tolerance_px * std::max(frame.pitch_x_m, frame.pitch_y_m) / frame.code_m + 0.5;
+  // The ray as a line in the LDI, X = x0 + s dx pixels across, Y likewise, depth coordinate
+  // (WindowsFor) d0 + s dd, over a parameter s that grows along the ray; t(s) the ray's own.
+  double x0, dx, y0, dy, d0, dd, s_enter, s_exit;
+  double a0 = 0, a1 = 0;  // perspective: h − z = a0 + a1 t, and s = −1 / (h − z)
+  if (!ldi.centre_local) {
+    x0 = o.x() / frame.pitch_x_m, dx = r.x() / frame.pitch_x_m;
+    y0 = o.y() / frame.pitch_y_m, dy = r.y() / frame.pitch_y_m;
+    d0 = -o.z() / frame.code_m - 0.5, dd = -r.z() / frame.code_m;
+    s_enter = 0;
+    s_exit = hit->t;
+  } else {
+    const Vec3& c = *ldi.centre_local;
+    a0 = c.z() - o.z(), a1 = -r.z();
+    if (a1 <= 1e-9) return;
+    // From where the ray passes below the rectangle's plane; then the image of the ray is the
+    // line through the centre's projections: x(s) = c + h (b0 − b1 a0 / a1)(−s) + h b1 / a1.
+    const double t_enter = std::max(0.0, o.z() / a1);
+    s_enter = -1 / (a0 + a1 * t_enter);
+    s_exit = std::isfinite(hit->t) ? -1 / (a0 + a1 * hit->t) : 0.0;
+    x0 = (c.x() + c.z() * r.x() / a1) / frame.pitch_x_m;
+    dx = -c.z() * ((o.x() - c.x()) - r.x() * a0 / a1) / frame.pitch_x_m;
+    y0 = (c.y() + c.z() * r.y() / a1) / frame.pitch_y_m;
+    dy = -c.z() * ((o.y() - c.y()) - r.y() * a0 / a1) / frame.pitch_y_m;
+    d0 = 0, dd = 1;
+  }
+  const auto ray_t = [&](double s) { return ldi.centre_local ? (-1 / s - a0) / a1 : s; };
   // The box: the rectangle over the depths its layers span, widened by the tolerance.
-  double t_enter = 0, t_exit = hit->t;
-  if (!ClipAxis(x0, dx, 0, ldi.width, &t_enter, &t_exit) ||
-      !ClipAxis(y0, dy, 0, ldi.height, &t_enter, &t_exit) ||
-      !ClipAxis(c0, dc, -0.5, 255.5, &t_enter, &t_exit) ||
-      !ClipAxis(c0, dc, frame.low - tolerance, frame.high + tolerance, &t_enter, &t_exit))
+  if (!ClipAxis(x0, dx, 0, ldi.width, &s_enter, &s_exit) ||
+      !ClipAxis(y0, dy, 0, ldi.height, &s_enter, &s_exit) ||
+      !ClipAxis(d0, dd, windows.near, windows.far, &s_enter, &s_exit) ||
+      !ClipAxis(d0, dd, windows.low[frame.low], windows.high[frame.high], &s_enter, &s_exit))
     return;
-  // Whether a depth code range [low, high] meets the ray's codes over [t_a, t_b], widened.
-  const auto overlaps = [&](double t_a, double t_b, double low, double high) {
-    const double ca = c0 + t_a * dc, cb = c0 + t_b * dc;
-    return std::min(ca, cb) - tolerance <= high && std::max(ca, cb) + tolerance >= low;
+  // Whether the window [low, high] meets the ray's depth coordinates over [s_a, s_b].
+  const auto overlaps = [&](double s_a, double s_b, double low, double high) {
+    const double da = d0 + s_a * dd, db = d0 + s_b * dd;
+    return std::min(da, db) <= high && std::max(da, db) >= low;
   };
   // Blocks whose layers' codes the ray misses are crossed without reading their pixels.
-  GridWalk block(x0 / kBlockPx, dx / kBlockPx, y0 / kBlockPx, dy / kBlockPx, t_enter, t_exit, 0,
+  GridWalk block(x0 / kBlockPx, dx / kBlockPx, y0 / kBlockPx, dy / kBlockPx, s_enter, s_exit, 0,
                  frame.blocks_x - 1, 0, frame.blocks_y - 1);
   do {
     const std::size_t b = std::size_t(block.iy) * frame.blocks_x + block.ix;
     if (frame.block_low[b] > frame.block_high[b] ||
-        !overlaps(block.t_a, block.t_b, frame.block_low[b], frame.block_high[b]))
+        !overlaps(block.t_a, block.t_b, windows.low[frame.block_low[b]],
+                  windows.high[frame.block_high[b]]))
       continue;
     const int x_lo = block.ix * kBlockPx, y_lo = block.iy * kBlockPx;
     GridWalk pixel(x0, dx, y0, dy, block.t_a, block.t_b, x_lo,
@@ -160,21 +202,24 @@ void SpiralRenderer::March(int index, const Vec3& o, const Vec3& r, double toler
       const std::size_t p = std::size_t(pixel.iy) * ldi.width + pixel.ix;
       const std::uint32_t first = ldi.offsets[p], last = ldi.offsets[p + 1];
       if (first == last) continue;
-      const double ca = c0 + pixel.t_a * dc, cb = c0 + pixel.t_b * dc;
-      const double low = std::min(ca, cb) - tolerance, high = std::max(ca, cb) + tolerance;
-      double best_t = kInfinity;
+      const double da = d0 + pixel.t_a * dd, db = d0 + pixel.t_b * dd;
+      const double low = std::min(da, db), high = std::max(da, db);
+      double best_s = kInfinity;
       int best_layer = -1;
       for (std::uint32_t l = first; l < last; ++l) {
-        const double code = ldi.depth_code[l];
-        if (code < low || code > high) continue;
-        const double t = dc != 0 ? std::clamp((code - c0) / dc, pixel.t_a, pixel.t_b) : pixel.t_a;
-        if (t < best_t) {
-          best_t = t;
+        const std::uint8_t code = ldi.depth_code[l];
+        if (windows.high[code] < low || windows.low[code] > high) continue;
+        const double s = dd != 0
+                             ? std::clamp((windows.centre[code] - d0) / dd, pixel.t_a, pixel.t_b)
+                             : pixel.t_a;
+        if (s < best_s) {
+          best_s = s;
           best_layer = int(l);
         }
       }
       if (best_layer >= 0) {
-        if (best_t < hit->t) *hit = {best_t, index, best_layer};
+        const double t = ray_t(best_s);
+        if (t < hit->t) *hit = {t, index, best_layer};
         return;
       }
     } while (pixel.Advance());
@@ -189,7 +234,8 @@ void SpiralRenderer::Diffuse(const Hit& hit, const Vec3& p, double tolerance_px,
       tolerance_px * std::max(frame.pitch_x_m, frame.pitch_y_m) / frame.code_m + 0.5;
   const double code = -p.z() / frame.code_m - 0.5;
   // Bilinear weights over the four pixel centres around the hit.
-  const double u = p.x() / frame.pitch_x_m - 0.5, v = p.y() / frame.pitch_y_m - 0.5;
+  const Vec2 on_rect = ldi.ImagePoint(p);
+  const double u = on_rect.x() / frame.pitch_x_m - 0.5, v = on_rect.y() / frame.pitch_y_m - 0.5;
   const int x0 = int(std::floor(u)), y0 = int(std::floor(v));
   const double fx = u - x0, fy = v - y0;
   double sum[3] = {0, 0, 0}, total = 0;
@@ -232,6 +278,8 @@ void SpiralRenderer::Render(const PinholeCamera& camera, const SpiralRenderOptio
     int x_lo = 0, x_hi = -1, y_lo = 0, y_hi = -1;
   };
   std::vector<TextureView> views(count);
+  std::vector<DepthWindows> windows;
+  for (int i = 0; i < count; ++i) windows.push_back(WindowsFor(i, options.depth_tolerance_px));
   for (int i = 0; i < count; ++i) {
     const TextureFrame& frame = frames_[i];
     TextureView& view = views[i];
@@ -245,8 +293,13 @@ void SpiralRenderer::Render(const PinholeCamera& camera, const SpiralRenderOptio
     double x_min = kInfinity, x_max = -kInfinity, y_min = kInfinity, y_max = -kInfinity;
     bool bounded = !camera.intrinsics().has_distortion();
     for (int corner = 0; corner < 8 && bounded; ++corner) {
-      const Vec3 local((corner & 1) * frame.width_m, (corner >> 1 & 1) * frame.height_m,
-                       corner & 4 ? -far_m : 0.0);
+      Vec3 local((corner & 1) * frame.width_m, (corner >> 1 & 1) * frame.height_m, 0.0);
+      if (corner & 4) {
+        // The far face of the LDI's box, or of its frustum from the centre of projection.
+        const std::optional<Vec3>& centre = object_.textures[i].ldi.centre_local;
+        local = centre ? Vec3(*centre + (centre->z() + far_m) / centre->z() * (local - *centre))
+                       : Vec3(local.x(), local.y(), -far_m);
+      }
       Vec2 pixel;
       bounded = camera.Project(frame.origin + frame.local_from_world.transpose() * local, &pixel);
       x_min = std::min(x_min, pixel.x());
@@ -278,7 +331,7 @@ void SpiralRenderer::Render(const PinholeCamera& camera, const SpiralRenderOptio
       // Step 1 (4.2.5): the view-independent component by backward search.
       Hit hit{kInfinity, -1, -1};
       for (const auto& [cosine, i] : order)
-        March(i, views[i].origin, directions[i], options.depth_tolerance_px, &hit);
+        March(i, views[i].origin, directions[i], windows[i], &hit);
       if (hit.texture < 0) continue;
       float colour[3];
       Diffuse(hit, views[hit.texture].origin + hit.t * directions[hit.texture],

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "rayset/core/camera.h"
@@ -58,8 +59,15 @@ class SpiralRenderer {
     int texture = -1;
     int layer = -1;
   };
+  // Per depth code of a texture, where a layer lies in the coordinate the search compares along
+  // the ray, and its window widened by the depth tolerance; the coordinates of depths 0 and max.
+  struct DepthWindows {
+    std::array<double, 256> centre{}, low{}, high{};
+    double near = 0, far = 0;
+  };
+  DepthWindows WindowsFor(int index, double tolerance_px) const;
   // The first layer along the ray (local frame of texture `index`) with t < hit->t.
-  void March(int index, const Vec3& origin, const Vec3& direction, double tolerance_px,
+  void March(int index, const Vec3& origin, const Vec3& direction, const DepthWindows& windows,
              Hit* hit) const;
   // The diffuse colour at hit point `p` (local frame of the hit's texture), interpolated
   // bilinearly over the neighbouring pixels' layers of the same surface (within the tolerance of

@@ -87,6 +87,38 @@ TEST_F(SpiralRenderTest, ViewDependentPartAddsHighlights) {
   }
 }
 
+TEST_F(SpiralRenderTest, PerspectiveLayeredDepthImagesRenderLikeParallelOnes) {
+  PhotoRigOptions rig;
+  rig.count = 60;
+  rig.width = rig.height = 128;
+  const std::vector<Photo> photos = RenderPhotosAround(*scene_, rig);
+  BuildOptions options;
+  options.k = 1.0 / 16;
+  // Centres 4 m in front of the faces: rays within 7° of the normal. Nearer centres spread the
+  // rays and coarsen the sampling far from the faces' centres (2 m: about 2 dB lower).
+  std::vector<SupportRect> rects = BoxSupportRects(scene_->bounds(), 0.02, 48);
+  SetPerspectiveCentres(4.0, &rects);
+  const SpiralObject perspective = BuildSpiralObject(*scene_, rects, photos, options);
+  const SpiralRenderer renderer(perspective), parallel(*object_);
+  for (const PinholeCamera& view : Views()) {
+    const scene::RenderedView truth = scene::RenderPinhole(*scene_, view, {});
+    const ImageU8 truth_rgb = LinearToSrgb8(truth.color);
+    ImageU8 rgb, mask, parallel_rgb;
+    renderer.Render(view, {}, &rgb, &mask);
+    parallel.Render(view, {}, &parallel_rgb);
+    int both = 0, either = 0;
+    for (int y = 0; y < view.height(); ++y)
+      for (int x = 0; x < view.width(); ++x) {
+        const bool a = truth.object_id.at(x, y) >= 0, b = mask.at(x, y) != 0;
+        both += a && b;
+        either += a || b;
+      }
+    EXPECT_GT(double(both) / either, 0.9);
+    const double psnr = ObjectPsnr(rgb, truth_rgb, truth.object_id);
+    EXPECT_GT(psnr, ObjectPsnr(parallel_rgb, truth_rgb, truth.object_id) - 1.0);
+  }
+}
+
 TEST_F(SpiralRenderTest, CompressedImagesRenderCloseToUncompressed) {
   SpiralObject palette = *object_, vq = *object_;
   CompressionOptions options;
