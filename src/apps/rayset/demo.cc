@@ -19,7 +19,6 @@
 #include "apps/rayset/stdout_capture.h"
 #include "apps/rayset/subcommands.h"
 #include "rayset/core/error.h"
-#include "rayset/scene/default_scene.h"
 
 namespace rayset::cli {
 namespace {
@@ -158,13 +157,18 @@ std::vector<Stage> MakeStages(const DemoArgs& args) {
   stages.push_back(
       {"spiral",
        "Spiral texture mapping (4.2)",
-       "The bunny as spiral textures: view-independent layered depth images on the faces of a box "
-       "and view-dependent images for every direction of the spiral (k = 1/24).",
-       {{"spiral", "build", scene::kOpenCvDocBunnyPath, "-o", at("spiral/bunny.spiral"),
-         "--photo-count", z.spiral_photos, "--photo-size", z.spiral_photo_size, "--threads",
-         threads},
-        {"spiral", "info", at("spiral/bunny.spiral")}},
-       {}});
+       "The demo scene's bunny as spiral textures: view-independent layered depth images on the "
+       "faces of a box and view-dependent images for every direction of the spiral, rendered from "
+       "held-out directions (left) beside the ray-traced truth (middle) and the view-independent "
+       "step alone (right), with the PSNR in the log.",
+       {{"spiral", "build", "default", "--object", "bunny", "-o", at("spiral/bunny.spiral"), "--k",
+         args.quick ? "1/8" : "1/24", "--pixels-per-m", args.quick ? "48" : "160", "--photo-count",
+         z.spiral_photos, "--photo-size", z.spiral_photo_size, "--threads", threads},
+        {"spiral", "info", at("spiral/bunny.spiral")},
+        {"spiral", "eval", at("spiral/bunny.spiral"), "default", "--object", "bunny", "--views",
+         args.quick ? "2" : "4", "--size", args.quick ? "96" : "320", "-o", at("spiral/views"),
+         "--threads", threads}},
+       {{"spiral/views", "spiral | truth | view-independent", ".png", 12, 3, 240}}});
 
   stages.push_back(
       {"morph",

@@ -1,5 +1,6 @@
-// rayset spiral: spiral texture mapping (4.2): build spiral textures of a mesh from photos (given
-// or ray traced around it), render them from new cameras, and describe a .spiral file.
+// rayset spiral: spiral texture mapping (4.2): build spiral textures of a mesh or a scene's mesh
+// object from photos (given or ray traced around it), render them from new cameras, compare
+// held-out views with the ray-traced truth, and describe a .spiral file.
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -9,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/rayset/cli_util.h"
+#include "apps/rayset/occm_pipeline.h"
 #include "apps/rayset/subcommands.h"
 #include "rayset/core/error.h"
 #include "rayset/core/io/image_io.h"
@@ -19,12 +21,15 @@
 #include "rayset/render/spiral/spiral_compress.h"
 #include "rayset/render/spiral/spiral_file.h"
 #include "rayset/render/spiral/spiral_render.h"
+#include "rayset/scene/camera_render.h"
+#include "rayset/scene/scene_loader.h"
 
 namespace rayset::cli {
 namespace {
 
 struct BuildArgs {
   std::string mesh;
+  std::string object;
   std::string photos;
   std::string k = "1/24";
   std::string rects;
@@ -32,9 +37,21 @@ struct BuildArgs {
   std::string mesh_up = "y";
   std::string compress = "raw";
   double pixels_per_m = 128;
+  double perspective_m = 0;
   int photo_count = 80;
   int photo_size = 256;
   int max_layers = 4;
+  int threads = 0;
+};
+
+struct EvalArgs {
+  std::string input;
+  std::string mesh;
+  std::string object;
+  std::string mesh_up = "y";
+  std::string output_dir;
+  int views = 4;
+  int size = 256;
   int threads = 0;
 };
 
@@ -57,6 +74,23 @@ double ParseK(const std::string& text) {
   const double k = fraction ? numerator / denominator : numerator;
   raysets::CheckSpiralK(k);
   return k;
+}
+
+// The object of `SCENE|MESH`: a scene ("default" or a .json description, scene_loader.h) gives
+// its mesh object `object` (by name or id; default its only mesh) with the scene's lights; a mesh
+// file gives the shiny object of spiral_build.h.
+scene::Scene LoadObject(const std::string& spec, const std::string& object,
+                        const std::string& mesh_up) {
+  CheckInput(mesh_up.size() == 1, "--mesh-up '{}' must be x, y or z", mesh_up);
+  const bool is_scene =
+      spec == "default" || (spec.size() > 5 && spec.compare(spec.size() - 5, 5, ".json") == 0);
+  if (!is_scene) {
+    CheckInput(object.empty(), "--object names an object of a scene; {} is a mesh file", spec);
+    CheckInput(std::filesystem::is_regular_file(spec), "{}: no such mesh or scene file", spec);
+    return spiral::MakeShinyObjectScene(spec, mesh_up[0]);
+  }
+  const scene::SceneSetup setup = scene::LoadScene(spec, mesh_up[0]);
+  return spiral::IsolateMeshObject(setup.scene, FindOccmObject(setup.scene, object));
 }
 
 std::vector<spiral::Photo> LoadPhotos(const std::string& path) {
@@ -83,15 +117,15 @@ void RunBuild(const BuildArgs& args) {
   options.Check();
   CheckInput(args.compress == "raw" || args.compress == "palette" || args.compress == "vq",
              "--compress '{}' must be raw, palette or vq", args.compress);
-  CheckInput(args.mesh_up.size() == 1, "--mesh-up '{}' must be x, y or z", args.mesh_up);
   std::vector<std::string> inputs = {args.mesh};
   if (!args.photos.empty()) inputs.push_back(args.photos);
   if (!args.rects.empty()) inputs.push_back(args.rects);
   CheckNotAnInput(args.output, inputs);
-  const scene::Scene scene = spiral::MakeShinyObjectScene(args.mesh, args.mesh_up[0]);
-  const std::vector<spiral::SupportRect> rects =
+  const scene::Scene scene = LoadObject(args.mesh, args.object, args.mesh_up);
+  std::vector<spiral::SupportRect> rects =
       args.rects.empty() ? spiral::BoxSupportRects(scene.bounds(), 0.02, args.pixels_per_m)
                          : spiral::ReadSupportRects(args.rects);
+  if (args.perspective_m != 0) spiral::SetPerspectiveCentres(args.perspective_m, &rects);
   spiral::CheckEnclosesObject(rects, scene);
   std::vector<spiral::Photo> photos;
   if (args.photos.empty()) {
@@ -135,6 +169,41 @@ void RunRender(const RenderArgs& args) {
     WriteImage(JoinPath(args.output_dir, fmt::format("{:04d}.png", i)), rgb);
     progress.Advance();
   }
+}
+
+// Held-out views of the object rendered from the spiral textures (both steps and the first
+// alone) beside the ray-traced truth, with the PSNR over the truth's object pixels.
+void RunEval(const EvalArgs& args) {
+  SetNumThreads(args.threads);
+  CheckInput(args.views > 0 && args.views <= 1000 && args.size > 0 && args.size <= 8192,
+             "--views {} must lie in [1, 1000] and --size {} in [1, 8192]", args.views, args.size);
+  const spiral::SpiralObject object = spiral::ReadSpiralFile(args.input);
+  const scene::Scene scene = LoadObject(args.mesh, args.object, args.mesh_up);
+  PrepareOutputDir(args.output_dir, {args.input, args.mesh});
+  const spiral::SpiralRenderer renderer(object);
+  spiral::SpiralRenderOptions vi_only;
+  vi_only.view_dependent = false;
+  double mean_full = 0, mean_vi = 0;
+  const std::vector<PinholeCamera> cameras =
+      spiral::HeldOutCameras(scene.bounds(), args.views, args.size);
+  for (std::size_t i = 0; i < cameras.size(); ++i) {
+    const scene::RenderedView truth = scene::RenderPinhole(scene, cameras[i], {});
+    const ImageU8 truth_rgb = LinearToSrgb8(truth.color);
+    ImageU8 full, vi;
+    renderer.Render(cameras[i], {}, &full);
+    renderer.Render(cameras[i], vi_only, &vi);
+    const double psnr_full = spiral::ObjectPsnr(full, truth_rgb, truth.object_id);
+    const double psnr_vi = spiral::ObjectPsnr(vi, truth_rgb, truth.object_id);
+    mean_full += psnr_full / double(cameras.size());
+    mean_vi += psnr_vi / double(cameras.size());
+    WriteImage(JoinPath(args.output_dir, fmt::format("{:02d}_spiral.png", i)), full);
+    WriteImage(JoinPath(args.output_dir, fmt::format("{:02d}_truth.png", i)), truth_rgb);
+    WriteImage(JoinPath(args.output_dir, fmt::format("{:02d}_vi.png", i)), vi);
+    std::printf("view %zu: PSNR over object pixels %.2f dB, view-independent only %.2f dB\n", i,
+                psnr_full, psnr_vi);
+  }
+  std::printf("mean of %zu views: %.2f dB, view-independent only %.2f dB\n", cameras.size(),
+              mean_full, mean_vi);
 }
 
 void RunInfo(const std::string& path) {
@@ -183,9 +252,13 @@ void AddSpiral(CLI::App& app) {
   auto build_args = std::make_shared<BuildArgs>();
   CLI::App* build = spiral->add_subcommand(
       "build", "Spiral textures of a mesh from photos (given, or ray traced around it)");
-  build->add_option("MESH", build_args->mesh, "Mesh file (PLY, OBJ, ...), stood up 1 m tall")
-      ->required()
-      ->check(CLI::ExistingFile);
+  build
+      ->add_option("SCENE|MESH", build_args->mesh,
+                   "A mesh file (PLY, OBJ, ...), stood up 1 m tall and made shiny, or a scene "
+                   "(default or a .json) whose mesh object --object is taken with its lights")
+      ->required();
+  build->add_option("--object", build_args->object,
+                    "Name or id of the scene's mesh object (default: its only mesh)");
   build->add_option("-o,--output", build_args->output, "Output .spiral file")->required();
   build->add_option("--photos", build_args->photos,
                     "transforms.json of calibrated photos (default: ray traced around the mesh)");
@@ -197,6 +270,9 @@ void AddSpiral(CLI::App& app) {
       ->add_option("--pixels-per-m", build_args->pixels_per_m,
                    "Box faces' resolution in the perpendicular direction")
       ->capture_default_str();
+  build->add_option("--perspective", build_args->perspective_m,
+                    "Perspective layered depth images: centres of projection this many metres in "
+                    "front of each rectangle's centre (default: parallel projection)");
   build->add_option("--photo-count", build_args->photo_count, "Ray-traced photos")
       ->capture_default_str();
   build->add_option("--photo-size", build_args->photo_size, "Side of a ray-traced photo (px)")
@@ -226,6 +302,26 @@ void AddSpiral(CLI::App& app) {
                    "Render the view-independent component alone (the first step of 4.2.5)");
   render->add_option("--threads", render_args->threads, "Worker threads (0: one per core)");
   render->callback([render_args] { RunRender(*render_args); });
+
+  auto eval_args = std::make_shared<EvalArgs>();
+  CLI::App* eval = spiral->add_subcommand(
+      "eval", "Held-out views from the spiral textures beside the ray-traced truth, with PSNR");
+  eval->add_option("SPIRAL", eval_args->input, ".spiral file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  eval->add_option("SCENE|MESH", eval_args->mesh, "What the file was built of (as for build)")
+      ->required();
+  eval->add_option("--object", eval_args->object, "The scene's mesh object (as for build)");
+  eval->add_option("--mesh-up", eval_args->mesh_up, "The mesh's up axis: x, y or z")
+      ->capture_default_str();
+  eval->add_option("-o,--output", eval_args->output_dir,
+                   "Output folder: NN_spiral.png, NN_truth.png, NN_vi.png")
+      ->required();
+  eval->add_option("--views", eval_args->views, "Held-out views from random directions")
+      ->capture_default_str();
+  eval->add_option("--size", eval_args->size, "Side of a view (px)")->capture_default_str();
+  eval->add_option("--threads", eval_args->threads, "Worker threads (0: one per core)");
+  eval->callback([eval_args] { RunEval(*eval_args); });
 
   auto info_path = std::make_shared<std::string>();
   CLI::App* info = spiral->add_subcommand("info", "Directions, resolutions and sizes of a .spiral");

@@ -72,6 +72,64 @@ TEST(SpiralCliTest, BuildRenderAndInfo) {
   EXPECT_NE(info.output.find("directions"), std::string::npos);
 }
 
+// A scene of a shiny mesh and an analytic ball; the spiral textures take the mesh alone.
+std::string WriteScene(const std::string& dir) {
+  const std::string path = dir + "/scene.json";
+  std::ofstream(path) << R"({"objects": [
+      {"type": "mesh", "name": "bunny", "path": ")"
+                      << kBunny << R"(", "material": {"specular": [0.4, 0.4, 0.4]}},
+      {"type": "sphere", "name": "ball", "center": [3, 0, 0.3], "radius": 0.3}],
+    "lights": [{"type": "point", "position": [2, -3, 3], "intensity": [30, 30, 30]}],
+    "ambient": [0.1, 0.1, 0.1]})";
+  return path;
+}
+
+TEST(SpiralCliTest, BuildsASceneObjectAndShowsHeldOutViewsBesideTheTruth) {
+  const std::string dir = FreshTempDir("spiral_scene");
+  const std::string scene = WriteScene(dir);
+  // Perspective layered depth images from 3 m in front of the faces.
+  const CommandResult build = RunRayset(
+      "spiral build " + scene + " --object bunny -o " + dir +
+      "/bunny.spiral --k 1/4 --pixels-per-m 24 --photo-count 12 --photo-size 64 --perspective 3");
+  ASSERT_EQ(build.exit_code, 0) << build.output;
+  const CommandResult eval = RunRayset("spiral eval " + dir + "/bunny.spiral " + scene +
+                                       " --object bunny --views 2 --size 64 -o " + dir + "/eval");
+  ASSERT_EQ(eval.exit_code, 0) << eval.output;
+  EXPECT_NE(eval.output.find("mean of 2 views"), std::string::npos) << eval.output;
+  // The rendered object lies where the ray tracer sees it (the ball is not part of it).
+  for (const char* view : {"00", "01"}) {
+    const ImageU8 truth = ReadImageRgb(dir + "/eval/" + view + "_truth.png");
+    const ImageU8 spiral = ReadImageRgb(dir + "/eval/" + view + "_spiral.png");
+    ASSERT_TRUE(fs::exists(dir + "/eval/" + view + "_vi.png"));
+    int both = 0, either = 0;
+    for (int y = 0; y < 64; ++y)
+      for (int x = 0; x < 64; ++x) {
+        const bool a = truth.at(x, y, 0) + truth.at(x, y, 1) + truth.at(x, y, 2) > 0;
+        const bool b = spiral.at(x, y, 0) + spiral.at(x, y, 1) + spiral.at(x, y, 2) > 0;
+        both += a && b;
+        either += a || b;
+      }
+    EXPECT_GT(double(both) / either, 0.6) << view;
+  }
+}
+
+TEST(SpiralCliTest, RejectsObjectsThatAreNotMeshes) {
+  const std::string dir = FreshTempDir("spiral_scene_bad");
+  const std::string scene = WriteScene(dir);
+  ExpectOneLineError(RunRayset("spiral build " + scene + " --object ball -o " + dir + "/x.spiral"),
+                     "not a mesh");
+  ExpectOneLineError(
+      RunRayset("spiral build " + scene + " --object teapot -o " + dir + "/x.spiral"), "no object");
+  ExpectOneLineError(
+      RunRayset(std::string("spiral build ") + kBunny + " --object bunny -o " + dir + "/x.spiral"),
+      "mesh file");
+  ExpectOneLineError(RunRayset("spiral build " + dir + "/missing.ply -o " + dir + "/x.spiral"),
+                     "no such");
+  ExpectOneLineError(RunRayset(std::string("spiral build ") + kBunny + " --perspective -1 -o " +
+                               dir + "/x.spiral"),
+                     "must be positive");
+}
+
 TEST(SpiralCliTest, RejectsKOutsideRange) {
   const std::string dir = FreshTempDir("spiral_k");
   ExpectOneLineError(
