@@ -157,17 +157,18 @@ std::vector<Stage> MakeStages(const DemoArgs& args) {
   stages.push_back(
       {"spiral",
        "Spiral texture mapping (4.2)",
-       "The demo scene's bunny as spiral textures: view-independent layered depth images on the "
-       "faces of a box and view-dependent images for every direction of the spiral, rendered from "
-       "held-out directions (left) beside the ray-traced truth (middle) and the view-independent "
-       "step alone (right), with the PSNR in the log.",
-       {{"spiral", "build", "default", "--object", "bunny", "-o", at("spiral/bunny.spiral"), "--k",
-         args.quick ? "1/8" : "1/24", "--pixels-per-m", args.quick ? "48" : "160", "--photo-count",
-         z.spiral_photos, "--photo-size", z.spiral_photo_size, "--threads", threads},
+       "The demo scene's bunny, made glossy, as spiral textures: view-independent layered depth "
+       "images on the faces of a box and view-dependent images for every direction of the spiral, "
+       "rendered from held-out directions (left) beside the ray-traced truth (middle) and the "
+       "view-independent step alone (right), with the PSNR in the log.",
+       {{"spiral", "build", "default", "--object", "bunny", "--glossy", "-o",
+         at("spiral/bunny.spiral"), "--k", args.quick ? "1/8" : "1/24", "--pixels-per-m",
+         args.quick ? "48" : "160", "--photo-count", z.spiral_photos, "--photo-size",
+         z.spiral_photo_size, "--threads", threads},
         {"spiral", "info", at("spiral/bunny.spiral")},
-        {"spiral", "eval", at("spiral/bunny.spiral"), "default", "--object", "bunny", "--views",
-         args.quick ? "2" : "4", "--size", args.quick ? "96" : "320", "-o", at("spiral/views"),
-         "--threads", threads}},
+        {"spiral", "eval", at("spiral/bunny.spiral"), "default", "--object", "bunny", "--glossy",
+         "--views", args.quick ? "2" : "4", "--size", args.quick ? "96" : "320", "-o",
+         at("spiral/views"), "--threads", threads}},
        {{"spiral/views", "spiral | truth | view-independent", ".png", 12, 3, 240}}});
 
   stages.push_back(

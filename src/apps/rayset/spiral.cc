@@ -30,6 +30,7 @@ namespace {
 struct BuildArgs {
   std::string mesh;
   std::string object;
+  bool glossy = false;
   std::string photos;
   std::string k = "1/24";
   std::string rects;
@@ -48,6 +49,7 @@ struct EvalArgs {
   std::string input;
   std::string mesh;
   std::string object;
+  bool glossy = false;
   std::string mesh_up = "y";
   std::string output_dir;
   int views = 4;
@@ -77,20 +79,23 @@ double ParseK(const std::string& text) {
 }
 
 // The object of `SCENE|MESH`: a scene ("default" or a .json description, scene_loader.h) gives
-// its mesh object `object` (by name or id; default its only mesh) with the scene's lights; a mesh
-// file gives the shiny object of spiral_build.h.
+// its mesh object `object` (by name or id; default its only mesh) with the scene's lights, made
+// glossy (ShinyMaterial) when `glossy`; a mesh file gives the shiny object of spiral_build.h.
 scene::Scene LoadObject(const std::string& spec, const std::string& object,
-                        const std::string& mesh_up) {
+                        const std::string& mesh_up, bool glossy) {
   CheckInput(mesh_up.size() == 1, "--mesh-up '{}' must be x, y or z", mesh_up);
   const bool is_scene =
       spec == "default" || (spec.size() > 5 && spec.compare(spec.size() - 5, 5, ".json") == 0);
   if (!is_scene) {
-    CheckInput(object.empty(), "--object names an object of a scene; {} is a mesh file", spec);
+    CheckInput(object.empty() && !glossy,
+               "--object and --glossy apply to a scene's object; {} is a mesh file", spec);
     CheckInput(std::filesystem::is_regular_file(spec), "{}: no such mesh or scene file", spec);
     return spiral::MakeShinyObjectScene(spec, mesh_up[0]);
   }
   const scene::SceneSetup setup = scene::LoadScene(spec, mesh_up[0]);
-  return spiral::IsolateMeshObject(setup.scene, FindOccmObject(setup.scene, object));
+  const scene::Material shiny = spiral::ShinyMaterial();
+  return spiral::IsolateMeshObject(setup.scene, FindOccmObject(setup.scene, object),
+                                   glossy ? &shiny : nullptr);
 }
 
 std::vector<spiral::Photo> LoadPhotos(const std::string& path) {
@@ -121,7 +126,7 @@ void RunBuild(const BuildArgs& args) {
   if (!args.photos.empty()) inputs.push_back(args.photos);
   if (!args.rects.empty()) inputs.push_back(args.rects);
   CheckNotAnInput(args.output, inputs);
-  const scene::Scene scene = LoadObject(args.mesh, args.object, args.mesh_up);
+  const scene::Scene scene = LoadObject(args.mesh, args.object, args.mesh_up, args.glossy);
   std::vector<spiral::SupportRect> rects =
       args.rects.empty() ? spiral::BoxSupportRects(scene.bounds(), 0.02, args.pixels_per_m)
                          : spiral::ReadSupportRects(args.rects);
@@ -178,7 +183,7 @@ void RunEval(const EvalArgs& args) {
   CheckInput(args.views > 0 && args.views <= 1000 && args.size > 0 && args.size <= 8192,
              "--views {} must lie in [1, 1000] and --size {} in [1, 8192]", args.views, args.size);
   const spiral::SpiralObject object = spiral::ReadSpiralFile(args.input);
-  const scene::Scene scene = LoadObject(args.mesh, args.object, args.mesh_up);
+  const scene::Scene scene = LoadObject(args.mesh, args.object, args.mesh_up, args.glossy);
   PrepareOutputDir(args.output_dir, {args.input, args.mesh});
   const spiral::SpiralRenderer renderer(object);
   spiral::SpiralRenderOptions vi_only;
@@ -259,6 +264,8 @@ void AddSpiral(CLI::App& app) {
       ->required();
   build->add_option("--object", build_args->object,
                     "Name or id of the scene's mesh object (default: its only mesh)");
+  build->add_flag("--glossy", build_args->glossy,
+                  "Give the scene's object the shiny material used for mesh files");
   build->add_option("-o,--output", build_args->output, "Output .spiral file")->required();
   build->add_option("--photos", build_args->photos,
                     "transforms.json of calibrated photos (default: ray traced around the mesh)");
@@ -312,6 +319,7 @@ void AddSpiral(CLI::App& app) {
   eval->add_option("SCENE|MESH", eval_args->mesh, "What the file was built of (as for build)")
       ->required();
   eval->add_option("--object", eval_args->object, "The scene's mesh object (as for build)");
+  eval->add_flag("--glossy", eval_args->glossy, "The object made glossy (as for build)");
   eval->add_option("--mesh-up", eval_args->mesh_up, "The mesh's up axis: x, y or z")
       ->capture_default_str();
   eval->add_option("-o,--output", eval_args->output_dir,

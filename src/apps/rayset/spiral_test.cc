@@ -123,6 +123,9 @@ TEST(SpiralCliTest, RejectsObjectsThatAreNotMeshes) {
   ExpectOneLineError(
       RunRayset(std::string("spiral build ") + kBunny + " --object bunny -o " + dir + "/x.spiral"),
       "mesh file");
+  ExpectOneLineError(
+      RunRayset(std::string("spiral build ") + kBunny + " --glossy -o " + dir + "/x.spiral"),
+      "mesh file");
   ExpectOneLineError(RunRayset("spiral build " + dir + "/missing.ply -o " + dir + "/x.spiral"),
                      "no such");
   ExpectOneLineError(RunRayset(std::string("spiral build ") + kBunny + " --perspective -1 -o " +

@@ -588,14 +588,16 @@ std::vector<PinholeCamera> HeldOutCameras(const Bounds3& bounds, int count, int 
   return cameras;
 }
 
-scene::Scene IsolateMeshObject(const scene::Scene& scene, int object_id) {
+scene::Scene IsolateMeshObject(const scene::Scene& scene, int object_id,
+                               const scene::Material* material) {
   CheckInput(object_id >= 0 && object_id < int(scene.objects().size()),
              "object {} is not in the scene", object_id);
   const scene::Scene::Object& object = scene.objects()[object_id];
   CheckInput(object.kind == scene::Scene::ObjectKind::kMesh,
              "object '{}' is not a mesh: spiral textures are built of a mesh object", object.name);
   scene::Scene isolated;
-  isolated.AddMesh(scene.meshes()[object.index], object.material, object.name);
+  isolated.AddMesh(scene.meshes()[object.index], material ? *material : object.material,
+                   object.name);
   for (const scene::Light& light : scene.lights()) isolated.AddLight(light);
   isolated.SetAmbient(scene.ambient());
   isolated.Commit();
@@ -617,18 +619,22 @@ SpiralObject BuildSpiralObject(const scene::Scene& scene, const std::vector<Supp
   return Builder(scene, rects, photos, options).Build();
 }
 
+scene::Material ShinyMaterial() {
+  scene::Material material;
+  material.diffuse = scene::Texture::Noise(Vec3(0.75, 0.45, 0.2), Vec3(0.3, 0.45, 0.7), 0.25, 3);
+  material.specular = Vec3::Constant(0.35);
+  material.shininess = 60;
+  return material;
+}
+
 scene::Scene MakeShinyObjectScene(const std::string& mesh_path, char up_axis) {
   TriangleMesh mesh = scene::LoadMesh(mesh_path);
   scene::MeshPlacement placement;
   placement.up_axis = up_axis;
   placement.height_m = 1.0;
   scene::PlaceMesh(placement, &mesh);
-  scene::Material material;
-  material.diffuse = scene::Texture::Noise(Vec3(0.75, 0.45, 0.2), Vec3(0.3, 0.45, 0.7), 0.25, 3);
-  material.specular = Vec3::Constant(0.35);
-  material.shininess = 60;
   scene::Scene scene;
-  scene.AddMesh(std::move(mesh), material, "object");
+  scene.AddMesh(std::move(mesh), ShinyMaterial(), "object");
   scene.AddLight(scene::Light::Point(Vec3(2.5, -3, 3), Vec3::Constant(30)));
   scene.AddLight(scene::Light::Point(Vec3(-3, 1.5, 2), Vec3::Constant(15)));
   scene.AddLight(scene::Light::Directional(Vec3(0.3, 0.6, -1), Vec3::Constant(1.2)));

@@ -102,8 +102,14 @@ std::vector<PinholeCamera> HeldOutCameras(const scene::Bounds3& bounds, int coun
                                           unsigned seed = 2003);
 
 // The object `object_id` of a scene on its own, with the scene's lights and ambient light: spiral
-// textures represent one object. Throws InputError unless it is a mesh.
-scene::Scene IsolateMeshObject(const scene::Scene& scene, int object_id);
+// textures represent one object. `material` replaces its own when given. Throws InputError
+// unless it is a mesh.
+scene::Scene IsolateMeshObject(const scene::Scene& scene, int object_id,
+                               const scene::Material* material = nullptr);
+
+// The glossy material of MakeShinyObjectScene: a noise albedo between two tones and white
+// Blinn-Phong highlights of exponent 60.
+scene::Material ShinyMaterial();
 
 // The isolated shiny object the CLI and the evaluations build from a mesh: the mesh stood up
 // (its `up_axis` onto +z, 1 m tall, base centred at the origin) with a glossy material (a noise
