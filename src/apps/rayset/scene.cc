@@ -88,6 +88,20 @@ scene::RenderedView WriteView(const scene::SceneSetup& setup, const PinholeCamer
   return view;
 }
 
+// 255 where the pixel shows a purely diffuse surface (no Blinn-Phong highlight: its colour is
+// the same from every direction), 0 elsewhere and where nothing is hit.
+ImageU8 DiffuseMask(const scene::Scene& scene, const scene::RenderedView& view) {
+  const Image<std::int32_t>& ids = view.object_id;
+  ImageU8 mask(ids.width(), ids.height(), 1, 0);
+  for (int y = 0; y < ids.height(); ++y)
+    for (int x = 0; x < ids.width(); ++x) {
+      const std::int32_t id = ids.at(x, y);
+      if (id >= 0 && scene.objects()[std::size_t(id)].material.specular.isZero())
+        mask.at(x, y) = 255;
+    }
+  return mask;
+}
+
 scene::ShadingOptions Shading(const SceneArgs& args) {
   scene::ShadingOptions shading;
   shading.shadows = !args.no_shadows;
@@ -168,9 +182,13 @@ void RunField(const FieldArgs& args) {
     progress.Advance();
   }
   for (std::size_t i = 0; i < rig.heldout.size(); ++i) {
-    WriteView(setup, rig.heldout[i], shading, heldout_dir, i, inputs);
+    const scene::RenderedView view =
+        WriteView(setup, rig.heldout[i], shading, heldout_dir, i, inputs);
     CameraFrame frame;
     frame.image_path = JoinPath(heldout_dir, FrameName(i, ".png"));
+    frame.mask_path = JoinPath(heldout_dir, FrameName(i, "_diffuse.png"));
+    CheckNotAnInput(frame.mask_path, inputs);
+    WriteImage(frame.mask_path, DiffuseMask(setup.scene, view));
     frame.camera = rig.heldout[i];
     heldout.frames.push_back(frame);
     progress.Advance();
@@ -219,7 +237,8 @@ void AddScene(CLI::App& app) {
   CLI::App* field_cmd = scene->add_subcommand(
       "field",
       "Make a camera field: DIR/transforms.json, views, GT depth and stereo disparity "
-      "(d = f_px * baseline / z), and held-out views in DIR/heldout/");
+      "(d = f_px * baseline / z), and held-out views in DIR/heldout/ (mask_path: the purely "
+      "diffuse surfaces)");
   field_cmd->add_option("SCENE", field->scene, "'default', a mesh (.ply, .obj, ...) or a .json")
       ->capture_default_str();
   AddSceneOptions(field_cmd, field.get());

@@ -53,6 +53,19 @@ TEST(SceneCliTest, FieldWritesViewsDepthDisparityAndHeldOutCameras) {
   ASSERT_EQ(heldout.frames.size(), 2u);
   EXPECT_TRUE(fs::exists(dir + "/heldout/0001.png"));
   EXPECT_TRUE(fs::exists(dir + "/heldout/0001_depth.pfm"));
+  // The mask of purely diffuse surfaces: the scene has glossy and matte objects, and nothing
+  // is marked where nothing is hit.
+  const ImageU8 mask = ReadImageGray(heldout.frames[1].mask_path);
+  const ImageF heldout_depth = ReadPfm(dir + "/heldout/0001_depth.pfm");
+  ASSERT_EQ(mask.width(), 64);
+  int diffuse = 0, other = 0;
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 64; ++x) {
+      if (!std::isfinite(heldout_depth.at(x, y))) EXPECT_EQ(mask.at(x, y), 0);
+      (mask.at(x, y) == 255 ? diffuse : other) += 1;
+    }
+  EXPECT_GT(diffuse, 64 * 48 / 10);
+  EXPECT_GT(other, 0);
 }
 
 TEST(SceneCliTest, RenderReproducesTheFieldsViews) {

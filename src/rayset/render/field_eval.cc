@@ -20,12 +20,13 @@ namespace rayset {
 
 namespace {
 
-double PsnrWhere(const ImageU8& a, const ImageU8& b, const ImageU8& skip) {
+// PSNR over the pixels where `mask` is non-zero (`counted`) or zero (!`counted`).
+double PsnrWhere(const ImageU8& a, const ImageU8& b, const ImageU8& mask, bool counted) {
   double sum = 0;
   std::int64_t count = 0;
   for (int y = 0; y < a.height(); ++y)
     for (int x = 0; x < a.width(); ++x) {
-      if (skip.at(x, y)) continue;
+      if ((mask.at(x, y) != 0) != counted) continue;
       for (int c = 0; c < a.channels(); ++c) {
         const double d = double(a.at(x, y, c)) - b.at(x, y, c);
         sum += d * d;
@@ -53,6 +54,7 @@ Scored ScoreOnce(const CameraField& field, const HeldOutView& view,
   const ImageU8 color = U8FromUnit(rendering.color);
   out.score.psnr_db = ImagePsnrDb(color, view.truth);
   out.score.ssim = ImageSsim(color, view.truth);
+  if (!view.mask.empty()) out.score.psnr_mask_db = PsnrWhere(color, view.truth, view.mask, true);
   out.score.focal_depth = options.drlf.focal_depth;
   if (options.method == FieldMethod::kDisparitySearch) {
     std::int64_t holes = 0;
@@ -60,7 +62,7 @@ Scored ScoreOnce(const CameraField& field, const HeldOutView& view,
       for (int x = 0; x < rendering.holes.width(); ++x) holes += rendering.holes.at(x, y);
     out.score.hole_fraction =
         double(holes) / (double(rendering.holes.width()) * rendering.holes.height());
-    out.score.psnr_found_db = PsnrWhere(color, view.truth, rendering.holes);
+    out.score.psnr_found_db = PsnrWhere(color, view.truth, rendering.holes, false);
     out.image = FieldDebugImage(rendering);
   } else {
     out.image = color;
@@ -83,11 +85,18 @@ std::vector<HeldOutView> LoadHeldOutViews(const std::string& cams_path, const Ca
     const CameraFrame& frame = set.frames[i];
     CheckInput(!frame.image_path.empty(), "{}: frame {} has no 'file_path' (a ground-truth image)",
                cams_path, i);
-    HeldOutView view{frame.camera, ReadImageRgb(frame.image_path)};
-    CheckInput(
-        view.truth.width() == frame.camera.width() && view.truth.height() == frame.camera.height(),
-        "{}: frame {} image {} is {}x{}, its camera {}x{}", cams_path, i, frame.image_path,
-        view.truth.width(), view.truth.height(), frame.camera.width(), frame.camera.height());
+    CheckInput(frame.mask_path.empty() == set.frames[0].mask_path.empty(),
+               "{}: frame {} {} a 'mask_path' but frame 0 {}", cams_path, i,
+               frame.mask_path.empty() ? "has no" : "has", frame.mask_path.empty() ? "has" : "not");
+    HeldOutView view{frame.camera, ReadImageRgb(frame.image_path), ImageU8()};
+    if (!frame.mask_path.empty()) view.mask = ReadImageGray(frame.mask_path);
+    for (const auto& [image, path] :
+         {std::pair{&view.truth, frame.image_path}, std::pair{&view.mask, frame.mask_path}}) {
+      if (path.empty()) continue;
+      CheckInput(image->width() == frame.camera.width() && image->height() == frame.camera.height(),
+                 "{}: frame {} image {} is {}x{}, its camera {}x{}", cams_path, i, path,
+                 image->width(), image->height(), frame.camera.width(), frame.camera.height());
+    }
     views.push_back(std::move(view));
   }
   return views;
@@ -98,6 +107,7 @@ FieldEvaluation EvaluateCameraField(const CameraField& field, const std::vector<
   options.Check();
   CheckInput(!views.empty(), "no held-out views to evaluate");
   FieldEvaluation out;
+  out.masked = !views[0].mask.empty();
   std::vector<FieldMethod> methods;
   for (FieldMethod method : options.methods) {
     if (NeedsDisparities(method) && !field.has_disparities()) {
@@ -147,6 +157,7 @@ FieldEvaluation EvaluateCameraField(const CameraField& field, const std::vector<
       mean.ssim += s.ssim / n;
       mean.hole_fraction += s.hole_fraction / n;
       mean.psnr_found_db += s.psnr_found_db / n;
+      mean.psnr_mask_db += s.psnr_mask_db / n;
       mean.focal_depth = s.focal_depth;
       times.push_back(s.seconds);
       out.per_view[v].push_back(s);
@@ -161,8 +172,10 @@ FieldEvaluation EvaluateCameraField(const CameraField& field, const std::vector<
 }
 
 std::string FormatFieldEvaluation(const FieldEvaluation& evaluation) {
+  const bool masked = evaluation.masked;
   std::string text =
-      fmt::format("{:<10} {:>9} {:>7} {:>9}  {}\n", "method", "PSNR dB", "SSIM", "time s", "notes");
+      fmt::format("{:<10} {:>9}{} {:>7} {:>9}  {}\n", "method", "PSNR dB",
+                  masked ? fmt::format(" {:>9}", "mask dB") : "", "SSIM", "time s", "notes");
   for (const MethodScore& s : evaluation.mean) {
     std::string notes;
     if (s.method == FieldMethod::kDrlf)
@@ -170,8 +183,9 @@ std::string FormatFieldEvaluation(const FieldEvaluation& evaluation) {
     if (s.method == FieldMethod::kDisparitySearch)
       notes = fmt::format("holes {:.2f}% (black), {:.2f} dB where found", 100 * s.hole_fraction,
                           s.psnr_found_db);
-    text += fmt::format("{:<10} {:>9.2f} {:>7.4f} {:>9.3f}  {}\n", ToString(s.method), s.psnr_db,
-                        s.ssim, s.seconds, notes);
+    text += fmt::format("{:<10} {:>9.2f}{} {:>7.4f} {:>9.3f}  {}\n", ToString(s.method), s.psnr_db,
+                        masked ? fmt::format(" {:>9.2f}", s.psnr_mask_db) : "", s.ssim, s.seconds,
+                        notes);
   }
   for (const std::string& skipped : evaluation.skipped) text += "skipped " + skipped + "\n";
   return text;

@@ -14,11 +14,14 @@ namespace rayset {
 struct HeldOutView {
   PinholeCamera camera;
   ImageU8 truth;
+  // The frame's `mask_path` image: non-zero at the pixels a masked score counts (`rayset scene
+  // field` marks the purely diffuse surfaces). Empty when the frame has none.
+  ImageU8 mask;
 };
 
-// Reads a CAMS.json (intrinsics default to the field's) and the image of every frame.
-// Throws InputError for a frame without `file_path`, a missing image, or an image whose size is
-// not its camera's.
+// Reads a CAMS.json (intrinsics default to the field's) and the image (and mask) of every
+// frame. Throws InputError for a frame without `file_path`, a missing image or mask, or one whose
+// size is not its camera's.
 std::vector<HeldOutView> LoadHeldOutViews(const std::string& cams_path, const CameraField& field);
 
 struct FieldEvalOptions {
@@ -45,6 +48,8 @@ struct MethodScore {
   // others.
   double hole_fraction = 0;
   double psnr_found_db = 0;
+  // PSNR over the held-out view's mask (0 without one).
+  double psnr_mask_db = 0;
 };
 
 struct FieldEvaluation {
@@ -55,6 +60,8 @@ struct FieldEvaluation {
   // [view][method]: the renderings (8-bit RGB; disparity-searching as FieldDebugImage, holes
   // green).
   std::vector<std::vector<ImageU8>> images;
+  // Whether the views have masks (every one does, or none).
+  bool masked = false;
   // Methods skipped, with the reason.
   std::vector<std::string> skipped;
 };
@@ -64,7 +71,8 @@ struct FieldEvaluation {
 FieldEvaluation EvaluateCameraField(const CameraField& field, const std::vector<HeldOutView>& views,
                                     const FieldEvalOptions& options = {});
 
-// The evaluation as a text table, one row per method: method, PSNR, SSIM, time, notes.
+// The evaluation as a text table, one row per method: method, PSNR, PSNR over the masks (when
+// the views have them), SSIM, time, notes.
 std::string FormatFieldEvaluation(const FieldEvaluation& evaluation);
 
 // Images side by side (all of one height), `gap` black pixels apart.

@@ -163,6 +163,10 @@ CameraSet ReadTransforms(const std::string& path, const Intrinsics* fallback) {
       frame.file_path = node["file_path"].get<std::string>();
       frame.image_path = Resolve(set.base_dir, frame.file_path);
     }
+    if (node.contains("mask_path")) {
+      CheckInput(node["mask_path"].is_string(), "{}: 'mask_path' must be a string", where);
+      frame.mask_path = Resolve(set.base_dir, node["mask_path"].get<std::string>());
+    }
     CheckInput(node.contains("transform_matrix"), "{}: no 'transform_matrix'", where);
     const Intrinsics intrinsics = ReadIntrinsics(node, set.intrinsics, where);
     try {
@@ -220,6 +224,7 @@ void WriteTransforms(const std::string& path, const CameraSet& set) {
       node["file_path"] = Relativize(base_dir, frame.image_path);
     else if (!frame.file_path.empty())
       node["file_path"] = frame.file_path;
+    if (!frame.mask_path.empty()) node["mask_path"] = Relativize(base_dir, frame.mask_path);
     const Mat4 gl = WorldFromCamGlFromCv(frame.camera.world_from_cam());
     json matrix = json::array();
     for (int r = 0; r < 4; ++r) matrix.push_back({gl(r, 0), gl(r, 1), gl(r, 2), gl(r, 3)});

@@ -30,6 +30,9 @@ struct CameraFrame {
   // The per-frame `rayset` block: grid cell [col, row] and an optional disparity map, resolved.
   std::optional<std::array<int, 2>> grid;
   std::string disparity_path;
+  // nerfstudio's `mask_path`, resolved: an 8-bit image of the frame's size, non-zero where the
+  // frame's pixels count (evaluations score only those). Empty when the frame has none.
+  std::string mask_path;
 };
 
 // A camera set in the nerfstudio / instant-ngp convention: top-level intrinsics
@@ -49,9 +52,9 @@ struct CameraSet {
 // file and the problem for a missing file, malformed JSON, missing keys, or invalid cameras.
 CameraSet ReadTransforms(const std::string& path, const Intrinsics* fallback = nullptr);
 
-// Writes `set` to `path`; frames' `file_path` and `disparity_path` are written relative to the
-// file's folder when they lie below it. Intrinsics that differ from the top level are written
-// per frame.
+// Writes `set` to `path`; frames' `file_path`, `mask_path` and `disparity_path` are written
+// relative to the file's folder when they lie below it. Intrinsics that differ from the top
+// level are written per frame.
 void WriteTransforms(const std::string& path, const CameraSet& set);
 
 }  // namespace rayset

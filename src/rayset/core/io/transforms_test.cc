@@ -24,7 +24,7 @@ constexpr const char* kNerfstudio = R"({
   "w": 64, "h": 48, "fl_x": 50, "cx": 32, "cy": 24, "camera_model": "OPENCV",
   "k1": -0.1, "k2": 0.01, "p1": 0, "p2": 0, "aabb_scale": 16, "comment": "ignored",
   "frames": [
-    {"file_path": "images/a.png", "sharpness": 3,
+    {"file_path": "images/a.png", "sharpness": 3, "mask_path": "masks/a.png",
      "transform_matrix": [[1,0,0,1],[0,1,0,2],[0,0,1,3],[0,0,0,1]]},
     {"file_path": "images/b.png", "fl_x": 80, "fl_y": 81,
      "transform_matrix": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]],
@@ -43,6 +43,9 @@ TEST(TransformsTest, ReadsNerfstudioConventionIntoOpenCv) {
   EXPECT_NEAR((cam.forward() - Vec3(0, 0, -1)).norm(), 0, 1e-12);
   EXPECT_EQ(set.frames[0].image_path,
             (std::filesystem::path(path).parent_path() / "images/a.png").string());
+  EXPECT_EQ(set.frames[0].mask_path,
+            (std::filesystem::path(path).parent_path() / "masks/a.png").string());
+  EXPECT_TRUE(set.frames[1].mask_path.empty());
   EXPECT_EQ(set.frames[1].camera.intrinsics().fx, 80);
   EXPECT_EQ(set.frames[1].camera.intrinsics().fy, 81);
   ASSERT_TRUE(set.frames[1].grid.has_value());
@@ -67,6 +70,7 @@ TEST(TransformsTest, WriteThenReadIsTheIdentity) {
     EXPECT_EQ(a.intrinsics().k2, b.intrinsics().k2);
     EXPECT_EQ(original.frames[i].image_path, back.frames[i].image_path);
     EXPECT_EQ(original.frames[i].disparity_path, back.frames[i].disparity_path);
+    EXPECT_EQ(original.frames[i].mask_path, back.frames[i].mask_path);
   }
   ASSERT_TRUE(back.field.has_value());
   EXPECT_EQ(back.field->kind, FieldSurfaceSpec::Kind::kCylinder);
