@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "rayset/core/error.h"
 
@@ -55,45 +56,57 @@ bool SearchReference(const FieldRayReference& ref, double kappa, double lo, doub
   const double dx = (x1 - x0) * inv_steps, dy = (y1 - y0) * inv_steps,
                dsigma = (sigma1 - sigma0) * inv_steps;
   const ImageF& map = ref.view->disparity;
-  // The steps whose sample lies inside the map: 0 <= x0 + k dx < w, likewise for y.
+  // A margin on both sides, above the rounding of the fixed-point steps below, keeps every
+  // sample inside.
+  constexpr double kInside = 1e-2;
+  const double width_in = map.width() - kInside, height_in = map.height() - kInside;
+  auto inside = [&](double x, double y) {
+    return x >= kInside && x < width_in && y >= kInside && y < height_in;
+  };
+  // The steps whose sample lies inside the map: kInside <= x0 + k dx < width_in, likewise for y.
   double k_first = 0, k_last = steps;
-  auto clip = [&](double start, double step, double size) {
-    // A margin above float rounding keeps the last sample inside.
-    constexpr double kInside = 1e-2;
+  auto clip = [&](double start, double step, double size_in) {
     if (step == 0) {
-      if (start < 0 || start >= size) k_first = steps + 1.0;
+      if (start < kInside || start >= size_in) k_first = steps + 1.0;
       return;
     }
     const double inv_step = 1 / step;
-    const double a = -start * inv_step, b = (size - kInside - start) * inv_step;
+    const double a = (kInside - start) * inv_step, b = (size_in - start) * inv_step;
     k_first = std::max(k_first, std::min(a, b));
     k_last = std::min(k_last, std::max(a, b));
   };
-  clip(x0, dx, map.width());
-  clip(y0, dy, map.height());
+  // The map is convex: a segment with both ends inside (most are) needs no clipping.
+  if (!inside(x0, y0) || !inside(x1, y1)) {
+    clip(x0, dx, width_in);
+    clip(y0, dy, height_in);
+  }
   const int first = int(std::ceil(k_first)), last = int(std::floor(k_last));
   const float* data = map.row(0);
   const std::ptrdiff_t stride = map.row_stride();
-  // Float steps from the first sample inside the map. Non-finite disparities (no value) need no
-  // test of their own: NaN compares false and ±inf fails the threshold test, so no crossing is
-  // ever computed next to one.
-  const float fx0 = float(x0 + first * dx), fy0 = float(y0 + first * dy);
-  const float fs0 = float(sigma0 + first * dsigma);
-  const float fdx = float(dx), fdy = float(dy), fds = float(dsigma);
-  const float threshold = float(threshold_px);
-  auto sample = [&](int k) {
-    const float x = fx0 + float(k) * fdx, y = fy0 + float(k) * fdy;
-    return data[std::ptrdiff_t(y) * stride + std::ptrdiff_t(x)];
-  };
+  // Positions in 16.16 fixed point from the first sample inside the map: one add and one shift
+  // per axis and step (the error after n steps, n · 2^-17 px, stays inside the margin).
+  constexpr double kOne = 65536;
+  std::int32_t px = std::int32_t((x0 + first * dx) * kOne);
+  std::int32_t py = std::int32_t((y0 + first * dy) * kOne);
+  const std::int32_t pdx = std::int32_t(std::lround(dx * kOne));
+  const std::int32_t pdy = std::int32_t(std::lround(dy * kOne));
+  auto sample = [&] { return data[std::ptrdiff_t(py >> 16) * stride + (px >> 16)]; };
+  const float fs0 = float(sigma0 + first * dsigma), fds = float(dsigma);
   auto ray_disparity = [&](int k) { return fs0 + float(k) * fds; };
-  // Steps of at most one pixel per axis: the kSkip samples after sample k lie within
-  // kSkip + rounding < kTileSize pixels of it, where the tile bound holds.
+  const float threshold = float(threshold_px);
+  // Steps of at most one pixel per axis: the pixels of the kSkip samples after sample k are at
+  // most kSkip + 1 (rounding) = kTileSize pixels from its pixel, where the tile bound holds.
   constexpr int kSkip = TileMaxMap::kTileSize - 1;
   const TileMaxMap& bound = ref.view->disparity_bound;
   const int n = last - first;
+  // The bound is tried at every kSkip-th sample: trying it at every sample costs as much as
+  // the steps it saves.
+  int next_try = bound.empty() ? n + 1 : 0;
+  // Non-finite disparities (no value) need no test of their own: NaN compares false and ±inf
+  // fails the threshold test, so no crossing is ever computed next to one.
   float f_previous = 1, d_previous = 0;
-  for (int k = 0; k <= n; ++k) {
-    const float d = sample(k);
+  for (int k = 0; k <= n; ++k, px += pdx, py += pdy) {
+    const float d = sample();
     // Eq. 6-13 / 6-16: F_u(p_u) = δ_u(p_u) − (the ray's disparity at p_u).
     const float f = d - ray_disparity(k);
     if (f >= 0 && f_previous < 0 && std::abs(d - d_previous) <= threshold) {
@@ -107,16 +120,18 @@ bool SearchReference(const FieldRayReference& ref, double kappa, double lo, doub
     }
     f_previous = f;
     d_previous = d;
-    // When the map near sample k lies below the ray over the next kSkip samples, F < 0 at
-    // all of them and none can be a crossing: go on from the last of them.
-    const int j = k + kSkip;
-    if (j <= n && !bound.empty() &&
-        bound.Near(fx0 + float(k) * fdx, fy0 + float(k) * fdy) <
-            std::min(ray_disparity(k + 1), ray_disparity(j))) {
-      d_previous = sample(j);
-      f_previous = d_previous - ray_disparity(j);
-      k = j;
+    if (k != next_try) continue;
+    // While the map near sample k lies below the ray over the next kSkip samples, F < 0 at all
+    // of them and none can be a crossing: go on from the last of them.
+    while (k + kSkip <= n && bound.Near(px >> 16, py >> 16) <
+                                 std::min(ray_disparity(k + 1), ray_disparity(k + kSkip))) {
+      k += kSkip;
+      px += kSkip * pdx;
+      py += kSkip * pdy;
+      d_previous = sample();
+      f_previous = d_previous - ray_disparity(k);
     }
+    next_try = k + kSkip;
   }
   return false;
 }

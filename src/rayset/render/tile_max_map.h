@@ -19,10 +19,10 @@ class TileMaxMap {
   explicit TileMaxMap(const ImageF& map);
 
   bool empty() const { return maxima_.empty(); }
-  // An upper bound on every value of the map at pixels whose coordinates differ from (x, y)
+  // An upper bound on every value of the map at pixels whose indices differ from pixel (x, y)'s
   // by at most kTileSize in both x and y; (x, y) must lie inside the map.
-  float Near(float x, float y) const {
-    return maxima_[std::size_t(int(y) / kTileSize) * tiles_x_ + std::size_t(int(x) / kTileSize)];
+  float Near(int x, int y) const {
+    return maxima_[std::size_t(y / kTileSize) * tiles_x_ + std::size_t(x / kTileSize)];
   }
 
  private:

@@ -9,7 +9,7 @@
 namespace rayset {
 namespace {
 
-TEST(TileMaxMap, BoundsEveryValueWithinATileOfAnyPixel) {
+TEST(TileMaxMap, BoundsEveryValueWithinATileOfEveryPixel) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> value(-5, 40);
   std::uniform_int_distribution<int> kind(0, 30);
@@ -25,13 +25,11 @@ TEST(TileMaxMap, BoundsEveryValueWithinATileOfAnyPixel) {
   constexpr int t = TileMaxMap::kTileSize;
   for (int y = 0; y < map.height(); ++y)
     for (int x = 0; x < map.width(); ++x) {
-      // Any continuous point of the pixel, and every pixel a point within t of it can round to.
-      const float px = x + 0.99f, py = y + 0.01f;
       for (int ny = std::max(0, y - t); ny <= std::min(map.height() - 1, y + t); ++ny)
         for (int nx = std::max(0, x - t); nx <= std::min(map.width() - 1, x + t); ++nx) {
           const float v = map.at(nx, ny);
           if (std::isnan(v)) continue;
-          ASSERT_GE(bound.Near(px, py), v) << x << "," << y << " vs " << nx << "," << ny;
+          ASSERT_GE(bound.Near(x, y), v) << x << "," << y << " vs " << nx << "," << ny;
         }
     }
 }
