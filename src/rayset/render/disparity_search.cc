@@ -99,9 +99,7 @@ bool SearchReference(const FieldRayReference& ref, double kappa, double lo, doub
   constexpr int kSkip = TileMaxMap::kTileSize - 1;
   const TileMaxMap& bound = ref.view->disparity_bound;
   const int n = last - first;
-  // The bound is tried at every kSkip-th sample: trying it at every sample costs as much as
-  // the steps it saves.
-  int next_try = bound.empty() ? n + 1 : 0;
+  const bool skipping = !bound.empty();
   // Non-finite disparities (no value) need no test of their own: NaN compares false and ±inf
   // fails the threshold test, so no crossing is ever computed next to one.
   float f_previous = 1, d_previous = 0;
@@ -120,18 +118,17 @@ bool SearchReference(const FieldRayReference& ref, double kappa, double lo, doub
     }
     f_previous = f;
     d_previous = d;
-    if (k != next_try) continue;
     // While the map near sample k lies below the ray over the next kSkip samples, F < 0 at all
     // of them and none can be a crossing: go on from the last of them.
-    while (k + kSkip <= n && bound.Near(px >> 16, py >> 16) <
-                                 std::min(ray_disparity(k + 1), ray_disparity(k + kSkip))) {
+    while (skipping && k + kSkip <= n &&
+           bound.Near(px >> 16, py >> 16) <
+               std::min(ray_disparity(k + 1), ray_disparity(k + kSkip))) {
       k += kSkip;
       px += kSkip * pdx;
       py += kSkip * pdy;
       d_previous = sample();
       f_previous = d_previous - ray_disparity(k);
     }
-    next_try = k + kSkip;
   }
   return false;
 }
