@@ -36,20 +36,12 @@ ImageU8 Truth(const SyntheticFieldScene& scene, const PinholeCamera& camera) {
   return U8FromUnit(color);
 }
 
-// PSNR over the pixels where `mask` is 0.
-double MaskedPsnr(const ImageU8& a, const ImageU8& b, const ImageU8& mask) {
-  double sum = 0;
-  std::int64_t count = 0;
-  for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width(); ++x) {
-      if (mask.at(x, y)) continue;
-      for (int c = 0; c < 3; ++c) {
-        const double d = double(a.at(x, y, c)) - b.at(x, y, c);
-        sum += d * d;
-      }
-      ++count;
-    }
-  return 10 * std::log10(255.0 * 255.0 / (sum / (3.0 * count)));
+// PSNR over the pixels where `mask` (holes, no data) is 0.
+double PsnrOutside(const ImageU8& a, const ImageU8& b, const ImageU8& mask) {
+  ImageU8 outside(mask.width(), mask.height(), 1);
+  for (int y = 0; y < mask.height(); ++y)
+    for (int x = 0; x < mask.width(); ++x) outside.at(x, y) = mask.at(x, y) == 0;
+  return ImagePsnrDb(a, b, &outside);
 }
 
 double Psnr(const CameraField& field, const PinholeCamera& camera, const ImageU8& truth,
@@ -94,7 +86,7 @@ TEST(CameraFieldRender, HeldOutViewOrdering) {
   const double drlf = BestDrlfPsnr(field, camera, truth);
   options.method = FieldMethod::kDisparitySearch;
   const FieldRendering disparity = RenderCameraField(field, camera, options);
-  const double found = MaskedPsnr(U8FromUnit(disparity.color), truth, disparity.holes);
+  const double found = PsnrOutside(U8FromUnit(disparity.color), truth, disparity.holes);
   for (auto [method, value] : psnr) std::printf("%-10s %.2f dB\n", ToString(method), value);
   std::printf("best DRLF %.2f dB, disparity-searching where found %.2f dB\n", drlf, found);
   const double combined = psnr[FieldMethod::kCombined];
@@ -118,7 +110,7 @@ TEST(CameraFieldRender, CamerasInFrontOfAndBehindTheSurface) {
     const PinholeCamera camera(k, pose);
     const FieldRendering rendering = RenderCameraField(field, camera, options);
     const double psnr =
-        MaskedPsnr(U8FromUnit(rendering.color), Truth(scene, camera), rendering.no_data);
+        PsnrOutside(U8FromUnit(rendering.color), Truth(scene, camera), rendering.no_data);
     // In front the view magnifies the references (resampling blur), so the bound is lower than
     // for in-between views.
     EXPECT_GT(psnr, 30) << "z = " << z;

@@ -20,24 +20,6 @@ namespace rayset {
 
 namespace {
 
-// PSNR over the pixels where `mask` is non-zero (`counted`) or zero (!`counted`).
-double PsnrWhere(const ImageU8& a, const ImageU8& b, const ImageU8& mask, bool counted) {
-  double sum = 0;
-  std::int64_t count = 0;
-  for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width(); ++x) {
-      if ((mask.at(x, y) != 0) != counted) continue;
-      for (int c = 0; c < a.channels(); ++c) {
-        const double d = double(a.at(x, y, c)) - b.at(x, y, c);
-        sum += d * d;
-      }
-      ++count;
-    }
-  if (count == 0) return 0;
-  const double mse = sum / (double(count) * a.channels());
-  return mse > 0 ? 10 * std::log10(255.0 * 255.0 / mse) : 99.0;
-}
-
 struct Scored {
   MethodScore score;
   ImageU8 image;
@@ -54,15 +36,18 @@ Scored ScoreOnce(const CameraField& field, const HeldOutView& view,
   const ImageU8 color = U8FromUnit(rendering.color);
   out.score.psnr_db = ImagePsnrDb(color, view.truth);
   out.score.ssim = ImageSsim(color, view.truth);
-  if (!view.mask.empty()) out.score.psnr_mask_db = PsnrWhere(color, view.truth, view.mask, true);
+  if (!view.mask.empty()) out.score.psnr_mask_db = ImagePsnrDb(color, view.truth, &view.mask);
   out.score.focal_depth = options.drlf.focal_depth;
   if (options.method == FieldMethod::kDisparitySearch) {
+    ImageU8 found(rendering.holes.width(), rendering.holes.height(), 1);
     std::int64_t holes = 0;
-    for (int y = 0; y < rendering.holes.height(); ++y)
-      for (int x = 0; x < rendering.holes.width(); ++x) holes += rendering.holes.at(x, y);
-    out.score.hole_fraction =
-        double(holes) / (double(rendering.holes.width()) * rendering.holes.height());
-    out.score.psnr_found_db = PsnrWhere(color, view.truth, rendering.holes, false);
+    for (int y = 0; y < found.height(); ++y)
+      for (int x = 0; x < found.width(); ++x) {
+        holes += rendering.holes.at(x, y);
+        found.at(x, y) = rendering.holes.at(x, y) == 0;
+      }
+    out.score.hole_fraction = double(holes) / (double(found.width()) * found.height());
+    out.score.psnr_found_db = ImagePsnrDb(color, view.truth, &found);
     out.image = FieldDebugImage(rendering);
   } else {
     out.image = color;

@@ -20,17 +20,28 @@ void CheckSame(const ImageU8& a, const ImageU8& b) {
 
 }  // namespace
 
-double ImagePsnrDb(const ImageU8& a, const ImageU8& b) {
+double ImagePsnrDb(const ImageU8& a, const ImageU8& b, const ImageU8* mask) {
   CheckSame(a, b);
+  if (mask != nullptr)
+    CheckInput(mask->width() == a.width() && mask->height() == a.height() && mask->channels() == 1,
+               "PSNR mask is {}x{}x{}, the images {}x{}", mask->width(), mask->height(),
+               mask->channels(), a.width(), a.height());
   double sum = 0;
+  std::int64_t pixels = 0;
   for (int y = 0; y < a.height(); ++y) {
     const std::uint8_t *pa = a.row(y), *pb = b.row(y);
-    for (int i = 0; i < a.width() * a.channels(); ++i) {
-      const double d = double(pa[i]) - pb[i];
-      sum += d * d;
+    const std::uint8_t* pm = mask != nullptr ? mask->row(y) : nullptr;
+    for (int x = 0; x < a.width(); ++x) {
+      if (pm != nullptr && pm[x] == 0) continue;
+      ++pixels;
+      for (int c = 0; c < a.channels(); ++c) {
+        const double d = double(pa[x * a.channels() + c]) - pb[x * a.channels() + c];
+        sum += d * d;
+      }
     }
   }
-  const double mse = sum / (double(a.width()) * a.height() * a.channels());
+  if (pixels == 0) return std::numeric_limits<double>::quiet_NaN();
+  const double mse = sum / (double(pixels) * a.channels());
   return mse > 0 ? 10 * std::log10(255.0 * 255.0 / mse) : std::numeric_limits<double>::infinity();
 }
 
