@@ -2,7 +2,8 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <vector>
+#include <cstdlib>
+#include <memory>
 
 namespace rayset::stereo {
 
@@ -18,7 +19,9 @@ inline constexpr DisparityIndex kNoDisparity = -1;
 class CostVolume {
  public:
   CostVolume() = default;
-  CostVolume(int width, int height, int min_disparity, int num_disparities, float fill = 0);
+  // The cells are left uninitialised: the volume is large (Aloe at full size: 1282 × 1110 × 240
+  // floats, 1.4 GB) and whoever creates it writes every cell anyway.
+  CostVolume(int width, int height, int min_disparity, int num_disparities);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -26,8 +29,8 @@ class CostVolume {
   int num_disparities() const { return num_disparities_; }
   int max_disparity() const { return min_disparity_ + num_disparities_ - 1; }
 
-  float* row(int y) { return data_.data() + std::size_t(y) * row_size(); }
-  const float* row(int y) const { return data_.data() + std::size_t(y) * row_size(); }
+  float* row(int y) { return data_.get() + std::size_t(y) * row_size(); }
+  const float* row(int y) const { return data_.get() + std::size_t(y) * row_size(); }
   float* cell(int x, int y) { return row(y) + std::size_t(x) * num_disparities_; }
   const float* cell(int x, int y) const { return row(y) + std::size_t(x) * num_disparities_; }
   float& at(int x, int y, int k) { return cell(x, y)[k]; }
@@ -39,7 +42,10 @@ class CostVolume {
   int height_ = 0;
   int min_disparity_ = 0;
   int num_disparities_ = 0;
-  std::vector<float> data_;
+  struct Free {
+    void operator()(float* p) const { std::free(p); }
+  };
+  std::unique_ptr<float[], Free> data_;
 };
 
 }  // namespace rayset::stereo

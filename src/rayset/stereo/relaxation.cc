@@ -1,5 +1,9 @@
 #include "rayset/stereo/relaxation.h"
 
+#include <immintrin.h>
+
+#include <algorithm>
+#include <cstddef>
 #include <limits>
 
 #include "rayset/core/parallel.h"
@@ -8,6 +12,20 @@
 namespace rayset::stereo {
 namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
+
+// out[i] = base[i · stride] for i < count. The right view's costs lie on a diagonal of the left
+// view's disparity space; a hardware gather reads them about twice as fast as scalar loads.
+void GatherStrided(const float* base, int stride, int count, float* out) {
+  int i = 0;
+#ifdef __AVX512F__
+  const __m512i step =
+      _mm512_mullo_epi32(_mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15),
+                         _mm512_set1_epi32(stride));
+  for (; i + 16 <= count; i += 16)
+    _mm512_storeu_ps(out + i, _mm512_i32gather_ps(step, base + std::size_t(i) * stride, 4));
+#endif
+  for (; i < count; ++i) out[i] = base[std::size_t(i) * stride];
+}
 
 struct RowWorkspace {
   ReliabilityDp dp;
@@ -72,10 +90,11 @@ int BinocularRelaxation::IterateRow(int y, float discontinuity_cost, float relia
   ws.right_costs.resize(space_.row_size());
   for (int q = 0; q < width; ++q) {
     float* out = ws.right_costs.data() + std::size_t(q) * num_d;
-    for (int k = 0; k < num_d; ++k) {
-      const int x = q + d_min + k;
-      out[k] = x < width ? row[std::size_t(x) * num_d + k] : occlusion_cost_;
-    }
+    // Cell (q + d_min + k, k) lies (num_d + 1) · k floats after cell (q + d_min, 0).
+    const float* diagonal = row + std::size_t(q + d_min) * num_d;
+    const int inside = std::clamp(width - q - d_min, 0, num_d);
+    GatherStrided(diagonal, num_d + 1, inside, out);
+    std::fill(out + inside, out + num_d, occlusion_cost_);
   }
   ws.dp.Solve(ws.right_costs.data(), width, num_d, discontinuity_cost, right, ws.right_path.data(),
               ws.right_rel.data());

@@ -2,52 +2,92 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <experimental/simd>
 #include <limits>
 
 namespace rayset::stereo {
 namespace {
+namespace stdx = std::experimental;
+using FloatV = stdx::native_simd<float>;
+constexpr int kLanes = int(FloatV::size());
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
 // Fig. 5-2: at most two paths reach <p, d>: from <p − 1, d> without a discontinuity, or from the
-// best path of the first p − 1 pixels at cost λ.
-void Relax(bool first, bool prev_is_gcp, const float* s_prev, int m_prev, float s_m_prev,
-           float lambda, const float* c, int num_d, float* s, std::uint8_t* jumped) {
-  if (first) {
-    std::copy(c, c + num_d, s);
-  } else if (prev_is_gcp) {
-    for (int d = 0; d < num_d; ++d) {
-      const bool jump = d != m_prev;
-      jumped[d] = jump;
-      s[d] = s_m_prev + (jump ? lambda : 0.0f) + c[d];
+// best path of the first p − 1 pixels at cost λ. So S[p, d] = C[p, d] + min(S[p − 1, d], via_best)
+// with via_best = S[p − 1, m] + λ, m = m[p − 1]. After a ground control point (`s_prev` null) only
+// m continues without a jump. Returns min_d S[p, d].
+float Relax(const float* s_prev, int m_prev, float s_m_prev, float lambda, const float* c,
+            int num_d, float* s, bool* jumped) {
+  const float via_best = s_m_prev + lambda;
+  const FloatV via(via_best);
+  FloatV lowest(kInf);
+  // (A mask broadcast from `true` and stored with copy_to fills only 4 lanes under GCC 12 with
+  // AVX-512, so the all-jump case is a plain fill.)
+  if (s_prev == nullptr) std::fill(jumped, jumped + num_d, true);
+  int d = 0;
+  for (; d + kLanes <= num_d; d += kLanes) {
+    const FloatV cost(c + d, stdx::element_aligned);
+    FloatV value;
+    if (s_prev == nullptr) {
+      value = via + cost;
+    } else {
+      const FloatV previous(s_prev + d, stdx::element_aligned);
+      value = stdx::min(previous, via) + cost;
+      (!(previous < via)).copy_to(jumped + d, stdx::element_aligned);
     }
-  } else {
-    const float via_best = s_m_prev + lambda;
-    for (int d = 0; d < num_d; ++d) {
-      const bool stay = d == m_prev || s_prev[d] < via_best;
-      jumped[d] = !stay;
-      s[d] = (stay ? s_prev[d] : via_best) + c[d];
-    }
+    value.copy_to(s + d, stdx::element_aligned);
+    lowest = stdx::min(lowest, value);
   }
+  float result = stdx::hmin(lowest);
+  for (; d < num_d; ++d) {
+    const float previous = s_prev == nullptr ? kInf : s_prev[d];
+    jumped[d] = !(previous < via_best);
+    s[d] = std::min(previous, via_best) + c[d];
+    result = std::min(result, s[d]);
+  }
+  // m itself never jumps: S[p − 1, m] ≤ via_best.
+  jumped[m_prev] = false;
+  if (s_prev == nullptr) {
+    s[m_prev] = s_m_prev + c[m_prev];
+    result = std::min(result, s[m_prev]);
+  }
+  return result;
 }
 
-// m[p] and m'[p]: the smallest and the second-smallest S[p, ·], the first index on ties;
-// second = -1 when there is one disparity only.
-void FindTwoSmallest(const float* s, int num_d, int& best, int& second) {
-  float b1 = s[0], b2 = kInf;
-  best = 0;
-  second = -1;
-  for (int d = 1; d < num_d; ++d) {
-    const float v = s[d];
-    if (v < b1) {
-      b2 = b1;
-      second = best;
-      b1 = v;
-      best = d;
-    } else if (second < 0 || v < b2) {
-      b2 = v;
-      second = d;
-    }
+// The first d with s[d] == value, or −1.
+int FirstIndexOf(const float* s, int num_d, float value) {
+  const FloatV target(value);
+  int d = 0;
+  for (; d + kLanes <= num_d; d += kLanes) {
+    const auto equal = FloatV(s + d, stdx::element_aligned) == target;
+    if (stdx::any_of(equal)) return d + stdx::find_first_set(equal);
   }
+  for (; d < num_d; ++d)
+    if (s[d] == value) return d;
+  return -1;
+}
+
+float Minimum(const float* s, int num_d) {
+  FloatV lowest(kInf);
+  int d = 0;
+  for (; d + kLanes <= num_d; d += kLanes)
+    lowest = stdx::min(lowest, FloatV(s + d, stdx::element_aligned));
+  float result = stdx::hmin(lowest);
+  for (; d < num_d; ++d) result = std::min(result, s[d]);
+  return result;
+}
+
+// m[p] and m'[p]: the first index of the smallest S[p, ·], and the first index of the smallest
+// of the others; second = −1 when there is one disparity only.
+void FindTwoSmallest(float* s, int num_d, float lowest, int& best, int& second) {
+  best = FirstIndexOf(s, num_d, lowest);
+  second = -1;
+  if (num_d == 1) return;
+  const float saved = s[best];
+  s[best] = kInf;
+  const float runner_up = Minimum(s, num_d);
+  second = runner_up < kInf ? FirstIndexOf(s, num_d, runner_up) : (best == 0 ? 1 : 0);
+  s[best] = saved;
 }
 }  // namespace
 
@@ -58,7 +98,11 @@ float ReliabilityDp::Solve(const float* costs, int length, int num_disparities,
   const float lambda = discontinuity_cost;
   s_prev_.resize(num_d);
   s_cur_.resize(num_d);
-  jumped_.resize(std::size_t(length) * num_d);
+  const std::size_t cells = std::size_t(length) * num_d;
+  if (jumped_capacity_ < cells) {
+    jumped_ = std::make_unique<bool[]>(cells);
+    jumped_capacity_ = cells;
+  }
   best_.resize(length);
   second_.resize(length);
   best_cost_.resize(length);
@@ -70,7 +114,7 @@ float ReliabilityDp::Solve(const float* costs, int length, int num_disparities,
   bool prev_is_gcp = false;
   for (int p = 0; p < length; ++p) {
     const float* c = costs + std::size_t(p) * num_d;
-    std::uint8_t* jumped = jumped_.data() + std::size_t(p) * num_d;
+    bool* jumped = jumped_.get() + std::size_t(p) * num_d;
     const DisparityIndex g = ground_control != nullptr ? ground_control[p] : kNoDisparity;
     const DisparityIndex m_prev = p > 0 ? best_[p - 1] : 0;
     const float s_m_prev = p > 0 ? best_cost_[p - 1] : 0.0f;
@@ -96,17 +140,23 @@ float ReliabilityDp::Solve(const float* costs, int length, int num_disparities,
     }
 
     float* s = s_cur_.data();
-    Relax(p == 0, prev_is_gcp, s_prev_.data(), m_prev, s_m_prev, lambda, c, num_d, s, jumped);
-    int i1, i2;
-    FindTwoSmallest(s, num_d, i1, i2);
-    if (!(s[i1] < kInf)) {
+    const float* s_prev = prev_is_gcp ? nullptr : s_prev_.data();
+    const auto relax = [&](const float* pixel_costs) {
+      if (p == 0) {
+        std::copy(pixel_costs, pixel_costs + num_d, s);
+        return Minimum(s, num_d);
+      }
+      return Relax(s_prev, m_prev, s_m_prev, lambda, pixel_costs, num_d, s, jumped);
+    };
+    float lowest = relax(c);
+    if (!(lowest < kInf)) {
       // Every match of p is forbidden: cross p at zero cost; it is never output.
       blocked_[p] = 1;
       zeros_.assign(num_d, 0.0f);
-      Relax(p == 0, prev_is_gcp, s_prev_.data(), m_prev, s_m_prev, lambda, zeros_.data(), num_d, s,
-            jumped);
-      FindTwoSmallest(s, num_d, i1, i2);
+      lowest = relax(zeros_.data());
     }
+    int i1, i2;
+    FindTwoSmallest(s, num_d, lowest, i1, i2);
     best_[p] = DisparityIndex(i1);
     best_cost_[p] = s[i1];
     second_[p] = DisparityIndex(i2);
@@ -130,7 +180,7 @@ float ReliabilityDp::Solve(const float* costs, int length, int num_disparities,
     path[p] = DisparityIndex(best_id);
     reliability[p] = blocked_[p] ? -kInf : r;
     if (p == 0) break;
-    const std::uint8_t* jumped = jumped_.data() + std::size_t(p) * num_d;
+    const bool* jumped = jumped_.get() + std::size_t(p) * num_d;
     const int m_prev = best_[p - 1];
     const bool alternate_pending = second_id != best_id;
     best_id = jumped[best_id] ? m_prev : best_id;

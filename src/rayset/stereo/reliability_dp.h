@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "rayset/stereo/cost_volume.h"
@@ -28,7 +30,8 @@ class ReliabilityDp {
 
  private:
   std::vector<float> s_prev_, s_cur_;
-  std::vector<std::uint8_t> jumped_;            // T[p, d] = jumped ? m[p − 1] : d
+  std::unique_ptr<bool[]> jumped_;  // T[p, d] = jumped ? m[p − 1] : d
+  std::size_t jumped_capacity_ = 0;
   std::vector<DisparityIndex> best_, second_;   // m[p], m'[p] (kNoDisparity: none)
   std::vector<float> best_cost_, second_cost_;  // S[p, m[p]], S[p, m'[p]]
   std::vector<float> zeros_;
