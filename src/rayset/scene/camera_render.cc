@@ -20,11 +20,17 @@ RenderedView AllocateView(int width, int height) {
 }
 
 // The shared per-pixel loop: `pixel_ray(x, y)` gives the ray and the factor that turns distance
-// along it into depth along the optical axis.
+// along it into depth along the optical axis. Colour is the mean of `supersampling`² rays on a
+// regular grid over the pixel; the geometry is the centre ray's.
 template <typename PixelRay>
 RenderedView RenderRows(const Scene& scene, int width, int height, const ShadingOptions& shading,
-                        const char* progress_label, const PixelRay& pixel_ray) {
+                        const char* progress_label, int supersampling, const PixelRay& pixel_ray) {
   shading.Check();
+  CheckInput(supersampling >= 1, "supersampling {} must be at least 1", supersampling);
+  const int n = supersampling;
+  // For odd n the middle sub-pixel's ray is the centre ray; for even n it is traced apart.
+  const int centre = n % 2 == 1 ? (n / 2) * n + n / 2 : -1;
+  const double inv_count = 1.0 / (n * n);
   RenderedView view = AllocateView(width, height);
   std::unique_ptr<Progress> progress;
   if (progress_label[0] != '\0') progress = std::make_unique<Progress>(progress_label, height);
@@ -35,14 +41,26 @@ RenderedView RenderRows(const Scene& scene, int width, int height, const Shading
     float* normal = view.normal.row(y);
     std::int32_t* id = view.object_id.row(y);
     for (int x = 0; x < width; ++x) {
-      const auto [ray, depth_per_distance] = pixel_ray(x + 0.5, y + 0.5);
-      const RaySample sample = scene.Trace(ray, shading);
-      for (int c = 0; c < 3; ++c) {
-        color[3 * x + c] = float(sample.color[c]);
-        normal[3 * x + c] = float(sample.normal[c]);
+      auto trace = [&](double px, double py) {
+        const auto [ray, depth_per_distance] = pixel_ray(px, py);
+        RaySample sample = scene.Trace(ray, shading);
+        sample.depth_m *= depth_per_distance;
+        return sample;
+      };
+      Vec3 sum = Vec3::Zero();
+      RaySample middle;
+      for (int s = 0; s < n * n; ++s) {
+        const RaySample sample = trace(x + (s % n + 0.5) / n, y + (s / n + 0.5) / n);
+        sum += sample.color;
+        if (s == centre) middle = sample;
       }
-      if (sample.object_id >= 0) depth[x] = float(sample.depth_m * depth_per_distance);
-      id[x] = sample.object_id;
+      if (centre < 0) middle = trace(x + 0.5, y + 0.5);
+      for (int c = 0; c < 3; ++c) {
+        color[3 * x + c] = float(sum[c] * inv_count);
+        normal[3 * x + c] = float(middle.normal[c]);
+      }
+      if (middle.object_id >= 0) depth[x] = float(middle.depth_m);
+      id[x] = middle.object_id;
     }
     if (progress) progress->Advance();
   });
@@ -65,10 +83,11 @@ Ray ParallelCamera::PixelRay(double x, double y) const {
 }
 
 RenderedView RenderPinhole(const Scene& scene, const PinholeCamera& camera,
-                           const ShadingOptions& shading, const char* progress_label) {
+                           const ShadingOptions& shading, const char* progress_label,
+                           int supersampling) {
   const Mat3 world_from_cam = camera.world_from_cam().linear();
   const Vec3 center = camera.center();
-  return RenderRows(scene, camera.width(), camera.height(), shading, progress_label,
+  return RenderRows(scene, camera.width(), camera.height(), shading, progress_label, supersampling,
                     [&](double x, double y) {
                       // The camera-frame direction has z = 1, so z-depth = distance / |d|.
                       const Vec3 direction_cam = camera.PixelDirectionCam(x, y);
@@ -80,7 +99,7 @@ RenderedView RenderPinhole(const Scene& scene, const PinholeCamera& camera,
 RenderedView RenderParallel(const Scene& scene, const ParallelCamera& camera,
                             const ShadingOptions& shading, const char* progress_label) {
   camera.Check();
-  return RenderRows(scene, camera.width, camera.height, shading, progress_label,
+  return RenderRows(scene, camera.width, camera.height, shading, progress_label, 1,
                     [&](double x, double y) { return std::make_pair(camera.PixelRay(x, y), 1.0); });
 }
 

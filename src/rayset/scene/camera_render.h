@@ -26,9 +26,10 @@ struct ParallelCamera {
   Ray PixelRay(double x, double y) const;
 };
 
-// Ground-truth images of one camera, one ray through each pixel centre (x + 0.5, y + 0.5).
+// Ground-truth images of one camera. Depth, normal and object id come from the ray through each
+// pixel centre (x + 0.5, y + 0.5); colour from that ray or, with supersampling, from several.
 struct RenderedView {
-  // Linear RGB radiance, 3 channels.
+  // Linear RGB radiance, 3 channels: the mean over the pixel's rays (a box filter).
   ImageF color;
   // Depth along the optical axis (camera z); for a parallel camera that is the distance along
   // the ray. +inf where nothing is hit.
@@ -41,8 +42,12 @@ struct RenderedView {
 
 // Ray traces the scene through a pinhole camera (its distortion included), in parallel over
 // rows; deterministic. Shows progress (core/progress.h) labelled `progress_label` when non-empty.
+// `supersampling` n >= 1: the colour of a pixel is the mean of n × n rays through the centres of
+// an n × n grid of sub-pixels, as a real sensor integrates over the pixel's area (one ray per
+// pixel aliases fine textures differently in every view); the centre ray is one of them for odd n.
 RenderedView RenderPinhole(const Scene& scene, const PinholeCamera& camera,
-                           const ShadingOptions& shading, const char* progress_label = "");
+                           const ShadingOptions& shading, const char* progress_label = "",
+                           int supersampling = 1);
 // The same for a parallel camera.
 RenderedView RenderParallel(const Scene& scene, const ParallelCamera& camera,
                             const ShadingOptions& shading, const char* progress_label = "");

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "rayset/core/error.h"
 #include "rayset/core/parallel.h"
 
 namespace rayset::scene {
@@ -66,6 +67,37 @@ TEST(CameraRenderTest, PinholeDepthIsAlongTheOpticalAxis) {
   }
   EXPECT_GT(wall_pixels, 0);
   EXPECT_GT(sphere_pixels, 0);
+}
+
+// A supersampled pixel's colour is the mean of its sub-pixel rays; its geometry is the centre
+// ray's, as without supersampling.
+TEST(CameraRenderTest, SupersamplingAveragesSubPixelRaysAndKeepsCentreGeometry) {
+  const Scene scene = WallAndSphere();
+  const PinholeCamera camera = ForwardCamera();
+  const RenderedView single = RenderPinhole(scene, camera, {});
+  for (const int n : {2, 3}) {
+    const RenderedView view = RenderPinhole(scene, camera, {}, "", n);
+    for (int y = 0; y < camera.height(); ++y)
+      for (int x = 0; x < camera.width(); ++x) {
+        ASSERT_EQ(view.object_id.at(x, y), single.object_id.at(x, y));
+        ASSERT_EQ(view.depth_z.at(x, y), single.depth_z.at(x, y));
+        ASSERT_EQ(view.normal.at(x, y, 1), single.normal.at(x, y, 1));
+      }
+    int mixed = 0;
+    for (int y = 0; y < camera.height(); ++y)
+      for (int x = 0; x < camera.width(); ++x) {
+        Vec3 mean = Vec3::Zero();
+        for (int sy = 0; sy < n; ++sy)
+          for (int sx = 0; sx < n; ++sx)
+            mean += scene.Trace(camera.PixelRay(x + (sx + 0.5) / n, y + (sy + 0.5) / n), {}).color;
+        mean /= n * n;
+        for (int c = 0; c < 3; ++c) ASSERT_NEAR(view.color.at(x, y, c), mean[c], 1e-6);
+        // Pixels on the sphere's outline and on checker edges mix two colours.
+        mixed += std::abs(view.color.at(x, y, 0) - single.color.at(x, y, 0)) > 0.01f;
+      }
+    EXPECT_GT(mixed, 20) << n;
+  }
+  EXPECT_THROW(RenderPinhole(scene, camera, {}, "", 0), InputError);
 }
 
 TEST(CameraRenderTest, DistortedCameraTracesItsUndistortedRays) {
