@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/rayset/cli_util.h"
+#include "apps/rayset/stereo_options.h"
 #include "apps/rayset/subcommands.h"
 #include "rayset/core/error.h"
 #include "rayset/core/io/image_io.h"
@@ -160,22 +161,7 @@ void AddMvs(CLI::App& app) {
       "DIR/images/, and DIR/transforms.json naming them");
   cmd->add_option("FIELD", args->field, "Camera field (transforms.json)")->required();
   cmd->add_option("-o,--output", args->output_dir, "Output folder")->required();
-  cmd->add_option("--min-disp", o.cost.min_disparity, "Smallest disparity searched (inclusive)")
-      ->capture_default_str();
-  cmd->add_option("--max-disp", o.cost.max_disparity, "Largest disparity searched (inclusive)")
-      ->capture_default_str();
-  cmd->add_option("--lambdas", o.discontinuity_costs,
-                  "Discontinuity cost of each relaxation stage (§5.3.1)")
-      ->delimiter(',')
-      ->capture_default_str();
-  cmd->add_option("--threshold", o.reliability_threshold, "Reliability threshold (Fig. 5-4)")
-      ->capture_default_str();
-  cmd->add_option("--max-iterations", o.max_iterations_per_stage, "Iterations per stage at most")
-      ->capture_default_str();
-  cmd->add_option("--occlusion-cost", o.occlusion_cost, "Cost of occluded matches (§5.3)")
-      ->capture_default_str();
-  cmd->add_option("--window-radius", o.cost.window_radius, "Radius of the cost aggregation box")
-      ->capture_default_str();
+  AddMatchingOptions(cmd, o);
   cmd->add_flag("--no-vertical", args->no_vertical,
                 "Pair each view with its left and right neighbours only");
   cmd->add_flag("--no-fill", args->no_fill,

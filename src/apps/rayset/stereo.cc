@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/rayset/cli_util.h"
+#include "apps/rayset/stereo_options.h"
 #include "apps/rayset/subcommands.h"
 #include "rayset/core/error.h"
 #include "rayset/core/io/image_io.h"
@@ -76,29 +77,11 @@ void AddStereo(CLI::App& app) {
                   "dense: every pixel; unambiguous: only strongly consistent reliable matches")
       ->check(CLI::IsMember({"dense", "unambiguous"}))
       ->capture_default_str();
-  cmd->add_option("--min-disp", u.cost.min_disparity, "Smallest disparity searched (inclusive)")
-      ->capture_default_str();
-  cmd->add_option("--max-disp", u.cost.max_disparity, "Largest disparity searched (inclusive)")
-      ->capture_default_str();
   cmd->add_option("--reliability", args->reliability,
                   "Also write the approximate reliability R' of each value (PFM)");
   cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")
       ->capture_default_str();
-  cmd->add_option("--lambdas", u.discontinuity_costs,
-                  "Discontinuity cost of each relaxation stage (§5.3.1)")
-      ->delimiter(',')
-      ->capture_default_str();
-  cmd->add_option("--threshold", u.reliability_threshold, "Reliability threshold (Fig. 5-4)")
-      ->capture_default_str();
-  cmd->add_option("--max-iterations", u.max_iterations_per_stage, "Iterations per stage at most")
-      ->capture_default_str();
-  cmd->add_option("--occlusion-cost", u.occlusion_cost, "Cost of occluded matches (§5.3)")
-      ->capture_default_str();
-  cmd->add_option("--window-radius", u.cost.window_radius, "Radius of the cost aggregation box")
-      ->capture_default_str();
-  cmd->add_option("--truncation", u.cost.truncation,
-                  "Truncation of each pixel's dissimilarity (intensity levels)")
-      ->capture_default_str();
+  AddMatchingOptions(cmd, u);
   cmd->add_option("--fill-lambda", args->options.fill_discontinuity_cost,
                   "Discontinuity cost of the dense mode's filling pass")
       ->capture_default_str();

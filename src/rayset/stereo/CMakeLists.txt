@@ -1,6 +1,7 @@
 rayset_library(stereo
   SRCS
     cost_volume.cc
+    census_transform.cc
     matching_cost.cc
     metrics.cc
     multiview_matching.cc
@@ -13,6 +14,7 @@ rayset_library(stereo
   PUBLIC_DEPS
     rayset_core
   TESTS
+    census_transform_test.cc
     matching_cost_test.cc
     metrics_test.cc
     multiview_matching_test.cc

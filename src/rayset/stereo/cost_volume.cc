@@ -1,7 +1,9 @@
 #include "rayset/stereo/cost_volume.h"
 
+#include <immintrin.h>
 #include <sys/mman.h>
 
+#include <algorithm>
 #include <limits>
 #include <new>
 
@@ -20,6 +22,20 @@ float* AllocateHugePageBacked(std::size_t count) {
   madvise(p, bytes, MADV_HUGEPAGE);  // advice only: without it the volume still works
   return static_cast<float*>(p);
 }
+// out[i] = base[i · stride] for i < count; a hardware gather reads the diagonal of a skewed row
+// about twice as fast as scalar loads.
+void GatherStrided(const float* base, int stride, int count, float* out) {
+  int i = 0;
+#ifdef __AVX512F__
+  const __m512i step =
+      _mm512_mullo_epi32(_mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15),
+                         _mm512_set1_epi32(stride));
+  for (; i + 16 <= count; i += 16)
+    _mm512_storeu_ps(out + i, _mm512_mask_i32gather_ps(_mm512_setzero_ps(), 0xFFFF, step,
+                                                       base + std::size_t(i) * stride, 4));
+#endif
+  for (; i < count; ++i) out[i] = base[std::size_t(i) * stride];
+}
 }  // namespace
 
 CostVolume::CostVolume(int width, int height, int min_disparity, int num_disparities)
@@ -32,6 +48,19 @@ CostVolume::CostVolume(int width, int height, int min_disparity, int num_dispari
              "number of disparities {} must lie in [1, {}]", num_disparities,
              std::numeric_limits<DisparityIndex>::max());
   data_.reset(AllocateHugePageBacked(std::size_t(width) * height * num_disparities));
+}
+
+void CostVolume::SkewedRow(int y, float outside_cost, float* out) const {
+  const int num_d = num_disparities_;
+  const float* in = row(y);
+  for (int q = 0; q < width_; ++q) {
+    float* cell = out + std::size_t(q) * num_d;
+    // Cell (q + d_min + k, k) lies (num_d + 1) · k floats after cell (q + d_min, 0).
+    const float* diagonal = in + std::size_t(q + min_disparity_) * num_d;
+    const int inside = std::clamp(width_ - q - min_disparity_, 0, num_d);
+    GatherStrided(diagonal, num_d + 1, inside, cell);
+    std::fill(cell + inside, cell + num_d, outside_cost);
+  }
 }
 
 }  // namespace rayset::stereo

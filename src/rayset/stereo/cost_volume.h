@@ -37,6 +37,11 @@ class CostVolume {
   float at(int x, int y, int k) const { return cell(x, y)[k]; }
   std::size_t row_size() const { return std::size_t(width_) * num_disparities_; }
 
+  // Row y as the right view reads it, in the layout of row(): right pixel q's D costs contiguous
+  // at [q · D], cell (q + min_disparity + k, k) at [q · D + k], `outside_cost` where that cell
+  // lies beyond the row.
+  void SkewedRow(int y, float outside_cost, float* out) const;
+
  private:
   int width_ = 0;
   int height_ = 0;

@@ -1,10 +1,13 @@
 #include "rayset/stereo/matching_cost.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <vector>
 
 #include "rayset/core/error.h"
 #include "rayset/core/parallel.h"
+#include "rayset/stereo/census_transform.h"
 
 namespace rayset::stereo {
 namespace {
@@ -34,14 +37,16 @@ void FillRange(const std::uint8_t* row, int width, int channels, int channel,
   }
 }
 
-// Truncated dissimilarities of one scanline, summed over channels (before the mean).
-void RawCostRow(const ImageU8& left, const ImageU8& right, int y,
-                const MatchingCostOptions& options, std::vector<ScanlineRange>& scratch,
-                float* out) {
+// Pixel costs of one scanline: the truncated colour dissimilarity averaged over the channels
+// and the census term, weighted.
+void PixelCostRow(const ImageU8& left, const ImageU8& right, const CensusImage* left_census,
+                  const CensusImage* right_census, int y, const MatchingCostOptions& options,
+                  std::vector<ScanlineRange>& scratch, float* out) {
   const int width = left.width(), channels = left.channels();
   const int num_d = options.num_disparities();
   const bool bt = options.dissimilarity == Dissimilarity::kBirchfieldTomasi;
   const float truncation_sum = options.truncation * float(channels);
+  const float colour_scale = options.colour_weight / float(channels);
   scratch.resize(2 * channels);
   for (int c = 0; c < channels; ++c) {
     FillRange(left.row(y), width, channels, c, bt, scratch[2 * c]);
@@ -67,16 +72,33 @@ void RawCostRow(const ImageU8& left, const ImageU8& right, int y,
       }
     }
   }
+  const std::uint64_t* left_codes = left_census ? left_census->row(y) : nullptr;
+  const std::uint64_t* right_codes = right_census ? right_census->row(y) : nullptr;
+  const float outside = options.max_pixel_cost();
   for (int x = 0; x < width; ++x) {
     float* cell = out + std::size_t(x) * num_d;
     const int k_end = std::clamp(x - options.min_disparity + 1, 0, num_d);
     const int k_begin = std::clamp(x - options.min_disparity - (width - 1), 0, k_end);
-    for (int k = 0; k < num_d; ++k)
-      cell[k] = (k >= k_begin && k < k_end) ? std::min(cell[k], truncation_sum) : truncation_sum;
+    std::fill(cell, cell + k_begin, outside);
+    std::fill(cell + k_end, cell + num_d, outside);
+    for (int k = k_begin; k < k_end; ++k) {
+      cell[k] = colour_scale * std::min(cell[k], truncation_sum);
+      if (left_codes != nullptr) {
+        const int xr = x - options.min_disparity - k;
+        cell[k] += options.census_weight * float(std::popcount(left_codes[x] ^ right_codes[xr]));
+      }
+    }
   }
 }
 
 }  // namespace
+
+float MatchingCostOptions::max_pixel_cost() const {
+  const float census = census_weight > 0
+                           ? census_weight * float(CensusBits(census_radius_x, census_radius_y))
+                           : 0.0f;
+  return colour_weight * truncation + census;
+}
 
 void MatchingCostOptions::Check(int image_width) const {
   CheckInput(min_disparity >= 0, "minimum disparity {} must be >= 0", min_disparity);
@@ -90,6 +112,14 @@ void MatchingCostOptions::Check(int image_width) const {
              num_disparities());
   CheckInput(truncation > 0, "truncation {} must be positive", truncation);
   CheckInput(window_radius >= 0, "window radius {} must be >= 0", window_radius);
+  CheckInput(colour_weight >= 0 && census_weight >= 0,
+             "cost weights (colour {}, census {}) must be >= 0", colour_weight, census_weight);
+  CheckInput(colour_weight > 0 || census_weight > 0,
+             "the colour and census weights are both 0: the cost would be 0 everywhere");
+  CheckInput(census_radius_x >= 0 && census_radius_y >= 0 &&
+                 CensusBits(census_radius_x, census_radius_y) <= 64,
+             "a census window of {}x{} is not possible (at most 64 neighbours)",
+             2 * census_radius_x + 1, 2 * census_radius_y + 1);
 }
 
 CostVolume ComputeMatchingCost(const ImageU8& left, const ImageU8& right,
@@ -106,20 +136,29 @@ CostVolume ComputeMatchingCost(const ImageU8& left, const ImageU8& right,
   const int width = left.width(), height = left.height(), num_d = options.num_disparities();
   const int r = options.window_radius;
   CostVolume volume(width, height, options.min_disparity, num_d);
+  const bool census = options.census_weight > 0;
+  CensusImage left_census, right_census;
+  if (census) {
+    left_census = CensusTransform(left, options.census_radius_x, options.census_radius_y);
+    right_census = CensusTransform(right, options.census_radius_x, options.census_radius_y);
+  }
+  const CensusImage* left_codes = census ? &left_census : nullptr;
+  const CensusImage* right_codes = census ? &right_census : nullptr;
   const std::size_t row_size = volume.row_size();
 
-  // Pass 1, per scanline: truncated dissimilarities summed over a horizontal window (borders
+  // Pass 1, per scanline: pixel costs summed over a horizontal window (borders
   // replicated). Every sum is over a fixed sequence of terms, so the result does not depend on
   // the number of threads.
   ParallelFor(0, height, [&](std::int64_t y) {
     thread_local std::vector<ScanlineRange> scratch;
     thread_local std::vector<float> raw;
     if (r == 0) {
-      RawCostRow(left, right, int(y), options, scratch, volume.row(int(y)));
+      PixelCostRow(left, right, left_codes, right_codes, int(y), options, scratch,
+                   volume.row(int(y)));
       return;
     }
     raw.resize(row_size);
-    RawCostRow(left, right, int(y), options, scratch, raw.data());
+    PixelCostRow(left, right, left_codes, right_codes, int(y), options, scratch, raw.data());
     float* out = volume.row(int(y));
     for (int x = 0; x < width; ++x) {
       float* o = out + std::size_t(x) * num_d;
@@ -133,7 +172,7 @@ CostVolume ComputeMatchingCost(const ImageU8& left, const ImageU8& right,
 
   // Pass 2, per strip of columns: the vertical window, keeping the rows it still needs in a ring
   // because the volume is overwritten in place.
-  const float scale = 1.0f / (float((2 * r + 1) * (2 * r + 1)) * float(left.channels()));
+  const float scale = 1.0f / float((2 * r + 1) * (2 * r + 1));
   const std::size_t strip = 4096;
   const std::int64_t num_strips = std::int64_t((row_size + strip - 1) / strip);
   ParallelFor(0, num_strips, [&](std::int64_t s) {

@@ -5,9 +5,9 @@
 
 namespace rayset::stereo {
 
-// Per-pixel colour dissimilarity of a match, computed once per pair (§5.4.1: "the matching costs
-// need to be calculated only once when the reliability thresholding process is used in
-// relaxation"). Units: 8-bit intensity levels, averaged over the channels.
+// Matching cost of a pixel, computed once per pair (§5.4.1: "the matching costs need to be
+// calculated only once when the reliability thresholding process is used in relaxation"): a
+// truncated colour dissimilarity plus a census term, averaged over a small window.
 enum class Dissimilarity {
   kAbsoluteDifference,  // |I_L(x) − I_R(x − d)|
   kBirchfieldTomasi,    // sampling-insensitive: distance to the half-pixel interpolated range
@@ -17,19 +17,32 @@ struct MatchingCostOptions {
   // Inclusive range of disparities searched, in pixels (d = x_left − x_right).
   int min_disparity = 0;
   int max_disparity = 63;
+
+  // Colour term: the dissimilarity in 8-bit intensity levels, averaged over the channels and
+  // truncated, so that occlusions and specular highlights do not dominate a window, times its
+  // weight.
   Dissimilarity dissimilarity = Dissimilarity::kBirchfieldTomasi;
-  // Each pixel's dissimilarity is truncated at this many intensity levels before aggregation,
-  // so that occlusions and specular highlights do not dominate a window. Matches whose right
-  // pixel lies outside the image cost this much too. 10 rather than 20: on Aloe at half size
-  // the unambiguous matches' error fell from 2.8 % to 2.5 % at the same density (docs/stereo.md).
   float truncation = 10;
-  // Radius of the square box over which truncated dissimilarities are averaged (0: per pixel).
-  // A 5×5 window (radius 2) suppresses JPEG and sensor noise without blurring depth edges much.
+  float colour_weight = 0.3f;
+  // Census term: the Hamming distance of the census codes of the two pixels (census_transform.h)
+  // times its weight (0: none). Colour alone confuses the periodic background and the weakly
+  // textured leaves of Middlebury Aloe; with this term (and a reliability tolerance of 1) the
+  // unambiguous matches at half size went from 64 % density at 1.4 % error to 78 % at 1.4 %
+  // (docs/stereo.md).
+  float census_weight = 0.2f;
+  int census_radius_x = 4;  // 9 × 7 window: 62 bits
+  int census_radius_y = 3;
+
+  // Radius of the square box over which pixel costs are averaged (0: per pixel). A 5×5 window
+  // (radius 2) suppresses JPEG and sensor noise without blurring depth edges much.
   int window_radius = 2;
 
   int num_disparities() const { return max_disparity - min_disparity + 1; }
-  // Throws InputError for an empty range, negative truncation or radius, or (given the image
-  // width) a range wider than the image.
+  // The largest cost of a pixel, which is also the cost of a match whose right pixel lies
+  // outside the image.
+  float max_pixel_cost() const;
+  // Throws InputError for an empty range, negative truncation, weights or radii, no term, a
+  // census window over 64 bits, or (given the image width) a range wider than the image.
   void Check(int image_width) const;
 };
 

@@ -25,14 +25,21 @@ void ShiftedPair(int width, int height, int channels, int shift, ImageU8& left, 
         left.at(x, y, c) = x >= shift ? right.at(x - shift, y, c) : right.at(x, y, c);
 }
 
+MatchingCostOptions ColourOnly() {
+  MatchingCostOptions options;
+  options.colour_weight = 1;
+  options.census_weight = 0;
+  return options;
+}
+
 TEST(MatchingCostTest, TrueDisparityHasZeroCostAndOthersDoNot) {
   ImageU8 left, right;
   ShiftedPair(40, 6, 3, 5, left, right);
-  MatchingCostOptions options;
-  options.min_disparity = 2;
-  options.max_disparity = 9;
   for (const Dissimilarity dissimilarity :
        {Dissimilarity::kAbsoluteDifference, Dissimilarity::kBirchfieldTomasi}) {
+    MatchingCostOptions options = ColourOnly();
+    options.min_disparity = 2;
+    options.max_disparity = 9;
     options.dissimilarity = dissimilarity;
     for (const int radius : {0, 1}) {
       options.window_radius = radius;
@@ -54,6 +61,57 @@ TEST(MatchingCostTest, TrueDisparityHasZeroCostAndOthersDoNot) {
   }
 }
 
+// The census term and the default cost (colour and census) on the same pair: zero at the true
+// disparity wherever the census windows of both pixels lie inside the shifted texture.
+TEST(MatchingCostTest, CensusTermIsZeroOnlyAtTheTrueDisparity) {
+  ImageU8 left, right;
+  ShiftedPair(40, 8, 3, 5, left, right);
+  MatchingCostOptions census_only;
+  census_only.colour_weight = 0;
+  for (const MatchingCostOptions& base : {census_only, MatchingCostOptions()}) {
+    MatchingCostOptions options = base;
+    options.min_disparity = 2;
+    options.max_disparity = 9;
+    const CostVolume volume = ComputeMatchingCost(left, right, options);
+    for (int y = 0; y < 8; ++y)
+      for (int x = 14; x < 34; ++x) {
+        EXPECT_EQ(volume.at(x, y, 3), 0.0f) << x << " " << y;
+        for (int k = 0; k < 8; ++k) {
+          if (k == 3) continue;
+          EXPECT_GT(volume.at(x, y, k), 0.0f) << x << " " << y << " " << k;
+        }
+      }
+  }
+}
+
+// Census depends only on the order of intensities: a right camera with twice the gain and an
+// offset still gives zero cost at the true disparity, where the colour term does not.
+TEST(MatchingCostTest, CensusIgnoresGainAndOffset) {
+  ImageU8 left, right;
+  ShiftedPair(40, 8, 1, 5, left, right);
+  for (ImageU8* image : {&left, &right})
+    for (int y = 0; y < 8; ++y)
+      for (int x = 0; x < 40; ++x) image->at(x, y) = std::uint8_t(image->at(x, y) * 120 / 255);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 40; ++x) right.at(x, y) = std::uint8_t(2 * right.at(x, y) + 10);
+  MatchingCostOptions census_only;
+  census_only.colour_weight = 0;
+  census_only.min_disparity = 3;
+  census_only.max_disparity = 7;
+  MatchingCostOptions colour = ColourOnly();
+  colour.min_disparity = 3;
+  colour.max_disparity = 7;
+  const CostVolume census_costs = ComputeMatchingCost(left, right, census_only);
+  const CostVolume colour_costs = ComputeMatchingCost(left, right, colour);
+  double colour_sum = 0;
+  for (int y = 0; y < 8; ++y)
+    for (int x = 14; x < 34; ++x) {
+      EXPECT_EQ(census_costs.at(x, y, 2), 0.0f);
+      colour_sum += colour_costs.at(x, y, 2);
+    }
+  EXPECT_GT(colour_sum / (8 * 20), 5.0);
+}
+
 TEST(MatchingCostTest, BirchfieldTomasiIgnoresHalfPixelShiftsOfARamp) {
   // A linear ramp shifted by half a pixel: |ΔI| is half a step, Birchfield–Tomasi gives 0.
   ImageU8 left(16, 1, 1), right(16, 1, 1);
@@ -65,6 +123,8 @@ TEST(MatchingCostTest, BirchfieldTomasiIgnoresHalfPixelShiftsOfARamp) {
   options.min_disparity = 0;
   options.max_disparity = 2;
   options.window_radius = 0;
+  options.colour_weight = 1;
+  options.census_weight = 0;
   options.dissimilarity = Dissimilarity::kBirchfieldTomasi;
   const CostVolume bt = ComputeMatchingCost(left, right, options);
   options.dissimilarity = Dissimilarity::kAbsoluteDifference;
@@ -77,7 +137,7 @@ TEST(MatchingCostTest, BirchfieldTomasiIgnoresHalfPixelShiftsOfARamp) {
 
 TEST(MatchingCostTest, CostsAreTruncatedAndOutsideMatchesCostTheTruncation) {
   ImageU8 left(10, 1, 1, 200), right(10, 1, 1, 0);
-  MatchingCostOptions options;
+  MatchingCostOptions options = ColourOnly();
   options.min_disparity = 0;
   options.max_disparity = 4;
   options.window_radius = 0;
@@ -89,6 +149,11 @@ TEST(MatchingCostTest, CostsAreTruncatedAndOutsideMatchesCostTheTruncation) {
   const CostVolume outside = ComputeMatchingCost(same, same, options);
   EXPECT_EQ(outside.at(1, 0, 1), 0.0f);
   EXPECT_EQ(outside.at(1, 0, 2), 30.0f);  // right pixel −1
+  // With a census term, outside matches cost the most that any match can cost.
+  options.colour_weight = 0.5f;
+  options.census_weight = 0.25f;
+  const CostVolume combined = ComputeMatchingCost(same, same, options);
+  EXPECT_EQ(combined.at(1, 0, 2), 0.5f * 30 + 0.25f * 62);
 }
 
 TEST(MatchingCostTest, RejectsBadInput) {
@@ -103,6 +168,13 @@ TEST(MatchingCostTest, RejectsBadInput) {
   EXPECT_THROW(ComputeMatchingCost(a, a, options), InputError);
   options.min_disparity = 0;
   options.max_disparity = 20;
+  EXPECT_THROW(ComputeMatchingCost(a, a, options), InputError);
+  options.max_disparity = 8;
+  options.census_radius_x = 5;  // 11 × 7 − 1 = 76 bits
+  EXPECT_THROW(ComputeMatchingCost(a, a, options), InputError);
+  options.census_radius_x = 4;
+  options.colour_weight = 0;
+  options.census_weight = 0;
   EXPECT_THROW(ComputeMatchingCost(a, a, options), InputError);
 }
 

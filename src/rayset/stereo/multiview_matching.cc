@@ -135,7 +135,6 @@ class MultiviewRelaxation {
   void SuggestRow(StereoPair& pair, int r, float discontinuity_cost) {
     thread_local RowWorkspace ws;
     const int length = pair.space.width(), num_d = pair.space.num_disparities();
-    const int d_min = pair.space.min_disparity();
     const float* row = pair.space.row(r);
     for (auto* v : {&ws.gcp_a, &ws.gcp_b, &ws.path_a, &ws.path_b}) v->resize(length);
     ws.rel_a.resize(length);
@@ -146,18 +145,12 @@ class MultiviewRelaxation {
       ws.gcp_b[c] = matches_[pair.b].at(p[0], p[1]);
     }
     ws.dp.Solve(row, length, num_d, discontinuity_cost, ws.gcp_a.data(), ws.path_a.data(),
-                ws.rel_a.data());
+                ws.rel_a.data(), options_.reliability_tolerance);
     // View b reads the same disparity space skewed: its pixel c at index k is a's c + d_k.
     ws.b_costs.resize(pair.space.row_size());
-    for (int c = 0; c < length; ++c) {
-      float* out = ws.b_costs.data() + std::size_t(c) * num_d;
-      for (int k = 0; k < num_d; ++k) {
-        const int ca = c + d_min + k;
-        out[k] = ca < length ? row[std::size_t(ca) * num_d + k] : options_.occlusion_cost;
-      }
-    }
+    pair.space.SkewedRow(r, options_.occlusion_cost, ws.b_costs.data());
     ws.dp.Solve(ws.b_costs.data(), length, num_d, discontinuity_cost, ws.gcp_b.data(),
-                ws.path_b.data(), ws.rel_b.data());
+                ws.path_b.data(), ws.rel_b.data(), options_.reliability_tolerance);
     const float threshold = options_.reliability_threshold;
     for (int c = 0; c < length; ++c) {
       const PixelIndex p = pair.ViewPixel(c, r);
@@ -301,6 +294,9 @@ void MultiviewMatchingOptions::Check(int width, int height) const {
   for (const float lambda : discontinuity_costs)
     CheckInput(lambda >= 0, "discontinuity cost {} must be >= 0", lambda);
   CheckInput(occlusion_cost >= 0, "occlusion cost {} must be >= 0", occlusion_cost);
+  CheckInput(reliability_tolerance >= 0 && reliability_tolerance <= ReliabilityDp::kMaxTolerance,
+             "reliability tolerance {} must lie in [0, {}]", reliability_tolerance,
+             ReliabilityDp::kMaxTolerance);
   CheckInput(max_iterations_per_stage > 0, "iterations per stage {} must be positive",
              max_iterations_per_stage);
   CheckInput(converged_fraction >= 0 && converged_fraction <= 1,

@@ -33,11 +33,17 @@ struct MultiviewMatchingOptions {
   // adjacent views (vertical pairs use the same range: the lattice is square). Truncation 20
   // (two-view matching uses 10): with 10 and occlusion cost 3 the layered test scene's filled
   // error rose from 1.0 % to 2.7 %.
-  MatchingCostOptions cost{.min_disparity = 0, .max_disparity = 31, .truncation = 20};
+  MatchingCostOptions cost{.min_disparity = 0,
+                           .max_disparity = 31,
+                           .truncation = 20,
+                           .colour_weight = 1,
+                           .census_weight = 0};
   // λ of each stage, in cost units (§5.4.2: three stages, λ = 0, 1, 2).
   std::vector<float> discontinuity_costs = {0, 1, 2};
   // Reliability threshold on R' (Fig. 5-4), the same in every stage (§5.4.2: 2).
   float reliability_threshold = 2;
+  // As in two-view matching (UnambiguousMatchingOptions).
+  int reliability_tolerance = 0;
   // Iterations per stage at most; a stage also ends when an iteration confirms no match.
   int max_iterations_per_stage = 8;
   // A stage also ends when an iteration confirms fewer matches than this share of the pixels

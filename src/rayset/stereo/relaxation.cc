@@ -1,9 +1,5 @@
 #include "rayset/stereo/relaxation.h"
 
-#include <immintrin.h>
-
-#include <algorithm>
-#include <cstddef>
 #include <limits>
 
 #include "rayset/core/parallel.h"
@@ -13,20 +9,6 @@ namespace rayset::stereo {
 namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-// out[i] = base[i · stride] for i < count. The right view's costs lie on a diagonal of the left
-// view's disparity space; a hardware gather reads them about twice as fast as scalar loads.
-void GatherStrided(const float* base, int stride, int count, float* out) {
-  int i = 0;
-#ifdef __AVX512F__
-  const __m512i step =
-      _mm512_mullo_epi32(_mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15),
-                         _mm512_set1_epi32(stride));
-  for (; i + 16 <= count; i += 16)
-    _mm512_storeu_ps(out + i, _mm512_i32gather_ps(step, base + std::size_t(i) * stride, 4));
-#endif
-  for (; i < count; ++i) out[i] = base[std::size_t(i) * stride];
-}
-
 struct RowWorkspace {
   ReliabilityDp dp;
   std::vector<float> right_costs, left_rel, right_rel;
@@ -35,9 +17,11 @@ struct RowWorkspace {
 };
 }  // namespace
 
-BinocularRelaxation::BinocularRelaxation(CostVolume disparity_space, float occlusion_cost)
+BinocularRelaxation::BinocularRelaxation(CostVolume disparity_space, float occlusion_cost,
+                                         int reliability_tolerance)
     : space_(std::move(disparity_space)),
       occlusion_cost_(occlusion_cost),
+      tolerance_(reliability_tolerance),
       left_(space_.width(), space_.height(), 1, kNoDisparity),
       right_(space_.width(), space_.height(), 1, kNoDisparity),
       left_reliability_(space_.width(), space_.height(), 1, kInf),
@@ -67,7 +51,7 @@ DisparityIndexImage BinocularRelaxation::CompleteLeft(float discontinuity_cost,
   ParallelFor(0, space_.height(), [&](std::int64_t y) {
     thread_local ReliabilityDp dp;
     dp.Solve(space_.row(int(y)), space_.width(), space_.num_disparities(), discontinuity_cost,
-             left_.row(int(y)), full.row(int(y)), reliability.row(int(y)));
+             left_.row(int(y)), full.row(int(y)), reliability.row(int(y)), tolerance_);
   });
   return full;
 }
@@ -86,18 +70,12 @@ int BinocularRelaxation::IterateRow(int y, float discontinuity_cost, float relia
   ws.right_path.resize(width);
   ws.left_rel.resize(width);
   ws.right_rel.resize(width);
-  ws.dp.Solve(row, width, num_d, discontinuity_cost, left, ws.left_path.data(), ws.left_rel.data());
+  ws.dp.Solve(row, width, num_d, discontinuity_cost, left, ws.left_path.data(), ws.left_rel.data(),
+              tolerance_);
   ws.right_costs.resize(space_.row_size());
-  for (int q = 0; q < width; ++q) {
-    float* out = ws.right_costs.data() + std::size_t(q) * num_d;
-    // Cell (q + d_min + k, k) lies (num_d + 1) · k floats after cell (q + d_min, 0).
-    const float* diagonal = row + std::size_t(q + d_min) * num_d;
-    const int inside = std::clamp(width - q - d_min, 0, num_d);
-    GatherStrided(diagonal, num_d + 1, inside, out);
-    std::fill(out + inside, out + num_d, occlusion_cost_);
-  }
+  space_.SkewedRow(y, occlusion_cost_, ws.right_costs.data());
   ws.dp.Solve(ws.right_costs.data(), width, num_d, discontinuity_cost, right, ws.right_path.data(),
-              ws.right_rel.data());
+              ws.right_rel.data(), tolerance_);
 
   // Step 2: strong consistency. A new left match <x, k> is confirmed when the right pixel
   // q = x − d_k suggests the same match; confirmed pixels are ground control points already.

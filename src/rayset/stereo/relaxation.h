@@ -24,8 +24,8 @@ using DisparityIndexImage = Image<DisparityIndex>;
 class BinocularRelaxation {
  public:
   // `occlusion_cost` is also the cost of a right pixel's matches whose left pixel lies outside
-  // the image.
-  BinocularRelaxation(CostVolume disparity_space, float occlusion_cost);
+  // the image; `reliability_tolerance` is that of ReliabilityDp::Solve.
+  BinocularRelaxation(CostVolume disparity_space, float occlusion_cost, int reliability_tolerance);
 
   // One iteration; returns the number of matches confirmed by it. Scanlines on which nothing
   // changed since the last iteration with the same parameters are skipped (their suggestions
@@ -51,6 +51,7 @@ class BinocularRelaxation {
 
   CostVolume space_;
   float occlusion_cost_;
+  int tolerance_;
   DisparityIndexImage left_, right_;
   ImageF left_reliability_, right_reliability_;
   std::vector<std::uint8_t> row_changed_;

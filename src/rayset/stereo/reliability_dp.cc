@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdlib>
 #include <experimental/simd>
 #include <limits>
+
+#include "rayset/core/error.h"
 
 namespace rayset::stereo {
 namespace {
@@ -78,22 +81,28 @@ float Minimum(const float* s, int num_d) {
 }
 
 // m[p] and m'[p]: the first index of the smallest S[p, ·], and the first index of the smallest
-// of the others; second = −1 when there is one disparity only.
-void FindTwoSmallest(float* s, int num_d, float lowest, int& best, int& second) {
+// S[p, d] with |d − m[p]| > tolerance; second = −1 when no such d exists.
+void FindTwoSmallest(float* s, int num_d, float lowest, int tolerance, int& best, int& second) {
   best = FirstIndexOf(s, num_d, lowest);
+  const int hidden_begin = std::max(best - tolerance, 0);
+  const int hidden_end = std::min(best + tolerance + 1, num_d);
   second = -1;
-  if (num_d == 1) return;
-  const float saved = s[best];
-  s[best] = kInf;
+  if (hidden_end - hidden_begin == num_d) return;
+  float saved[2 * ReliabilityDp::kMaxTolerance + 1];
+  std::copy(s + hidden_begin, s + hidden_end, saved);
+  std::fill(s + hidden_begin, s + hidden_end, kInf);
   const float runner_up = Minimum(s, num_d);
-  second = runner_up < kInf ? FirstIndexOf(s, num_d, runner_up) : (best == 0 ? 1 : 0);
-  s[best] = saved;
+  second =
+      runner_up < kInf ? FirstIndexOf(s, num_d, runner_up) : (hidden_begin > 0 ? 0 : hidden_end);
+  std::copy(saved, saved + (hidden_end - hidden_begin), s + hidden_begin);
 }
 }  // namespace
 
 float ReliabilityDp::Solve(const float* costs, int length, int num_disparities,
                            float discontinuity_cost, const DisparityIndex* ground_control,
-                           DisparityIndex* path, float* reliability) {
+                           DisparityIndex* path, float* reliability, int tolerance) {
+  CheckInput(tolerance >= 0 && tolerance <= kMaxTolerance,
+             "reliability tolerance {} must lie in [0, {}]", tolerance, kMaxTolerance);
   const int num_d = num_disparities;
   const float lambda = discontinuity_cost;
   s_prev_.resize(num_d);
@@ -156,7 +165,7 @@ float ReliabilityDp::Solve(const float* costs, int length, int num_disparities,
       lowest = relax(zeros_.data());
     }
     int i1, i2;
-    FindTwoSmallest(s, num_d, lowest, i1, i2);
+    FindTwoSmallest(s, num_d, lowest, tolerance, i1, i2);
     best_[p] = DisparityIndex(i1);
     best_cost_[p] = s[i1];
     second_[p] = DisparityIndex(i2);
@@ -166,13 +175,14 @@ float ReliabilityDp::Solve(const float* costs, int length, int num_disparities,
   }
 
   // Fig. 5-4: trace the best path and the alternate path together from the last pixel; where
-  // they merge (always at m[p]), a new alternate path starts at m'[p], and R' of the segment is
-  // S[p, m'[p]] − S[p, m[p]].
+  // they merge (always at m[p]; with a tolerance, where they come within it), a new alternate
+  // path starts at m'[p], and R' of the segment is S[p, m'[p]] − S[p, m[p]].
+  const auto merged = [tolerance](int a, int b) { return std::abs(a - b) <= tolerance; };
   const float total = best_cost_[length - 1];
   int best_id = best_[length - 1], second_id = best_id;
   float r = kInf;
   for (int p = length - 1; p >= 0; --p) {
-    if (best_id == second_id) {
+    if (merged(best_id, second_id)) {
       second_id = second_[p];
       r = second_id >= 0 ? second_cost_[p] - best_cost_[p] : kInf;
       if (second_id < 0) second_id = best_id;
@@ -182,7 +192,7 @@ float ReliabilityDp::Solve(const float* costs, int length, int num_disparities,
     if (p == 0) break;
     const bool* jumped = jumped_.get() + std::size_t(p) * num_d;
     const int m_prev = best_[p - 1];
-    const bool alternate_pending = second_id != best_id;
+    const bool alternate_pending = !merged(second_id, best_id);
     best_id = jumped[best_id] ? m_prev : best_id;
     second_id = alternate_pending ? (jumped[second_id] ? m_prev : second_id) : best_id;
   }

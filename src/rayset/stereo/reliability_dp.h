@@ -25,8 +25,18 @@ class ReliabilityDp {
   // cost. A pixel whose costs are all +inf is crossed as if its costs were all 0 and gets
   // R' = −inf, so that no threshold keeps it; an infinite cost at a ground control point counts
   // as 0.
+  //
+  // `tolerance` > 0 (an extension of Fig. 5-4) counts only alternate paths that leave the best
+  // path by more than `tolerance` disparities: m'[p] is the best S[p, d] with |d − m[p]| >
+  // tolerance, and the paths merge where they come within it. A match is then reliable when no
+  // nearly as cheap path puts the pixel more than `tolerance` away, which is what an error
+  // criterion of |d − d_true| > tolerance asks; on slanted surfaces, where the exact R' is small
+  // because a step of the staircase can move by one pixel, it keeps far more matches.
   float Solve(const float* costs, int length, int num_disparities, float discontinuity_cost,
-              const DisparityIndex* ground_control, DisparityIndex* path, float* reliability);
+              const DisparityIndex* ground_control, DisparityIndex* path, float* reliability,
+              int tolerance = 0);
+
+  static constexpr int kMaxTolerance = 8;
 
  private:
   std::vector<float> s_prev_, s_cur_;

@@ -39,11 +39,11 @@ struct DpResult {
 };
 
 DpResult RunDp(const std::vector<float>& costs, int length, int num_d, float lambda,
-               const std::vector<DisparityIndex>* gcp = nullptr) {
+               const std::vector<DisparityIndex>* gcp = nullptr, int tolerance = 0) {
   ReliabilityDp dp;
   DpResult result{std::vector<DisparityIndex>(length), std::vector<float>(length), 0};
   result.cost = dp.Solve(costs.data(), length, num_d, lambda, gcp ? gcp->data() : nullptr,
-                         result.path.data(), result.reliability.data());
+                         result.path.data(), result.reliability.data(), tolerance);
   return result;
 }
 
@@ -126,6 +126,55 @@ TEST(ReliabilityDpTest, WithoutDiscontinuityCostReliabilityIsTheCostMargin) {
     EXPECT_EQ(c[dp.path[p]], sorted[0]);
     EXPECT_NEAR(dp.reliability[p], sorted[1] - sorted[0], 1e-3);
   }
+}
+
+// With λ = 0 every pixel is a segment of its own, so R' with a tolerance t is the margin of the
+// best cost more than t disparities away; the path does not depend on t.
+TEST(ReliabilityDpTest, ToleranceCountsOnlyAlternativesFartherThanIt) {
+  std::mt19937 rng(4);
+  const int length = 40, num_d = 9;
+  const std::vector<float> costs = RandomCosts(length, num_d, rng);
+  const DpResult exact = RunDp(costs, length, num_d, 0.0f);
+  for (const int tolerance : {1, 2, 4}) {
+    const DpResult dp = RunDp(costs, length, num_d, 0.0f, nullptr, tolerance);
+    EXPECT_EQ(dp.path, exact.path);
+    for (int p = 0; p < length; ++p) {
+      const float* c = costs.data() + p * num_d;
+      const int m = dp.path[p];
+      float margin = kInf;
+      for (int d = 0; d < num_d; ++d)
+        if (std::abs(d - m) > tolerance) margin = std::min(margin, c[d] - c[m]);
+      if (margin == kInf) {
+        EXPECT_EQ(dp.reliability[p], kInf) << "tolerance " << tolerance << " p " << p;
+      } else {
+        EXPECT_NEAR(dp.reliability[p], margin, 1e-3) << "tolerance " << tolerance << " p " << p;
+      }
+    }
+  }
+  // No disparity lies farther than the tolerance: nothing contests the path.
+  const DpResult narrow = RunDp(RandomCosts(10, 3, rng), 10, 3, 1.0f, nullptr, 2);
+  for (const float r : narrow.reliability) EXPECT_EQ(r, kInf);
+}
+
+// A slanted surface seen by the DP: the true disparity rises by one every 4 pixels and costs
+// grow by 0.5 per disparity of distance to it. The best path is a staircase of steps of 2 that
+// stays within 1 of the truth; exact R' is 0 on most of it (an equally cheap path moves each
+// step), while with a tolerance of 1 the whole staircase has R' >= λ.
+TEST(ReliabilityDpTest, ToleranceOneKeepsASlantedSurface) {
+  const int length = 48, num_d = 16;
+  std::vector<float> costs(std::size_t(length) * num_d);
+  for (int p = 0; p < length; ++p)
+    for (int d = 0; d < num_d; ++d) costs[p * num_d + d] = 0.5f * float(std::abs(d - (2 + p / 4)));
+  const DpResult exact = RunDp(costs, length, num_d, 2.0f);
+  const DpResult tolerant = RunDp(costs, length, num_d, 2.0f, nullptr, 1);
+  int exact_reliable = 0, tolerant_reliable = 0;
+  for (int p = 0; p < length; ++p) {
+    EXPECT_LE(std::abs(tolerant.path[p] - (2 + p / 4)), 1) << p;
+    exact_reliable += exact.reliability[p] >= 2;
+    tolerant_reliable += tolerant.reliability[p] >= 2;
+  }
+  EXPECT_EQ(tolerant_reliable, length);
+  EXPECT_LT(exact_reliable, length / 2);
 }
 
 TEST(ReliabilityDpTest, GroundControlPointsFixThePathAndMatchTheConstrainedOptimum) {

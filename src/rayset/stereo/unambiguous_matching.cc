@@ -5,6 +5,7 @@
 #include "rayset/core/error.h"
 #include "rayset/core/progress.h"
 #include "rayset/stereo/relaxation.h"
+#include "rayset/stereo/reliability_dp.h"
 
 namespace rayset::stereo {
 namespace {
@@ -32,6 +33,9 @@ void UnambiguousMatchingOptions::Check(int image_width) const {
   for (const float lambda : discontinuity_costs)
     CheckInput(lambda >= 0, "discontinuity cost {} must be >= 0", lambda);
   CheckInput(occlusion_cost >= 0, "occlusion cost {} must be >= 0", occlusion_cost);
+  CheckInput(reliability_tolerance >= 0 && reliability_tolerance <= ReliabilityDp::kMaxTolerance,
+             "reliability tolerance {} must lie in [0, {}]", reliability_tolerance,
+             ReliabilityDp::kMaxTolerance);
   CheckInput(max_iterations_per_stage > 0, "iterations per stage {} must be positive",
              max_iterations_per_stage);
   CheckInput(converged_fraction >= 0 && converged_fraction <= 1,
@@ -68,7 +72,7 @@ StereoResult MatchUnambiguous(const ImageU8& left, const ImageU8& right,
                               const UnambiguousMatchingOptions& options) {
   options.Check(left.width());
   BinocularRelaxation relaxation(ComputeMatchingCost(left, right, options.cost),
-                                 options.occlusion_cost);
+                                 options.occlusion_cost, options.reliability_tolerance);
   StereoResult result;
   result.stages = RunStages(relaxation, options);
   result.left_disparity_px = ToDisparityPx(relaxation.left(), options.cost.min_disparity);
@@ -87,7 +91,8 @@ StereoResult MatchDense(const ImageU8& left, const ImageU8& right,
                         const DenseMatchingOptions& options) {
   options.Check(left.width());
   const UnambiguousMatchingOptions& u = options.unambiguous;
-  BinocularRelaxation relaxation(ComputeMatchingCost(left, right, u.cost), u.occlusion_cost);
+  BinocularRelaxation relaxation(ComputeMatchingCost(left, right, u.cost), u.occlusion_cost,
+                                 u.reliability_tolerance);
   StereoResult result;
   result.stages = RunStages(relaxation, u);
   const DisparityIndexImage full =

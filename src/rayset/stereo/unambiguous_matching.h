@@ -18,6 +18,11 @@ struct UnambiguousMatchingOptions {
   std::vector<float> discontinuity_costs = {0, 1, 2};
   // Reliability threshold on R' (Fig. 5-4), the same in every stage (§5.4.2: 2).
   float reliability_threshold = 2;
+  // Alternate paths count only where they leave the best path by more than this many
+  // disparities (ReliabilityDp::Solve; 0: Fig. 5-4 exactly). 1 matches the error criterion
+  // |d − d_true| > 1: on Aloe at half size it took the unambiguous matches from 72 % to 78 %
+  // density at about the same error (docs/stereo.md).
+  int reliability_tolerance = 1;
   // Iterations per stage at most; a stage also ends when an iteration adds no match (§5.3.1:
   // "normally takes three to five iterations").
   int max_iterations_per_stage = 8;
@@ -26,11 +31,11 @@ struct UnambiguousMatchingOptions {
   // matches along occlusion edges that hardly changes density or error (Aloe, docs/stereo.md).
   float converged_fraction = 0.001f;
   // Cost given to the matches in a confirmed match's occlusion zone (§5.3, disparity-space
-  // update); the thesis gives no value. A third of the truncation: an occluded pixel takes a
-  // background match only when it is a good one. On Aloe at half size, 10 → 5 → 3 → 2 moved the
-  // unambiguous result from 67.1 % at 2.5 % error to 67.1 % at 2.3 %, 64.2 % at 1.4 % and 60.2 %
-  // at 1.1 % (docs/stereo.md).
-  float occlusion_cost = 3;
+  // update); the thesis gives no value. Somewhat below the cost of a poor match: an occluded
+  // pixel takes a background match only when it is a good one. It trades density for accuracy:
+  // on Aloe at half size 3, 4, 4.5 and 5 gave 72.6 %, 78.1 %, 79.9 % and 81.3 % density at
+  // 0.9 %, 1.4 %, 1.7 % and 2.0 % error (docs/stereo.md).
+  float occlusion_cost = 4;
 
   // Throws InputError for an empty schedule, a negative λ or occlusion cost, no iterations, or
   // a converged fraction outside [0, 1].
@@ -61,10 +66,10 @@ StereoResult MatchUnambiguous(const ImageU8& left, const ImageU8& right,
 // the confirmed matches, so occluded pixels take the background disparity.
 struct DenseMatchingOptions {
   UnambiguousMatchingOptions unambiguous;
-  // λ of the filling pass, in cost units: larger than the last stage's, so that the fill
+  // λ of the filling pass, in cost units: far larger than the last stage's, so that the fill
   // follows the confirmed matches rather than the costs of the ambiguous pixels (Aloe at half
-  // size: λ = 4, 8, 16 gave bad-1 19.9 %, 18.1 %, 15.5 %).
-  float fill_discontinuity_cost = 16;
+  // size: λ = 8, 16, 32, 64, 128 gave bad-1 13.6 %, 11.1 %, 8.9 %, 7.6 %, 7.3 %).
+  float fill_discontinuity_cost = 64;
   void Check(int image_width) const;
 };
 

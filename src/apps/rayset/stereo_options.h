@@ -1,0 +1,45 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include "rayset/stereo/matching_cost.h"
+
+namespace rayset::cli {
+
+// The options that `rayset stereo` and `rayset mvs` share: the disparity range, the matching
+// cost and the relaxation schedule. `Options` is UnambiguousMatchingOptions or
+// MultiviewMatchingOptions, which name these fields alike.
+template <typename Options>
+void AddMatchingOptions(CLI::App* cmd, Options& o) {
+  stereo::MatchingCostOptions& cost = o.cost;
+  cmd->add_option("--min-disp", cost.min_disparity, "Smallest disparity searched (inclusive)")
+      ->capture_default_str();
+  cmd->add_option("--max-disp", cost.max_disparity, "Largest disparity searched (inclusive)")
+      ->capture_default_str();
+  cmd->add_option("--lambdas", o.discontinuity_costs,
+                  "Discontinuity cost of each relaxation stage (§5.3.1)")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--threshold", o.reliability_threshold, "Reliability threshold (Fig. 5-4)")
+      ->capture_default_str();
+  cmd->add_option("--tolerance", o.reliability_tolerance,
+                  "Alternate paths count only beyond this many disparities (0: Fig. 5-4 exactly)")
+      ->capture_default_str();
+  cmd->add_option("--max-iterations", o.max_iterations_per_stage, "Iterations per stage at most")
+      ->capture_default_str();
+  cmd->add_option("--occlusion-cost", o.occlusion_cost, "Cost of occluded matches (§5.3)")
+      ->capture_default_str();
+  cmd->add_option("--window-radius", cost.window_radius, "Radius of the cost aggregation box")
+      ->capture_default_str();
+  cmd->add_option("--truncation", cost.truncation,
+                  "Truncation of each pixel's colour dissimilarity (intensity levels)")
+      ->capture_default_str();
+  cmd->add_option("--colour-weight", cost.colour_weight,
+                  "Weight of the truncated colour dissimilarity in the matching cost")
+      ->capture_default_str();
+  cmd->add_option("--census-weight", cost.census_weight,
+                  "Weight per differing bit of the 9x7 census codes (0: colour only)")
+      ->capture_default_str();
+}
+
+}  // namespace rayset::cli

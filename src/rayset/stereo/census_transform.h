@@ -1,0 +1,23 @@
+#pragma once
+
+#include <cstdint>
+
+#include "rayset/core/image.h"
+
+namespace rayset::stereo {
+
+using CensusImage = Image<std::uint64_t>;
+
+// Census transform (Zabih and Woodfill 1994) of the intensity (sum of channels): bit i of a
+// pixel's code says whether the i-th neighbour of its (2 · radius_x + 1) × (2 · radius_y + 1)
+// window, the centre left out, is darker than the centre. The Hamming distance of two codes is
+// a matching cost that depends only on the order of intensities, so it ignores gain and offset
+// differences between the cameras. Borders replicate. At most 64 neighbours.
+CensusImage CensusTransform(const ImageU8& image, int radius_x, int radius_y);
+
+// Neighbours in the window, i.e. bits of a code.
+inline int CensusBits(int radius_x, int radius_y) {
+  return (2 * radius_x + 1) * (2 * radius_y + 1) - 1;
+}
+
+}  // namespace rayset::stereo
