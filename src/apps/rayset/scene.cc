@@ -30,6 +30,9 @@ struct SceneArgs {
   std::string output_dir;
   std::string mesh_up = "y";
   bool no_shadows = false;
+  // Rays per pixel along each axis, box-filtered: a camera integrates over its pixels, and one
+  // ray per pixel aliases fine textures differently in every view.
+  int supersampling = 3;
   int threads = 0;
 };
 
@@ -60,6 +63,7 @@ std::array<int, 2> ParseSize(const std::string& text, const char* what) {
 
 scene::SceneSetup LoadSceneArg(const SceneArgs& args) {
   CheckInput(args.mesh_up.size() == 1, "--mesh-up '{}' must be x, y or z", args.mesh_up);
+  CheckInput(args.supersampling >= 1, "--supersampling {} must be at least 1", args.supersampling);
   SetNumThreads(args.threads);
   return scene::LoadScene(args.scene, args.mesh_up[0]);
 }
@@ -76,13 +80,14 @@ std::string FrameName(std::size_t index, const char* suffix) {
 
 // Renders one camera and writes its colour (sRGB PNG) and z-depth (PFM); returns the view.
 scene::RenderedView WriteView(const scene::SceneSetup& setup, const PinholeCamera& camera,
-                              const scene::ShadingOptions& shading, const std::string& dir,
-                              std::size_t index, const std::vector<std::string>& inputs) {
+                              const scene::ShadingOptions& shading, int supersampling,
+                              const std::string& dir, std::size_t index,
+                              const std::vector<std::string>& inputs) {
   const std::string png = JoinPath(dir, FrameName(index, ".png"));
   const std::string depth = JoinPath(dir, FrameName(index, "_depth.pfm"));
   CheckNotAnInput(png, inputs);
   CheckNotAnInput(depth, inputs);
-  scene::RenderedView view = scene::RenderPinhole(setup.scene, camera, shading);
+  scene::RenderedView view = scene::RenderPinhole(setup.scene, camera, shading, "", supersampling);
   WriteImage(png, LinearToSrgb8(view.color));
   WritePfm(depth, view.depth_z);
   return view;
@@ -119,7 +124,8 @@ void RunRender(const RenderArgs& args) {
   const scene::ShadingOptions shading = Shading(args);
   Progress progress("scene render", std::int64_t(cameras.frames.size()));
   for (std::size_t i = 0; i < cameras.frames.size(); ++i) {
-    WriteView(setup, cameras.frames[i].camera, shading, args.output_dir, i, inputs);
+    WriteView(setup, cameras.frames[i].camera, shading, args.supersampling, args.output_dir, i,
+              inputs);
     progress.Advance();
   }
   std::printf("%s: %zu views of the %s (colour PNG, z-depth PFM)\n", args.output_dir.c_str(),
@@ -163,7 +169,7 @@ void RunField(const FieldArgs& args) {
   Progress progress("scene field", std::int64_t(rig.cameras.size() + rig.heldout.size()));
   for (std::size_t i = 0; i < rig.cameras.size(); ++i) {
     const scene::RenderedView view =
-        WriteView(setup, rig.cameras[i], shading, args.output_dir, i, inputs);
+        WriteView(setup, rig.cameras[i], shading, args.supersampling, args.output_dir, i, inputs);
     // Stereo disparity towards the horizontal neighbours, d = f_px · baseline / z.
     ImageF disparity(width, height, 1);
     for (int y = 0; y < height; ++y)
@@ -183,7 +189,7 @@ void RunField(const FieldArgs& args) {
   }
   for (std::size_t i = 0; i < rig.heldout.size(); ++i) {
     const scene::RenderedView view =
-        WriteView(setup, rig.heldout[i], shading, heldout_dir, i, inputs);
+        WriteView(setup, rig.heldout[i], shading, args.supersampling, heldout_dir, i, inputs);
     CameraFrame frame;
     frame.image_path = JoinPath(heldout_dir, FrameName(i, ".png"));
     frame.mask_path = JoinPath(heldout_dir, FrameName(i, "_diffuse.png"));
@@ -211,6 +217,10 @@ void AddSceneOptions(CLI::App* cmd, SceneArgs* args) {
       ->check(CLI::IsMember({"x", "y", "z"}))
       ->capture_default_str();
   cmd->add_flag("--no-shadows", args->no_shadows, "Do not trace shadow rays");
+  cmd->add_option("--supersampling", args->supersampling,
+                  "Colour of a pixel: the mean of NxN rays over it (1: one ray through its "
+                  "centre); depth and masks come from the centre ray")
+      ->capture_default_str();
   cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")
       ->capture_default_str();
 }

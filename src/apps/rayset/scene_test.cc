@@ -126,6 +126,8 @@ TEST(SceneCliTest, BadInputIsOneLineAndExitCodeTwo) {
   ExpectOneLineError(RunRayset("scene field -o " + dir + "/out --spacing -1"), "spacing");
   ExpectOneLineError(RunRayset("scene field -o " + dir + "/out --outward"), "--cylinder");
   ExpectOneLineError(RunRayset("scene field -o " + dir + "/out --mesh-up w"), "mesh-up");
+  ExpectOneLineError(RunRayset("scene field -o " + dir + "/out --supersampling 0"),
+                     "supersampling");
   // The output folder must not be an input.
   ExpectOneLineError(RunRayset("scene render default --cameras " + dir + "/f/transforms.json -o " +
                                dir + "/f/transforms.json"),
