@@ -75,11 +75,19 @@ class Image {
     const int x1 = std::min(x0 + 1, width_ - 1), y1 = std::min(y0 + 1, height_ - 1);
     const float ax = float(fx - x0), ay = float(fy - y0);
     const T *p00 = pixel(x0, y0), *p10 = pixel(x1, y0), *p01 = pixel(x0, y1), *p11 = pixel(x1, y1);
-    for (int c = 0; c < channels_; ++c) {
+    auto blend = [&](int c) {
       const float top = float(p00[c]) + ax * (float(p10[c]) - float(p00[c]));
       const float bottom = float(p01[c]) + ax * (float(p11[c]) - float(p01[c]));
       out[c] = top + ay * (bottom - top);
+    };
+    // RGB with a fixed count, unrolled: the camera-field renderers sample millions per frame.
+    if (channels_ == 3) {
+      blend(0);
+      blend(1);
+      blend(2);
+      return;
     }
+    for (int c = 0; c < channels_; ++c) blend(c);
   }
 
  private:

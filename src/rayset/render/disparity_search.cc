@@ -34,6 +34,14 @@ bool ClipVisible(const FieldRayReference& ref, double* lo, double* hi) {
   return *lo < *hi;
 }
 
+// std::lround without its library call (a tenth of the search's instructions): half away from
+// zero, exactly, for |v| < 2^31.
+std::int32_t RoundHalfAway(double v) {
+  const double whole = std::trunc(v);
+  const double fraction = v - whole;  // exact
+  return std::int32_t(whole) + (fraction >= 0.5) - (fraction <= -0.5);
+}
+
 struct Crossing {
   double disparity_px;  // D of the crossing point
   double x, y;          // where it lies in the view
@@ -88,8 +96,8 @@ bool SearchReference(const FieldRayReference& ref, double kappa, double lo, doub
   constexpr double kOne = 65536;
   std::int32_t px = std::int32_t((x0 + first * dx) * kOne);
   std::int32_t py = std::int32_t((y0 + first * dy) * kOne);
-  const std::int32_t pdx = std::int32_t(std::lround(dx * kOne));
-  const std::int32_t pdy = std::int32_t(std::lround(dy * kOne));
+  const std::int32_t pdx = RoundHalfAway(dx * kOne);
+  const std::int32_t pdy = RoundHalfAway(dy * kOne);
   auto sample = [&] { return data[std::ptrdiff_t(py >> 16) * stride + (px >> 16)]; };
   const float fs0 = float(sigma0 + first * dsigma), fds = float(dsigma);
   auto ray_disparity = [&](int k) { return fs0 + float(k) * fds; };
@@ -99,7 +107,11 @@ bool SearchReference(const FieldRayReference& ref, double kappa, double lo, doub
   constexpr int kSkip = TileMaxMap::kTileSize - 1;
   const TileMaxMap& bound = ref.view->disparity_bound;
   const int n = last - first;
-  const bool skipping = !bound.empty();
+  // Skips are tried from samples k <= last_skip (none without a bound).
+  const int last_skip = bound.empty() ? -1 : n - kSkip;
+  // The ray's disparity is monotonic in k: its smallest over samples k + 1 ... k + kSkip is at
+  // one end.
+  const int lowest_of_skip = fds >= 0 ? 1 : kSkip;
   // Non-finite disparities (no value) need no test of their own: NaN compares false and ±inf
   // fails the threshold test, so no crossing is ever computed next to one.
   float f_previous = 1, d_previous = 0;
@@ -120,9 +132,7 @@ bool SearchReference(const FieldRayReference& ref, double kappa, double lo, doub
     d_previous = d;
     // While the map near sample k lies below the ray over the next kSkip samples, F < 0 at all
     // of them and none can be a crossing: go on from the last of them.
-    while (skipping && k + kSkip <= n &&
-           bound.Near(px >> 16, py >> 16) <
-               std::min(ray_disparity(k + 1), ray_disparity(k + kSkip))) {
+    while (k <= last_skip && bound.Near(px >> 16, py >> 16) < ray_disparity(k + lowest_of_skip)) {
       k += kSkip;
       px += kSkip * pdx;
       py += kSkip * pdy;

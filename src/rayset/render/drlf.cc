@@ -44,8 +44,8 @@ ImageF RenderDrlf(const CameraField& field, const PinholeCamera& camera, const D
             const double weight = DrlfApertureWeight(col - ray.u, row - ray.v, options.aperture);
             if (weight <= 0) continue;
             const FieldView& view = field.view(c, row);
-            const FieldRayReference ref = FieldRayBuilder::Reference(
-                view, ray.crossing, ray.direction, field.baseline(), float(weight));
+            const FieldRayReference ref =
+                builder.Reference(c, row, ray.crossing, ray.direction, float(weight));
             const double z = ref.Depth(lambda);
             if (z <= 0) continue;
             const double px = (ref.ax * lambda + ref.bx) / z, py = (ref.ay * lambda + ref.by) / z;

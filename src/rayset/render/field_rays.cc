@@ -31,39 +31,34 @@ bool CellAxis(double coordinate, int count, bool periodic, int* i0, int* i1, dou
 }  // namespace
 
 FieldRayBuilder::FieldRayBuilder(const CameraField& field, const PinholeCamera& camera)
-    : field_(field), camera_(camera) {}
-
-FieldRayReference FieldRayBuilder::Reference(const FieldView& view, const Vec3& crossing,
-                                             const Vec3& direction, double baseline, float weight) {
-  // X(λ) = C + d̂/λ, so λ · X_cam = λ (R (C − C_u)) + R d̂ = λ A + B: the projection is linear
-  // in homogeneous coordinates.
-  const Intrinsics& k = view.camera.intrinsics();
-  const Mat3 r = view.camera.cam_from_world().linear();
-  const Vec3 a = r * (crossing - view.camera.center());
-  const Vec3 b = r * direction;
-  FieldRayReference ref;
-  ref.view = &view;
-  ref.weight = weight;
-  ref.ax = k.fx * a.x() + k.cx * a.z();
-  ref.ay = k.fy * a.y() + k.cy * a.z();
-  ref.az = a.z();
-  ref.bx = k.fx * b.x() + k.cx * b.z();
-  ref.by = k.fy * b.y() + k.cy * b.z();
-  ref.bz = b.z();
-  ref.disparity_scale = k.fx * baseline;
-  return ref;
+    : field_(field), camera_(camera) {
+  projections_.reserve(field.views().size());
+  for (const FieldView& view : field.views()) {
+    const Intrinsics& k = view.camera.intrinsics();
+    Mat3 pixel_from_cam;
+    pixel_from_cam << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1;
+    ViewProjection projection;
+    projection.view = &view;
+    projection.pixel_from_world = pixel_from_cam * view.camera.cam_from_world().linear();
+    projection.center = view.camera.center();
+    projection.disparity_scale = k.fx * field.baseline();
+    projections_.push_back(projection);
+  }
 }
 
 void FieldRayBuilder::Row(int y, FieldRay* rays) const {
   const int w = camera_.width();
-  std::vector<Vec3> directions(w);
+  // Per-thread scratch rows: allocating and zeroing them per row shows in the profile.
+  thread_local std::vector<Vec3> directions;
+  thread_local std::vector<std::optional<raysets::SurfaceCrossing>> crossings;
+  directions.resize(std::size_t(w));
+  crossings.resize(std::size_t(w));
   const Mat3 world_from_cam = camera_.world_from_cam().linear();
   for (int x = 0; x < w; ++x)
     directions[x] = (world_from_cam * camera_.PixelDirectionCam(x + 0.5, y + 0.5)).normalized();
-  std::vector<std::optional<raysets::SurfaceCrossing>> crossings(w);
   const raysets::SupportSurface& surface = field_.surface();
   surface.IntersectMany(camera_.center(), directions.data(), w, crossings.data());
-  const double baseline = field_.baseline(), focal = field_.focal_px();
+  const double focal_baseline = field_.focal_px() * field_.baseline();
   for (int x = 0; x < w; ++x) {
     FieldRay& ray = rays[x];
     // Only what a ray outside the field reads is reset: zeroing whole rays costs more than
@@ -85,7 +80,7 @@ void FieldRayBuilder::Row(int y, FieldRay* rays) const {
     ray.v = c.v;
     ray.direction = directions[x];
     ray.crossing = camera_.center() + c.t * directions[x];
-    ray.kappa = focal * baseline / facing;
+    ray.kappa = focal_baseline / facing;
     // The camera sits at λ = −1/t along the line; it lies in front of the surface when t < 0.
     if (c.t < 0) ray.lambda_max = -1 / c.t;
     const int cols[4] = {c0, c1, c0, c1}, rows_of[4] = {r0, r0, r1, r1};
@@ -94,8 +89,8 @@ void FieldRayBuilder::Row(int y, FieldRay* rays) const {
       // Along a single row or column the repeated grid points carry no weight: skip them.
       if ((i == 1 || i == 3) && c1 == c0) continue;
       if (i >= 2 && r1 == r0) continue;
-      ray.refs[ray.count++] = Reference(field_.view(cols[i], rows_of[i]), ray.crossing,
-                                        ray.direction, baseline, float(weights[i]));
+      projections_[std::size_t(rows_of[i] * field_.columns() + cols[i])].Fill(
+          ray.crossing, ray.direction, float(weights[i]), &ray.refs[ray.count++]);
     }
   }
 }

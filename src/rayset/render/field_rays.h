@@ -63,15 +63,48 @@ class FieldRayBuilder {
   // Row y built into a buffer of the calling thread, valid until that thread's next call: a
   // row of rays is ~0.25 MB, too much to allocate and zero per row.
   const FieldRay* Row(int y) const;
-  // The reference entry of `view` for a ray with crossing C and unit direction d̂.
-  static FieldRayReference Reference(const FieldView& view, const Vec3& crossing,
-                                     const Vec3& direction, double baseline, float weight);
+  // The reference entry of grid point (column, row) for a ray with crossing C and unit
+  // direction d̂.
+  FieldRayReference Reference(int column, int row, const Vec3& crossing, const Vec3& direction,
+                              float weight) const {
+    FieldRayReference ref;
+    projections_[std::size_t(row * field_.columns() + column)].Fill(crossing, direction, weight,
+                                                                    &ref);
+    return ref;
+  }
   int width() const { return camera_.width(); }
   int height() const { return camera_.height(); }
 
  private:
+  // One view's projection, set up once per virtual camera: four references per pixel are
+  // built from it.
+  struct ViewProjection {
+    const FieldView* view = nullptr;
+    // K R: world directions to the view's homogeneous pixel coordinates.
+    Mat3 pixel_from_world;
+    Vec3 center = Vec3::Zero();
+    double disparity_scale = 0;
+    // X(λ) = C + d̂/λ, so λ · X_cam = λ (R (C − C_u)) + R d̂ = λ A + B: the projection is linear
+    // in homogeneous coordinates.
+    void Fill(const Vec3& crossing, const Vec3& direction, float weight,
+              FieldRayReference* ref) const {
+      const Vec3 a = pixel_from_world * (crossing - center);
+      const Vec3 b = pixel_from_world * direction;
+      ref->view = view;
+      ref->weight = weight;
+      ref->ax = a.x();
+      ref->ay = a.y();
+      ref->az = a.z();
+      ref->bx = b.x();
+      ref->by = b.y();
+      ref->bz = b.z();
+      ref->disparity_scale = disparity_scale;
+    }
+  };
+
   const CameraField& field_;
   PinholeCamera camera_;
+  std::vector<ViewProjection> projections_;
 };
 
 // The search range, in the pixels of the disparity maps.

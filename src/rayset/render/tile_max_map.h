@@ -22,7 +22,9 @@ class TileMaxMap {
   // An upper bound on every value of the map at pixels whose indices differ from pixel (x, y)'s
   // by at most kTileSize in both x and y; (x, y) must lie inside the map.
   float Near(int x, int y) const {
-    return maxima_[std::size_t(y / kTileSize) * tiles_x_ + std::size_t(x / kTileSize)];
+    // Unsigned: the division by the tile size is one shift.
+    return maxima_[std::size_t(unsigned(y) / kTileSize) * tiles_x_ +
+                   std::size_t(unsigned(x) / kTileSize)];
   }
 
  private:
