@@ -30,7 +30,7 @@ namespace fs = std::filesystem;
 struct MvsArgs {
   std::string field, output_dir;
   stereo::MultiviewMatchingOptions options;
-  bool no_vertical = false, no_fill = false;
+  bool vertical = false, no_fill = false;
   int threads = 0;
 };
 
@@ -91,7 +91,7 @@ void RunMvs(const MvsArgs& args) {
                lattice.warps.width(), lattice.warps.height());
   }
   stereo::MultiviewMatchingOptions options = args.options;
-  options.vertical_pairs = !args.no_vertical;
+  options.vertical_pairs = args.vertical;
   options.fill = !args.no_fill;
   options.Check(lattice.warps.width(), lattice.warps.height());
   SetNumThreads(args.threads);
@@ -162,8 +162,9 @@ void AddMvs(CLI::App& app) {
   cmd->add_option("FIELD", args->field, "Camera field (transforms.json)")->required();
   cmd->add_option("-o,--output", args->output_dir, "Output folder")->required();
   AddMatchingOptions(cmd, o);
-  cmd->add_flag("--no-vertical", args->no_vertical,
-                "Pair each view with its left and right neighbours only");
+  cmd->add_flag("--vertical", args->vertical,
+                "Also pair each view with its neighbours above and below (default: left and "
+                "right only)");
   cmd->add_flag("--no-fill", args->no_fill,
                 "Leave pixels without a confirmed match at +inf (no median filling)");
   cmd->add_option("--fill-radius", o.fill_radius, "Radius of the median filter's window")

@@ -78,7 +78,12 @@ class MvsCliTest : public ::testing::Test {
 
 TEST_F(MvsCliTest, EveryViewGetsAnAccurateMapAndTheFieldNamesThem) {
   const std::string out = JoinPath(dir_, "out");
-  const auto result = testing::RunRayset("mvs " + json_ + " -o " + out + " --max-disp 11");
+  // Both directions and the colour-only cost, as the library's random-dot test uses them (the
+  // defaults are chosen for rendered scenes: multiview_matching.h).
+  const auto result = testing::RunRayset("mvs " + json_ + " -o " + out +
+                                         " --max-disp 11 --vertical --colour-weight 1 "
+                                         "--census-weight 0 --truncation 20 --window-radius 2 "
+                                         "--tolerance 0 --occlusion-cost 10");
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const CameraSet written = ReadTransforms(JoinPath(out, "transforms.json"));
   ASSERT_EQ(written.frames.size(), field_.frames.size());
@@ -160,7 +165,7 @@ TEST_F(MvsCliTest, BadInputIsOneLineAndExitCodeTwo) {
       "mvs " + malformed + " -o " + out,                    // malformed JSON
       "mvs " + JoinPath(dir_, "none.json") + " -o " + out,  // no such file
       "mvs " + json_ + " -o " + dir_,                       // would overwrite the field
-      "mvs " + json_ + " -o " + out + " --max-disp 60",     // wider than the views are high
+      "mvs " + json_ + " -o " + out + " --max-disp 60 --vertical",   // wider than views are high
       "mvs " + json_ + " -o " + out + " --min-disp 5 --max-disp 5",  // empty range
       "mvs " + json_,                                                // no output
   };

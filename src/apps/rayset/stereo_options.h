@@ -38,7 +38,12 @@ void AddMatchingOptions(CLI::App* cmd, Options& o) {
                   "Weight of the truncated colour dissimilarity in the matching cost")
       ->capture_default_str();
   cmd->add_option("--census-weight", cost.census_weight,
-                  "Weight per differing bit of the 9x7 census codes (0: colour only)")
+                  "Weight per differing bit of the census codes (0: colour only)")
+      ->capture_default_str();
+  cmd->add_option("--census-radius-x", cost.census_radius_x,
+                  "Horizontal radius of the census window")
+      ->capture_default_str();
+  cmd->add_option("--census-radius-y", cost.census_radius_y, "Vertical radius of the census window")
       ->capture_default_str();
 }
 

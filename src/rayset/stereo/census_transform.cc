@@ -8,6 +8,27 @@
 
 namespace rayset::stereo {
 
+namespace {
+// Bit of neighbour (i, j) of the window, in the order CensusTransform shifts them in: row-major
+// from (−radius_x, −radius_y), the centre left out, the first neighbour in the highest bit.
+int NeighbourBit(int i, int j, int radius_x, int radius_y) {
+  const int width = 2 * radius_x + 1;
+  int index = (j + radius_y) * width + (i + radius_x);
+  if (index > radius_y * width + radius_x) --index;  // after the centre
+  return CensusBits(radius_x, radius_y) - 1 - index;
+}
+}  // namespace
+
+std::uint64_t CensusInsideBits(int x, int width, int radius_x, int radius_y) {
+  std::uint64_t bits = 0;
+  for (int j = -radius_y; j <= radius_y; ++j)
+    for (int i = -radius_x; i <= radius_x; ++i) {
+      if ((i == 0 && j == 0) || x + i < 0 || x + i >= width) continue;
+      bits |= std::uint64_t(1) << NeighbourBit(i, j, radius_x, radius_y);
+    }
+  return bits;
+}
+
 CensusImage CensusTransform(const ImageU8& image, int radius_x, int radius_y) {
   CheckInput(radius_x >= 0 && radius_y >= 0, "census radii {} x {} must be >= 0", radius_x,
              radius_y);

@@ -20,4 +20,9 @@ inline int CensusBits(int radius_x, int radius_y) {
   return (2 * radius_x + 1) * (2 * radius_y + 1) - 1;
 }
 
+// The bits of column x's codes whose neighbours lie inside [0, width) horizontally. Near the
+// left and right borders the replicated neighbours of two matched pixels are different pixels
+// of the scene, so a matching cost should compare only the bits both have inside.
+std::uint64_t CensusInsideBits(int x, int width, int radius_x, int radius_y);
+
 }  // namespace rayset::stereo

@@ -1,5 +1,7 @@
 #include "rayset/stereo/census_transform.h"
 
+#include <bit>
+
 #include <gtest/gtest.h>
 
 #include "rayset/core/error.h"
@@ -38,6 +40,17 @@ TEST(CensusTransformTest, SumsChannelsAndReplicatesBorders) {
   const CensusImage flat = CensusTransform(ImageU8(5, 5, 1, 9), 2, 2);
   for (int y = 0; y < 5; ++y)
     for (int x = 0; x < 5; ++x) EXPECT_EQ(flat.at(x, y), 0u);
+}
+
+TEST(CensusTransformTest, InsideBitsLeaveOutNeighboursBeyondTheBorders) {
+  // The 3×3 example above: column 0 of a 3-wide image has no left neighbours (bits of
+  // neighbours 0, 3 and 5: 10000000, 00010000, 00000100).
+  EXPECT_EQ(CensusInsideBits(0, 3, 1, 1), 0b01101011u);
+  EXPECT_EQ(CensusInsideBits(1, 3, 1, 1), 0b11111111u);
+  EXPECT_EQ(CensusInsideBits(2, 3, 1, 1), 0b11010110u);
+  // The 9 × 7 window: all 62 bits in the interior, 5 columns of 7 less the centre at x = 0.
+  EXPECT_EQ(CensusInsideBits(10, 40, 4, 3), (std::uint64_t(1) << 62) - 1);
+  EXPECT_EQ(std::popcount(CensusInsideBits(0, 40, 4, 3)), 5 * 7 - 1);
 }
 
 TEST(CensusTransformTest, RejectsWindowsOver64Bits) {

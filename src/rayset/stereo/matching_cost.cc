@@ -75,6 +75,12 @@ void PixelCostRow(const ImageU8& left, const ImageU8& right, const CensusImage* 
   const std::uint64_t* left_codes = left_census ? left_census->row(y) : nullptr;
   const std::uint64_t* right_codes = right_census ? right_census->row(y) : nullptr;
   const float outside = options.max_pixel_cost();
+  thread_local std::vector<std::uint64_t> inside;
+  if (left_codes != nullptr) {
+    inside.resize(width);
+    for (int x = 0; x < width; ++x)
+      inside[x] = CensusInsideBits(x, width, options.census_radius_x, options.census_radius_y);
+  }
   for (int x = 0; x < width; ++x) {
     float* cell = out + std::size_t(x) * num_d;
     const int k_end = std::clamp(x - options.min_disparity + 1, 0, num_d);
@@ -85,7 +91,8 @@ void PixelCostRow(const ImageU8& left, const ImageU8& right, const CensusImage* 
       cell[k] = colour_scale * std::min(cell[k], truncation_sum);
       if (left_codes != nullptr) {
         const int xr = x - options.min_disparity - k;
-        cell[k] += options.census_weight * float(std::popcount(left_codes[x] ^ right_codes[xr]));
+        const std::uint64_t differ = (left_codes[x] ^ right_codes[xr]) & inside[x] & inside[xr];
+        cell[k] += options.census_weight * float(std::popcount(differ));
       }
     }
   }

@@ -30,30 +30,34 @@ namespace rayset::stereo {
 // largest smaller one that occludes no match of another view.
 struct MultiviewMatchingOptions {
   // The matching cost of every pair; the disparity range is in pixels between horizontally
-  // adjacent views (vertical pairs use the same range: the lattice is square). Truncation 20
-  // (two-view matching uses 10): with 10 and occlusion cost 3 the layered test scene's filled
-  // error rose from 1.0 % to 2.7 %.
+  // adjacent views (vertical pairs use the same range: the lattice is square). A census term over
+  // an 11 × 3 window and no box: on the scene module's 4 × 4 field the matches of views 0, 5, 10
+  // and 15 had 0.4–1.1 % error at 88–92 % density, against 2.3–4.5 % at 86–90 % with the
+  // colour-only cost (truncation 20, 5 × 5 box) used before; taller windows fatten the tops of
+  // objects (docs/stereo.md).
   MatchingCostOptions cost{.min_disparity = 0,
                            .max_disparity = 31,
-                           .truncation = 20,
-                           .colour_weight = 1,
-                           .census_weight = 0};
+                           .census_radius_x = 5,
+                           .census_radius_y = 1,
+                           .window_radius = 0};
   // λ of each stage, in cost units (§5.4.2: three stages, λ = 0, 1, 2).
   std::vector<float> discontinuity_costs = {0, 1, 2};
   // Reliability threshold on R' (Fig. 5-4), the same in every stage (§5.4.2: 2).
   float reliability_threshold = 2;
   // As in two-view matching (UnambiguousMatchingOptions).
-  int reliability_tolerance = 0;
+  int reliability_tolerance = 1;
   // Iterations per stage at most; a stage also ends when an iteration confirms no match.
   int max_iterations_per_stage = 8;
   // A stage also ends when an iteration confirms fewer matches than this share of the pixels
   // of all views (as in two-view matching).
   float converged_fraction = 0.001f;
-  // Cost of the matches in an occlusion zone (§5.3): half the truncation.
-  float occlusion_cost = 10;
+  // Cost of the matches in an occlusion zone (§5.3), as in two-view matching.
+  float occlusion_cost = 4;
   // Pairs with the views above and below as well as those left and right (§5.4.3 uses the four
-  // neighbours of the centre view).
-  bool vertical_pairs = true;
+  // neighbours of the centre view). Off by default: on the scene module's field the top–bottom
+  // pairs raised the error of the matches from 0.4–1.2 % to 2.1–4.6 % (the slanted, periodic
+  // floor and the diagonal stripes of the box are ambiguous along image columns).
+  bool vertical_pairs = false;
   // Fill the pixels without a value (§5.3.2, median filtering under weak consistency).
   bool fill = true;
   // Radius of the median filter's square window.

@@ -65,10 +65,21 @@ LayeredScene MakeLayeredScene(int cols, int rows, int width, int height) {
   return scene;
 }
 
+// The machinery of both directions (vertical pairs too) on random dots, with the colour-only
+// cost and the exact reliability of Fig. 5-4. The defaults are chosen for rendered scenes (an
+// 11 × 3 census, no box, tolerance 1, horizontal pairs only); on random dots they leave
+// 1–2 % of the matches and 4–5 % of the filled pixels wrong (docs/stereo.md).
 MultiviewMatchingOptions SceneOptions() {
   MultiviewMatchingOptions options;
   options.cost.min_disparity = 0;
   options.cost.max_disparity = 15;
+  options.cost.truncation = 20;
+  options.cost.colour_weight = 1;
+  options.cost.census_weight = 0;
+  options.cost.window_radius = 2;
+  options.reliability_tolerance = 0;
+  options.occlusion_cost = 10;
+  options.vertical_pairs = true;
   return options;
 }
 
