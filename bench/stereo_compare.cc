@@ -151,7 +151,7 @@ int main(int argc, char** argv) {
   rayset::stereo::StereoResult dense_result;
   const double dense_ms = MedianMs(1, [&] { dense_result = MatchDense(left, right, dense); });
   const Point dense_point{
-      "dense (lambda 0 1 2, fill 8)",
+      "dense (lambda 0 1 2, fill " + cv::format("%g", dense.fill_discontinuity_cost) + ")",
       rayset::stereo::EvaluateDisparity(dense_result.left_disparity_px, gt, kMaxD), dense_ms};
 
   std::printf(

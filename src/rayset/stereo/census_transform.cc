@@ -53,17 +53,23 @@ CensusImage CensusTransform(const ImageU8& image, int radius_x, int radius_y) {
       rows[j + radius_y] = intensity.row(std::clamp(int(y) + j, 0, height - 1));
     const std::uint16_t* centre_row = intensity.row(int(y));
     std::uint64_t* out = census.row(int(y));
-    for (int x = 0; x < width; ++x) {
+    const auto code_at = [&](int x, auto column) {
       const std::uint16_t centre = centre_row[x];
       std::uint64_t code = 0;
       for (int j = 0; j <= 2 * radius_y; ++j)
         for (int i = -radius_x; i <= radius_x; ++i) {
           if (i == 0 && j == radius_y) continue;
-          const std::uint16_t v = rows[j][std::clamp(x + i, 0, width - 1)];
-          code = (code << 1) | std::uint64_t(v < centre);
+          code = (code << 1) | std::uint64_t(rows[j][column(x + i)] < centre);
         }
-      out[x] = code;
-    }
+      return code;
+    };
+    const auto clamped = [width](int x) { return std::clamp(x, 0, width - 1); };
+    const auto inside = [](int x) { return x; };
+    const int interior_begin = std::min(radius_x, width);
+    const int interior_end = std::max(interior_begin, width - radius_x);
+    for (int x = 0; x < interior_begin; ++x) out[x] = code_at(x, clamped);
+    for (int x = interior_begin; x < interior_end; ++x) out[x] = code_at(x, inside);
+    for (int x = interior_end; x < width; ++x) out[x] = code_at(x, clamped);
   });
   return census;
 }

@@ -40,8 +40,9 @@ void FillRange(const std::uint8_t* row, int width, int channels, int channel,
 // Pixel costs of one scanline: the truncated colour dissimilarity averaged over the channels
 // and the census term, weighted.
 void PixelCostRow(const ImageU8& left, const ImageU8& right, const CensusImage* left_census,
-                  const CensusImage* right_census, int y, const MatchingCostOptions& options,
-                  std::vector<ScanlineRange>& scratch, float* out) {
+                  const CensusImage* right_census, const std::vector<std::uint64_t>& inside, int y,
+                  const MatchingCostOptions& options, std::vector<ScanlineRange>& scratch,
+                  float* out) {
   const int width = left.width(), channels = left.channels();
   const int num_d = options.num_disparities();
   const bool bt = options.dissimilarity == Dissimilarity::kBirchfieldTomasi;
@@ -75,12 +76,7 @@ void PixelCostRow(const ImageU8& left, const ImageU8& right, const CensusImage* 
   const std::uint64_t* left_codes = left_census ? left_census->row(y) : nullptr;
   const std::uint64_t* right_codes = right_census ? right_census->row(y) : nullptr;
   const float outside = options.max_pixel_cost();
-  thread_local std::vector<std::uint64_t> inside;
-  if (left_codes != nullptr) {
-    inside.resize(width);
-    for (int x = 0; x < width; ++x)
-      inside[x] = CensusInsideBits(x, width, options.census_radius_x, options.census_radius_y);
-  }
+
   for (int x = 0; x < width; ++x) {
     float* cell = out + std::size_t(x) * num_d;
     const int k_end = std::clamp(x - options.min_disparity + 1, 0, num_d);
@@ -151,6 +147,9 @@ CostVolume ComputeMatchingCost(const ImageU8& left, const ImageU8& right,
   }
   const CensusImage* left_codes = census ? &left_census : nullptr;
   const CensusImage* right_codes = census ? &right_census : nullptr;
+  std::vector<std::uint64_t> inside(census ? width : 0);  // census bits inside, per column
+  for (std::size_t x = 0; x < inside.size(); ++x)
+    inside[x] = CensusInsideBits(int(x), width, options.census_radius_x, options.census_radius_y);
   const std::size_t row_size = volume.row_size();
 
   // Pass 1, per scanline: pixel costs summed over a horizontal window (borders
@@ -160,12 +159,13 @@ CostVolume ComputeMatchingCost(const ImageU8& left, const ImageU8& right,
     thread_local std::vector<ScanlineRange> scratch;
     thread_local std::vector<float> raw;
     if (r == 0) {
-      PixelCostRow(left, right, left_codes, right_codes, int(y), options, scratch,
+      PixelCostRow(left, right, left_codes, right_codes, inside, int(y), options, scratch,
                    volume.row(int(y)));
       return;
     }
     raw.resize(row_size);
-    PixelCostRow(left, right, left_codes, right_codes, int(y), options, scratch, raw.data());
+    PixelCostRow(left, right, left_codes, right_codes, inside, int(y), options, scratch,
+                 raw.data());
     float* out = volume.row(int(y));
     for (int x = 0; x < width; ++x) {
       float* o = out + std::size_t(x) * num_d;
