@@ -8,8 +8,8 @@
 
 #include "apps/rayset/cli_test_util.h"
 #include "apps/rayset/cli_util.h"
+#include "rayset/core/image_psnr.h"
 #include "rayset/core/io/image_io.h"
-#include "rayset/render/morph/morph_image_metrics.h"
 
 namespace rayset::cli {
 namespace {
@@ -70,14 +70,14 @@ TEST_F(MorphCliTest, LayerMorphOfTheFilesMatchesTheTrueView) {
   const testing::CommandResult result =
       testing::RunRayset("morph " + Inputs() + Regions() + " --t 0.5 -o " + out);
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_GT(MaskedPsnrDb(ReadImageRgb(out), ReadImageRgb(Path("truth.png"))), 28.0);
+  EXPECT_GT(ImagePsnrDb(ReadImageRgb(out), ReadImageRgb(Path("truth.png"))), 28.0);
   // The box does not turn, so vertex paths give the same in-between outlines.
   const std::string paths = Path("mid_paths.png");
   ASSERT_EQ(
       testing::RunRayset("morph " + Inputs() + Regions() + " --outline vertex-path -o " + paths)
           .exit_code,
       0);
-  EXPECT_GT(MaskedPsnrDb(ReadImageRgb(paths), ReadImageRgb(Path("truth.png"))), 28.0);
+  EXPECT_GT(ImagePsnrDb(ReadImageRgb(paths), ReadImageRgb(Path("truth.png"))), 28.0);
 }
 
 TEST_F(MorphCliTest, BaselinesAndLayerImages) {
@@ -101,7 +101,7 @@ TEST_F(MorphCliTest, SequenceWritesFramesAndAVideo) {
   const testing::CommandResult result =
       testing::RunRayset("morph " + Inputs() + Regions() + " --frames 3 -o " + out);
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_GT(MaskedPsnrDb(ReadImageRgb(JoinPath(out, "0000.png")), ReadImageRgb(Path("a.png"))),
+  EXPECT_GT(ImagePsnrDb(ReadImageRgb(JoinPath(out, "0000.png")), ReadImageRgb(Path("a.png"))),
             40.0);
   EXPECT_TRUE(fs::exists(JoinPath(out, "0002.png")));
   cv::VideoCapture video(JoinPath(out, "morph.mp4"));

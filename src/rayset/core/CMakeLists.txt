@@ -2,6 +2,7 @@ rayset_library(core
   SRCS
     attributes.cc
     camera.cc
+    image_psnr.cc
     lattice.cc
     parallel.cc
     progress.cc
@@ -19,6 +20,7 @@ rayset_library(core
   TESTS
     attributes_test.cc
     camera_test.cc
+    image_psnr_test.cc
     image_test.cc
     lattice_test.cc
     io/image_io_test.cc

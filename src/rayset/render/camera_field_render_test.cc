@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "rayset/core/error.h"
-#include "rayset/render/image_metrics.h"
+#include "rayset/core/image_psnr.h"
 #include "rayset/render/synthetic_field.h"
 
 namespace rayset {
@@ -118,7 +118,9 @@ TEST(CameraFieldRender, CamerasInFrontOfAndBehindTheSurface) {
     std::int64_t no_data = 0;
     for (int y = 0; y < k.height; ++y)
       for (int x = 0; x < k.width; ++x) no_data += rendering.no_data.at(x, y);
-    if (z < 0) EXPECT_GT(no_data, 0);
+    if (z < 0) {
+      EXPECT_GT(no_data, 0);
+    }
   }
 }
 

@@ -11,6 +11,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "rayset/core/error.h"
+#include "rayset/core/image_psnr.h"
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/io/transforms.h"
 #include "rayset/core/progress.h"

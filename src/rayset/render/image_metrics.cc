@@ -1,7 +1,6 @@
 #include "rayset/render/image_metrics.h"
 
 #include <cmath>
-#include <limits>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -19,31 +18,6 @@ void CheckSame(const ImageU8& a, const ImageU8& b) {
 }
 
 }  // namespace
-
-double ImagePsnrDb(const ImageU8& a, const ImageU8& b, const ImageU8* mask) {
-  CheckSame(a, b);
-  if (mask != nullptr)
-    CheckInput(mask->width() == a.width() && mask->height() == a.height() && mask->channels() == 1,
-               "PSNR mask is {}x{}x{}, the images {}x{}", mask->width(), mask->height(),
-               mask->channels(), a.width(), a.height());
-  double sum = 0;
-  std::int64_t pixels = 0;
-  for (int y = 0; y < a.height(); ++y) {
-    const std::uint8_t *pa = a.row(y), *pb = b.row(y);
-    const std::uint8_t* pm = mask != nullptr ? mask->row(y) : nullptr;
-    for (int x = 0; x < a.width(); ++x) {
-      if (pm != nullptr && pm[x] == 0) continue;
-      ++pixels;
-      for (int c = 0; c < a.channels(); ++c) {
-        const double d = double(pa[x * a.channels() + c]) - pb[x * a.channels() + c];
-        sum += d * d;
-      }
-    }
-  }
-  if (pixels == 0) return std::numeric_limits<double>::quiet_NaN();
-  const double mse = sum / (double(pixels) * a.channels());
-  return mse > 0 ? 10 * std::log10(255.0 * 255.0 / mse) : std::numeric_limits<double>::infinity();
-}
 
 double ImageSsim(const ImageU8& a, const ImageU8& b) {
   CheckSame(a, b);

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "rayset/core/image_psnr.h"
 #include "rayset/core/io/image_io.h"
 #include "rayset/render/light_slab_layout.h"
 #include "rayset/render/light_slab_renderer.h"
@@ -16,22 +17,6 @@
 
 namespace rayset {
 namespace {
-
-// PSNR (peak 255) of two sRGB images over the pixels where `mask` is set.
-double MaskedPsnrDb(const ImageU8& a, const ImageU8& b, const std::vector<bool>& mask) {
-  double sum = 0;
-  std::int64_t n = 0;
-  for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width(); ++x) {
-      if (!mask[std::size_t(y) * a.width() + x]) continue;
-      for (int k = 0; k < 3; ++k) {
-        const double d = double(a.at(x, y, k)) - double(b.at(x, y, k));
-        sum += d * d;
-      }
-      n += 3;
-    }
-  return 10 * std::log10(255.0 * 255.0 / (sum / double(n)));
-}
 
 TEST(LightSlabEvaluationTest, QuadrilinearBeatsNearestAndDepthCorrectionBeatsPlain) {
   scene::DefaultSceneOptions scene_options;
@@ -64,7 +49,7 @@ TEST(LightSlabEvaluationTest, QuadrilinearBeatsNearestAndDepthCorrectionBeatsPla
     const PinholeCamera camera(centre.intrinsics(), pose);
     const ImageU8 truth = LinearToSrgb8(scene::RenderPinhole(setup.scene, camera, shading).color);
     // Compare where every mode has data: the pixel's ray lies within the sampled region.
-    std::vector<bool> mask(std::size_t(camera.width()) * camera.height());
+    ImageU8 mask(camera.width(), camera.height(), 1, 0);
     for (int y = 0; y < camera.height(); ++y)
       for (int x = 0; x < camera.width(); ++x) {
         const std::optional<Params> p = slab.Reverse(camera.PixelRay(x + 0.5, y + 0.5));
@@ -73,13 +58,13 @@ TEST(LightSlabEvaluationTest, QuadrilinearBeatsNearestAndDepthCorrectionBeatsPla
           const double c = slab.lattice().axis(d).Index((*p)[d]);
           inside = c >= 0 && c <= slab.lattice().axis(d).count - 1;
         }
-        mask[std::size_t(y) * camera.width() + x] = inside;
+        mask.at(x, y) = inside ? 255 : 0;
       }
     for (int m = 0; m < 4; ++m) {
       LightSlabRenderOptions options;
       options.interpolation = modes[m];
       const ImageU8 image = LinearToSrgb8(renderer.Render(camera, options).color);
-      psnr[m] += MaskedPsnrDb(image, truth, mask) / double(offsets.size());
+      psnr[m] += ImagePsnrDb(image, truth, &mask) / double(offsets.size());
     }
   }
   std::printf("light slab %dx%dx%dx%d vs ray tracing, mean PSNR over %zu cameras:\n",

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "rayset/render/morph/morph_image_metrics.h"
+#include "rayset/core/image_psnr.h"
 #include "rayset/render/morph/morph_synthetic_scene.h"
 
 namespace rayset {
@@ -21,7 +21,7 @@ TEST(FeatureMorphTest, RigidMotionIsReproduced) {
     for (int x = 12; x < options.width - 12; ++x) interior.at(x, y) = 255;
   for (double t : {0.25, 0.5}) {
     const ImageU8 morph = FeatureMorph(scene.a, scene.b, scene.regions, t);
-    EXPECT_GT(MaskedPsnrDb(morph, scene.RenderAt(t), &interior), 30.0) << "t = " << t;
+    EXPECT_GT(ImagePsnrDb(morph, scene.RenderAt(t), &interior), 30.0) << "t = " << t;
   }
 }
 

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
 
-#include "rayset/render/morph/morph_image_metrics.h"
+#include "rayset/core/image_psnr.h"
 #include "rayset/render/morph/morph_synthetic_scene.h"
 
 namespace rayset {
@@ -51,15 +51,15 @@ Polygon2 TurnedSquare(double angle_rad) {
 TEST(LayerMorphTest, EndpointsReproduceTheReferences) {
   const MorphSyntheticScene scene = MakeSlidingBoxScene();
   const LayerMorph morph(scene.a, scene.b, scene.regions);
-  EXPECT_GT(MaskedPsnrDb(morph.Render(0), scene.a), 40.0);
-  EXPECT_GT(MaskedPsnrDb(morph.Render(1), scene.b), 40.0);
+  EXPECT_GT(ImagePsnrDb(morph.Render(0), scene.a), 40.0);
+  EXPECT_GT(ImagePsnrDb(morph.Render(1), scene.b), 40.0);
 }
 
 TEST(LayerMorphTest, InBetweenFrameMatchesTheTruthAtSeveralT) {
   const MorphSyntheticScene scene = MakeSlidingBoxScene();
   const LayerMorph morph(scene.a, scene.b, scene.regions);
   for (double t : {0.25, 0.5, 0.75})
-    EXPECT_GT(MaskedPsnrDb(morph.Render(t), scene.RenderAt(t)), 28.0) << "t = " << t;
+    EXPECT_GT(ImagePsnrDb(morph.Render(t), scene.RenderAt(t)), 28.0) << "t = " << t;
 }
 
 TEST(LayerMorphTest, RegionsOfTheInBetweenFrameFollowPriorities) {
@@ -88,9 +88,9 @@ TEST(LayerMorphTest, VertexPathBlendingFollowsATurningSquare) {
   const ImageU8 a = RenderTurningSquare(0), b = RenderTurningSquare(quarter);
   const ImageU8 truth = RenderTurningSquare(quarter / 2);
   LayerMorphOptions options;
-  const double psnr_linear = MaskedPsnrDb(LayerMorph(a, b, regions, options).Render(0.5), truth);
+  const double psnr_linear = ImagePsnrDb(LayerMorph(a, b, regions, options).Render(0.5), truth);
   options.outline = OutlineBlend::kVertexPath;
-  const double psnr_paths = MaskedPsnrDb(LayerMorph(a, b, regions, options).Render(0.5), truth);
+  const double psnr_paths = ImagePsnrDb(LayerMorph(a, b, regions, options).Render(0.5), truth);
   std::printf("turning square at t = 0.5: linear %.2f dB, vertex paths %.2f dB\n", psnr_linear,
               psnr_paths);
   EXPECT_GE(psnr_paths, 30.0);

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "rayset/render/morph/morph_image_metrics.h"
+#include "rayset/core/image_psnr.h"
 #include "rayset/render/morph/morph_synthetic_scene.h"
 
 namespace rayset {
@@ -54,15 +54,15 @@ TEST(LayeredImageTest, BottomLayerTakesWhatItLacksFromTheOtherReference) {
   const ImageF a = UnitFloatFromU8(scene.a), b = UnitFloatFromU8(scene.b);
   const LayeredImagePair both = BuildLayeredImages(a, b, scene.regions);
   const double psnr_both =
-      MaskedPsnrDb(U8FromUnitFloat(both.a.layers[1]), true_background, &hidden_mask);
+      ImagePsnrDb(U8FromUnitFloat(both.a.layers[1]), true_background, &hidden_mask);
   scene.regions.layers[1].fill_from_both = false;
   const LayeredImagePair alone = BuildLayeredImages(a, b, scene.regions);
   const double psnr_alone =
-      MaskedPsnrDb(U8FromUnitFloat(alone.a.layers[1]), true_background, &hidden_mask);
+      ImagePsnrDb(U8FromUnitFloat(alone.a.layers[1]), true_background, &hidden_mask);
   EXPECT_GT(psnr_both, 35.0);
   EXPECT_GT(psnr_both, psnr_alone + 10);
   // The front layer is fully visible: its image inside the box is the reference itself.
-  EXPECT_GT(MaskedPsnrDb(U8FromUnitFloat(both.a.layers[0]), scene.a, &hidden_mask), 50.0);
+  EXPECT_GT(ImagePsnrDb(U8FromUnitFloat(both.a.layers[0]), scene.a, &hidden_mask), 50.0);
 }
 
 TEST(LayeredImageTest, RejectsImagesOfDifferentSizes) {

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <limits>
 
+#include "rayset/core/image_psnr.h"
 #include "rayset/render/morph/cross_dissolve.h"
 #include "rayset/render/morph/feature_morph.h"
-#include "rayset/render/morph/morph_image_metrics.h"
 
 namespace rayset {
 namespace {
@@ -28,8 +28,8 @@ std::vector<MorphMethodResult> EvaluateMorphMethods(const LayerMorph& morph, con
                                             {"dissolve", CrossDissolve(a, b, t)}};
   const bool has_mask = AnyNonZero(one_view_only);
   for (MorphMethodResult& result : results) {
-    result.psnr_db = MaskedPsnrDb(result.image, truth);
-    result.psnr_one_view_only_db = has_mask ? MaskedPsnrDb(result.image, truth, &one_view_only)
+    result.psnr_db = ImagePsnrDb(result.image, truth);
+    result.psnr_one_view_only_db = has_mask ? ImagePsnrDb(result.image, truth, &one_view_only)
                                             : std::numeric_limits<double>::quiet_NaN();
   }
   return results;
