@@ -42,14 +42,28 @@ std::int32_t RoundHalfAway(double v) {
   return std::int32_t(whole) + (fraction >= 0.5) - (fraction <= -0.5);
 }
 
+// Steps of at most one pixel per axis: the pixels of the kSkip samples after sample k are at
+// most kSkip + 1 (rounding) = kTileSize pixels from its pixel, where the tile bound holds.
+constexpr int kSkip = TileMaxMap::kTileSize - 1;
+
 struct Crossing {
   double disparity_px;  // D of the crossing point
   double x, y;          // where it lies in the view
 };
 
-// Fig. 6-9 in one reference: the first zero crossing of F between λ = hi and λ = lo.
-bool SearchReference(const FieldRayReference& ref, double kappa, double lo, double hi,
-                     double threshold_px, Crossing* out) {
+// The samples of Fig. 6-9 in one reference between λ = hi and λ = lo: everything the walk needs,
+// set up before it.
+struct Walk {
+  const FieldRayReference* ref;
+  double x0, y0, dx, dy, sigma0, dsigma;
+  int first, n;
+  std::int32_t px, py, pdx, pdy;
+  float fs0, fds;
+  int last_skip, lowest_of_skip;
+};
+
+// False when no sample of [lo, hi] is visible inside the map.
+bool SetUpWalk(const FieldRayReference& ref, double lo, double hi, Walk* walk) {
   if (!ClipVisible(ref, &lo, &hi)) return false;
   // Divisions are the costly part of the set-up: one reciprocal per endpoint and per axis.
   const double inv_hi = 1 / ref.Depth(hi), inv_lo = 1 / ref.Depth(lo);
@@ -89,29 +103,46 @@ bool SearchReference(const FieldRayReference& ref, double kappa, double lo, doub
     clip(y0, dy, height_in);
   }
   const int first = int(std::ceil(k_first)), last = int(std::floor(k_last));
-  const float* data = map.row(0);
-  const std::ptrdiff_t stride = map.row_stride();
+  walk->ref = &ref;
+  walk->x0 = x0;
+  walk->y0 = y0;
+  walk->dx = dx;
+  walk->dy = dy;
+  walk->sigma0 = sigma0;
+  walk->dsigma = dsigma;
+  walk->first = first;
+  walk->n = last - first;
   // Positions in 16.16 fixed point from the first sample inside the map: one add and one shift
   // per axis and step (the error after n steps, n · 2^-17 px, stays inside the margin).
   constexpr double kOne = 65536;
-  std::int32_t px = std::int32_t((x0 + first * dx) * kOne);
-  std::int32_t py = std::int32_t((y0 + first * dy) * kOne);
-  const std::int32_t pdx = RoundHalfAway(dx * kOne);
-  const std::int32_t pdy = RoundHalfAway(dy * kOne);
-  auto sample = [&] { return data[std::ptrdiff_t(py >> 16) * stride + (px >> 16)]; };
-  const float fs0 = float(sigma0 + first * dsigma), fds = float(dsigma);
-  auto ray_disparity = [&](int k) { return fs0 + float(k) * fds; };
-  const float threshold = float(threshold_px);
-  // Steps of at most one pixel per axis: the pixels of the kSkip samples after sample k are at
-  // most kSkip + 1 (rounding) = kTileSize pixels from its pixel, where the tile bound holds.
-  constexpr int kSkip = TileMaxMap::kTileSize - 1;
-  const TileMaxMap& bound = ref.view->disparity_bound;
-  const int n = last - first;
+  walk->px = std::int32_t((x0 + first * dx) * kOne);
+  walk->py = std::int32_t((y0 + first * dy) * kOne);
+  walk->pdx = RoundHalfAway(dx * kOne);
+  walk->pdy = RoundHalfAway(dy * kOne);
+  walk->fs0 = float(sigma0 + first * dsigma);
+  walk->fds = float(dsigma);
   // Skips are tried from samples k <= last_skip (none without a bound).
-  const int last_skip = bound.empty() ? -1 : n - kSkip;
+  walk->last_skip = ref.view->disparity_bound.empty() ? -1 : walk->n - kSkip;
   // The ray's disparity is monotonic in k: its smallest over samples k + 1 ... k + kSkip is at
   // one end.
-  const int lowest_of_skip = fds >= 0 ? 1 : kSkip;
+  walk->lowest_of_skip = walk->fds >= 0 ? 1 : kSkip;
+  return true;
+}
+
+// Fig. 6-9 along a set-up walk: its first zero crossing of F.
+bool WalkReference(const Walk& walk, double kappa, double threshold_px, Crossing* out) {
+  const FieldRayReference& ref = *walk.ref;
+  const ImageF& map = ref.view->disparity;
+  const float* data = map.row(0);
+  const std::ptrdiff_t stride = map.row_stride();
+  std::int32_t px = walk.px, py = walk.py;
+  const std::int32_t pdx = walk.pdx, pdy = walk.pdy;
+  auto sample = [&] { return data[std::ptrdiff_t(py >> 16) * stride + (px >> 16)]; };
+  const float fs0 = walk.fs0, fds = walk.fds;
+  auto ray_disparity = [&](int k) { return fs0 + float(k) * fds; };
+  const float threshold = float(threshold_px);
+  const TileMaxMap& bound = ref.view->disparity_bound;
+  const int n = walk.n, last_skip = walk.last_skip, lowest_of_skip = walk.lowest_of_skip;
   // Non-finite disparities (no value) need no test of their own: NaN compares false and ±inf
   // fails the threshold test, so no crossing is ever computed next to one.
   float f_previous = 1, d_previous = 0;
@@ -121,11 +152,11 @@ bool SearchReference(const FieldRayReference& ref, double kappa, double lo, doub
     const float f = d - ray_disparity(k);
     if (f >= 0 && f_previous < 0 && std::abs(d - d_previous) <= threshold) {
       const double alpha = double(f_previous) / (double(f_previous) - f);
-      const double at = first + k - 1 + alpha;
-      const double s = (sigma0 + at * dsigma) / ref.disparity_scale;
+      const double at = walk.first + k - 1 + alpha;
+      const double s = (walk.sigma0 + at * walk.dsigma) / ref.disparity_scale;
       out->disparity_px = kappa * ref.LambdaFromInverseDepth(s);
-      out->x = x0 + at * dx;
-      out->y = y0 + at * dy;
+      out->x = walk.x0 + at * walk.dx;
+      out->y = walk.y0 + at * walk.dy;
       return true;
     }
     f_previous = f;
@@ -154,11 +185,24 @@ bool DisparitySearchRay(const FieldRay& ray, const DisparityRange& range,
   Crossing found[4];
   bool has[4] = {false, false, false, false};
   double best = -1;
+  // The references are searched in order, each only in front of the coincidence band of the
+  // best crossing so far. The first is set up alone (its crossing usually sets the others'
+  // stop); the rest are set up together, so that their divisions overlap instead of each
+  // waiting for the walk before it, and again only when a crossing moves the best one.
+  Walk walks[4];
+  bool walkable[4];
+  int set_up = 0;  // walks[i] for i < set_up hold the set-up for best == set_for
+  double set_for = best;
   for (int i = 0; i < ray.count; ++i) {
-    // Only crossings in front of the coincidence band of the best so far can matter.
-    const double stop = std::max(lo, (best - options.coincidence_px) * inv_kappa);
-    if (stop >= hi) continue;
-    has[i] = SearchReference(ray.refs[i], ray.kappa, stop, hi, threshold_px, &found[i]);
+    if (i == set_up || best != set_for) {
+      const double stop = std::max(lo, (best - options.coincidence_px) * inv_kappa);
+      set_up = i == 0 ? 1 : ray.count;
+      set_for = best;
+      for (int j = i; j < set_up; ++j)
+        walkable[j] = stop < hi && SetUpWalk(ray.refs[j], stop, hi, &walks[j]);
+    }
+    if (!walkable[i]) continue;
+    has[i] = WalkReference(walks[i], ray.kappa, threshold_px, &found[i]);
     if (has[i]) best = std::max(best, found[i].disparity_px);
   }
   if (best < 0) return false;
