@@ -30,22 +30,21 @@ namespace rayset::stereo {
 // largest smaller one that occludes no match of another view.
 struct MultiviewMatchingOptions {
   // The matching cost of every pair; the disparity range is in pixels between horizontally
-  // adjacent views (vertical pairs use the same range: the lattice is square). A census term over
-  // an 11 × 3 window and no box: on the scene module's 4 × 4 field the matches of views 0, 5, 10
-  // and 15 had 0.4–1.1 % error at 88–92 % density, against 2.3–4.5 % at 86–90 % with the
-  // colour-only cost (truncation 20, 5 × 5 box) used before; taller windows fatten the tops of
-  // objects (docs/stereo.md).
-  MatchingCostOptions cost{.min_disparity = 0,
-                           .max_disparity = 31,
-                           .census_radius_x = 5,
-                           .census_radius_y = 1,
-                           .window_radius = 0};
+  // adjacent views (vertical pairs use the same range: the lattice is square). The census term
+  // over an 11 × 3 window (taller ones fatten the tops of objects) with the two-view colour
+  // term; on the scene module's 4 × 4 field the matches have 0.65–1.33 % error against 1.9–3.3 %
+  // with the colour-only cost (truncation 20) used before (docs/stereo.md).
+  MatchingCostOptions cost{
+      .min_disparity = 0, .max_disparity = 31, .census_radius_x = 5, .census_radius_y = 1};
   // λ of each stage, in cost units (§5.4.2: three stages, λ = 0, 1, 2).
   std::vector<float> discontinuity_costs = {0, 1, 2};
   // Reliability threshold on R' (Fig. 5-4), the same in every stage (§5.4.2: 2).
   float reliability_threshold = 2;
-  // As in two-view matching (UnambiguousMatchingOptions).
-  int reliability_tolerance = 1;
+  // 0: Fig. 5-4 exactly. The maps are for rendering, where a disparity one pixel off blurs the
+  // view: tolerance 1 (and no box) takes the matches' error on the scene module's field down to
+  // 0.34–0.91 % (|d − gt| > 1), but the combined camera-field rendering from them loses 0.3 dB
+  // there and 1.9 dB on the POV-Ray field (docs/stereo.md).
+  int reliability_tolerance = 0;
   // Iterations per stage at most; a stage also ends when an iteration confirms no match.
   int max_iterations_per_stage = 8;
   // A stage also ends when an iteration confirms fewer matches than this share of the pixels
@@ -55,7 +54,7 @@ struct MultiviewMatchingOptions {
   float occlusion_cost = 4;
   // Pairs with the views above and below as well as those left and right (§5.4.3 uses the four
   // neighbours of the centre view). Off by default: on the scene module's field the top–bottom
-  // pairs raised the error of the matches from 0.4–1.2 % to 2.1–4.6 % (the slanted, periodic
+  // pairs raised the error of the matches from 0.65–1.33 % to 1.4–2.5 % (the slanted, periodic
   // floor and the diagonal stripes of the box are ambiguous along image columns).
   bool vertical_pairs = false;
   // Fill the pixels without a value (§5.3.2, median filtering under weak consistency).

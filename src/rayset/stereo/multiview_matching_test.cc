@@ -66,9 +66,8 @@ LayeredScene MakeLayeredScene(int cols, int rows, int width, int height) {
 }
 
 // The machinery of both directions (vertical pairs too) on random dots, with the colour-only
-// cost and the exact reliability of Fig. 5-4. The defaults are chosen for rendered scenes (an
-// 11 × 3 census, no box, tolerance 1, horizontal pairs only); on random dots they leave
-// 1–2 % of the matches and 4–5 % of the filled pixels wrong (docs/stereo.md).
+// cost. The defaults are chosen for rendered scenes (an 11 × 3 census, horizontal pairs only,
+// docs/stereo.md).
 MultiviewMatchingOptions SceneOptions() {
   MultiviewMatchingOptions options;
   options.cost.min_disparity = 0;
