@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "rayset/core/error.h"
 #include "rayset/core/parallel.h"
@@ -96,6 +98,12 @@ FieldRendering RenderSearch(const CameraField& field, const PinholeCamera& camer
     float* dst = out.color.row(int(y));
     std::uint8_t* holes = out.holes.row(int(y));
     std::uint8_t* no_data = out.no_data.row(int(y));
+    // Per-thread scratch, like the rays.
+    thread_local std::vector<std::uint8_t> found;
+    if (options.method != FieldMethod::kColorMatching) {
+      found.resize(std::size_t(w));
+      DisparitySearchRow(rays, w, range, options.disparity, dst, found.data());
+    }
     for (int x = 0; x < w; ++x) {
       const FieldRay& ray = rays[x];
       float* rgb = dst + 3 * x;
@@ -108,13 +116,11 @@ FieldRendering RenderSearch(const CameraField& field, const PinholeCamera& camer
           if (!ColorMatchRay(ray, range, rgb)) LinearRay(ray, rgb);
           break;
         case FieldMethod::kDisparitySearch:
-          if (!DisparitySearchRay(ray, range, options.disparity, rgb)) holes[x] = 1;
+          if (!found[x]) holes[x] = 1;
           break;
         default:
           // 6.3.2: disparity-searching first, colour-matching where it finds nothing.
-          if (!DisparitySearchRay(ray, range, options.disparity, rgb) &&
-              !ColorMatchRay(ray, range, rgb))
-            LinearRay(ray, rgb);
+          if (!found[x] && !ColorMatchRay(ray, range, rgb)) LinearRay(ray, rgb);
           break;
       }
     }

@@ -174,35 +174,56 @@ bool WalkReference(const Walk& walk, double kappa, double threshold_px, Crossing
   return false;
 }
 
-}  // namespace
+// The best crossing's disparity before any is found: below every crossing's.
+constexpr double kNoCrossing = -1;
 
-bool DisparitySearchRay(const FieldRay& ray, const DisparityRange& range,
-                        const DisparitySearchOptions& options, float* rgb) {
-  const double threshold_px = options.threshold * range.max_px;
-  const double inv_kappa = 1 / ray.kappa;
-  const double lo = range.min_px * inv_kappa;
-  const double hi = std::min(range.max_px * inv_kappa, ray.lambda_max);
-  Crossing found[4];
-  bool has[4] = {false, false, false, false};
-  double best = -1;
-  // The references are searched in order, each only in front of the coincidence band of the
-  // best crossing so far. The first is set up alone (its crossing usually sets the others'
-  // stop); the rest are set up together, so that their divisions overlap instead of each
-  // waiting for the walk before it, and again only when a crossing moves the best one.
+// One ray's search (6.3.1): the set-ups of its references' walks and the range they span.
+struct RaySearch {
+  double lo, hi, inv_kappa;
   Walk walks[4];
   bool walkable[4];
-  int set_up = 0;  // walks[i] for i < set_up hold the set-up for best == set_for
+};
+
+// Sets up the walks of references [from, to) for the best crossing so far.
+void SetUpWalks(const FieldRay& ray, const DisparitySearchOptions& options, double best, int from,
+                int to, RaySearch* search) {
+  // Only crossings in front of the coincidence band of the best so far can matter.
+  const double stop = std::max(search->lo, (best - options.coincidence_px) * search->inv_kappa);
+  for (int j = from; j < to; ++j)
+    search->walkable[j] =
+        stop < search->hi && SetUpWalk(ray.refs[j], stop, search->hi, &search->walks[j]);
+}
+
+// The set-up of the first reference, which no crossing found so far limits.
+void StartSearch(const FieldRay& ray, const DisparityRange& range,
+                 const DisparitySearchOptions& options, RaySearch* search) {
+  search->inv_kappa = 1 / ray.kappa;
+  search->lo = range.min_px * search->inv_kappa;
+  search->hi = std::min(range.max_px * search->inv_kappa, ray.lambda_max);
+  SetUpWalks(ray, options, kNoCrossing, 0, std::min(ray.count, 1), search);
+}
+
+// The walks, in order, after StartSearch; the colour as DisparitySearchRay writes it.
+bool FinishSearch(const FieldRay& ray, const DisparityRange& range,
+                  const DisparitySearchOptions& options, RaySearch* search, float* rgb) {
+  const double threshold_px = options.threshold * range.max_px;
+  Crossing found[4];
+  bool has[4] = {false, false, false, false};
+  double best = kNoCrossing;
+  // Each reference is searched only in front of the best crossing so far. The first was set up
+  // alone (its crossing usually sets the others' stop); the rest are set up together, so that
+  // their divisions overlap instead of each waiting for the walk before it, and again only when
+  // a crossing moves the best one.
+  int set_up = std::min(ray.count, 1);  // walks i < set_up hold the set-up for best == set_for
   double set_for = best;
   for (int i = 0; i < ray.count; ++i) {
     if (i == set_up || best != set_for) {
-      const double stop = std::max(lo, (best - options.coincidence_px) * inv_kappa);
-      set_up = i == 0 ? 1 : ray.count;
+      set_up = ray.count;
       set_for = best;
-      for (int j = i; j < set_up; ++j)
-        walkable[j] = stop < hi && SetUpWalk(ray.refs[j], stop, hi, &walks[j]);
+      SetUpWalks(ray, options, best, i, set_up, search);
     }
-    if (!walkable[i]) continue;
-    has[i] = WalkReference(walks[i], ray.kappa, threshold_px, &found[i]);
+    if (!search->walkable[i]) continue;
+    has[i] = WalkReference(search->walks[i], ray.kappa, threshold_px, &found[i]);
     if (has[i]) best = std::max(best, found[i].disparity_px);
   }
   if (best < 0) return false;
@@ -218,6 +239,34 @@ bool DisparitySearchRay(const FieldRay& ray, const DisparityRange& range,
   }
   for (int c = 0; c < 3; ++c) rgb[c] = float(sum[c] / total);
   return true;
+}
+
+}  // namespace
+
+bool DisparitySearchRay(const FieldRay& ray, const DisparityRange& range,
+                        const DisparitySearchOptions& options, float* rgb) {
+  RaySearch search;
+  StartSearch(ray, range, options, &search);
+  return FinishSearch(ray, range, options, &search, rgb);
+}
+
+void DisparitySearchRow(const FieldRay* rays, int count, const DisparityRange& range,
+                        const DisparitySearchOptions& options, float* rgb, std::uint8_t* found) {
+  auto next_in_field = [&](int x) {
+    for (; x < count && !rays[x].in_field; ++x) found[x] = 0;
+    return x;
+  };
+  // Two searches in flight: the next ray's first set-up comes before this ray's walks, whose
+  // exits (branches on loaded data) would otherwise hold it back.
+  RaySearch searches[2];
+  int x = next_in_field(0);
+  if (x < count) StartSearch(rays[x], range, options, &searches[0]);
+  for (int slot = 0; x < count; slot ^= 1) {
+    const int next = next_in_field(x + 1);
+    if (next < count) StartSearch(rays[next], range, options, &searches[slot ^ 1]);
+    found[x] = FinishSearch(rays[x], range, options, &searches[slot], rgb + 3 * x);
+    x = next;
+  }
 }
 
 }  // namespace rayset

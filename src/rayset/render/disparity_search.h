@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>
+
 #include "rayset/render/field_rays.h"
 
 namespace rayset {
@@ -32,5 +34,11 @@ struct DisparitySearchOptions {
 // when no intersection is found (a hole of Fig. 6-10).
 bool DisparitySearchRay(const FieldRay& ray, const DisparityRange& range,
                         const DisparitySearchOptions& options, float* rgb);
+
+// DisparitySearchRay for `count` rays of a row: found[x] says whether it wrote rgb[3x ... 3x+2]
+// (0 for rays outside the field). The same results, faster than a call per ray: the next ray's
+// first set-up overlaps this ray's walks.
+void DisparitySearchRow(const FieldRay* rays, int count, const DisparityRange& range,
+                        const DisparitySearchOptions& options, float* rgb, std::uint8_t* found);
 
 }  // namespace rayset
