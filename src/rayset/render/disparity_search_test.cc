@@ -11,17 +11,21 @@
 namespace rayset {
 namespace {
 
-// The tile bound is an acceleration only: searching with it must find exactly what the plain
-// one-pixel walk of Fig. 6-9 finds, for cameras in front of, on and behind the surface.
-TEST(DisparitySearch, SkippingByTheTileBoundChangesNoRay) {
+// The layered synthetic scene seen by a 3 × 3 planar field of 96 × 72 views, with disparities.
+CameraField LayersField() {
   Intrinsics k;
   k.width = 96;
   k.height = 72;
   k.fx = k.fy = 72;
   k.cx = 48;
   k.cy = 36;
-  const CameraField field =
-      MakeSyntheticField(SyntheticFieldScene::Layers(), PlanarGridCameras(3, 3, 0.5, k), true);
+  return MakeSyntheticField(SyntheticFieldScene::Layers(), PlanarGridCameras(3, 3, 0.5, k), true);
+}
+
+// The tile bound is an acceleration only: searching with it must find exactly what the plain
+// one-pixel walk of Fig. 6-9 finds, for cameras in front of, on and behind the surface.
+TEST(DisparitySearch, SkippingByTheTileBoundChangesNoRay) {
+  const CameraField field = LayersField();
   // The same views without their bounds.
   std::vector<FieldView> plain = field.views();
   for (FieldView& view : plain) view.disparity_bound = TileMaxMap();
@@ -58,14 +62,7 @@ TEST(DisparitySearch, SkippingByTheTileBoundChangesNoRay) {
 // The row search pipelines its rays only: it must find per ray what DisparitySearchRay finds,
 // with rays outside the field among them.
 TEST(DisparitySearch, RowFindsWhatEachRayFinds) {
-  Intrinsics k;
-  k.width = 96;
-  k.height = 72;
-  k.fx = k.fy = 72;
-  k.cx = 48;
-  k.cy = 36;
-  const CameraField field =
-      MakeSyntheticField(SyntheticFieldScene::Layers(), PlanarGridCameras(3, 3, 0.5, k), true);
+  const CameraField field = LayersField();
   const DisparityRange range = ResolveDisparityRange(field, FieldRenderOptions());
   const DisparitySearchOptions options;
   PinholeCamera camera = field.Rayset().IdealCamera(0.6, 1.3);

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "rayset/core/error.h"
+#include "rayset/core/image_psnr.h"
 #include "rayset/core/parallel.h"
 
 namespace rayset::spiral {
@@ -380,19 +381,10 @@ void SpiralRenderer::Render(const PinholeCamera& camera, const SpiralRenderOptio
 
 double ObjectPsnr(const ImageU8& image, const ImageU8& truth,
                   const Image<std::int32_t>& object_ids) {
-  double sum = 0;
-  std::int64_t count = 0;
-  for (int y = 0; y < truth.height(); ++y)
-    for (int x = 0; x < truth.width(); ++x) {
-      if (object_ids.at(x, y) < 0) continue;
-      for (int c = 0; c < 3; ++c) {
-        const double d = double(image.at(x, y, c)) - truth.at(x, y, c);
-        sum += d * d;
-      }
-      count += 3;
-    }
-  return 10 *
-         std::log10(255.0 * 255.0 / std::max(1e-9, sum / double(std::max<std::int64_t>(count, 1))));
+  ImageU8 mask(object_ids.width(), object_ids.height(), 1);
+  for (int y = 0; y < mask.height(); ++y)
+    for (int x = 0; x < mask.width(); ++x) mask.at(x, y) = object_ids.at(x, y) >= 0 ? 255 : 0;
+  return ImagePsnrDb(image, truth, &mask);
 }
 
 }  // namespace rayset::spiral

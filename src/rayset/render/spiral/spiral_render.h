@@ -79,7 +79,8 @@ class SpiralRenderer {
 };
 
 // PSNR (dB, 8-bit) of `image` against `truth` over the pixels where `object_ids` (the ray tracer's
-// object ids of the truth) sees an object: the measure of docs/spiral.md.
+// object ids of the truth) sees an object: the measure of docs/spiral.md (ImagePsnrDb under that
+// mask).
 double ObjectPsnr(const ImageU8& image, const ImageU8& truth,
                   const Image<std::int32_t>& object_ids);
 

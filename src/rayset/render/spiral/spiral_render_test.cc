@@ -13,6 +13,18 @@
 namespace rayset::spiral {
 namespace {
 
+// Intersection over union of the ray tracer's object pixels and the renderer's mask.
+double SilhouetteIou(const Image<std::int32_t>& object_ids, const ImageU8& mask) {
+  int both = 0, either = 0;
+  for (int y = 0; y < mask.height(); ++y)
+    for (int x = 0; x < mask.width(); ++x) {
+      const bool a = object_ids.at(x, y) >= 0, b = mask.at(x, y) != 0;
+      both += a && b;
+      either += a || b;
+    }
+  return double(both) / either;
+}
+
 class SpiralRenderTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -57,16 +69,9 @@ TEST_F(SpiralRenderTest, SilhouetteMatchesRayTracedTruth) {
     const scene::RenderedView truth = scene::RenderPinhole(*scene_, view, {});
     ImageU8 rgb, mask;
     renderer.Render(view, {}, &rgb, &mask);
-    int both = 0, either = 0;
-    for (int y = 0; y < view.height(); ++y)
-      for (int x = 0; x < view.width(); ++x) {
-        const bool a = truth.object_id.at(x, y) >= 0, b = mask.at(x, y) != 0;
-        both += a && b;
-        either += a || b;
-      }
     // The layered depth images' pitch (about 2 cm, 2.7 pixels of these views) bounds the
     // silhouette's accuracy: a one-pitch band around the sphere's outline is about 8 % of it.
-    EXPECT_GT(double(both) / either, 0.9);
+    EXPECT_GT(SilhouetteIou(truth.object_id, mask), 0.9);
   }
 }
 
@@ -106,14 +111,7 @@ TEST_F(SpiralRenderTest, PerspectiveLayeredDepthImagesRenderLikeParallelOnes) {
     ImageU8 rgb, mask, parallel_rgb;
     renderer.Render(view, {}, &rgb, &mask);
     parallel.Render(view, {}, &parallel_rgb);
-    int both = 0, either = 0;
-    for (int y = 0; y < view.height(); ++y)
-      for (int x = 0; x < view.width(); ++x) {
-        const bool a = truth.object_id.at(x, y) >= 0, b = mask.at(x, y) != 0;
-        both += a && b;
-        either += a || b;
-      }
-    EXPECT_GT(double(both) / either, 0.9);
+    EXPECT_GT(SilhouetteIou(truth.object_id, mask), 0.9);
     const double psnr = ObjectPsnr(rgb, truth_rgb, truth.object_id);
     EXPECT_GT(psnr, ObjectPsnr(parallel_rgb, truth_rgb, truth.object_id) - 1.0);
   }
