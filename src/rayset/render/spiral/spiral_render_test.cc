@@ -1,6 +1,7 @@
 #include "rayset/render/spiral/spiral_render.h"
 
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -32,14 +33,13 @@ class SpiralRenderTest : public ::testing::Test {
     PhotoRigOptions rig;
     rig.count = 60;
     rig.width = rig.height = 128;
-    const std::vector<Photo> photos = RenderPhotosAround(*scene_, rig);
-    BuildOptions options;
-    options.k = 1.0 / 16;
-    object_ = new SpiralObject(
-        BuildSpiralObject(*scene_, BoxSupportRects(scene_->bounds(), 0.02, 48), photos, options));
+    photos_ = new std::vector<Photo>(RenderPhotosAround(*scene_, rig));
+    object_ = new SpiralObject(BuildSpiralObject(
+        *scene_, BoxSupportRects(scene_->bounds(), 0.02, 48), *photos_, BuildOptionsK16()));
   }
   static void TearDownTestSuite() {
     delete object_;
+    delete photos_;
     delete scene_;
   }
 
@@ -57,10 +57,18 @@ class SpiralRenderTest : public ::testing::Test {
     return views;
   }
 
+  static BuildOptions BuildOptionsK16() {
+    BuildOptions options;
+    options.k = 1.0 / 16;
+    return options;
+  }
+
   static scene::Scene* scene_;
+  static std::vector<Photo>* photos_;  // 60 photos of 128 × 128 around the sphere
   static SpiralObject* object_;
 };
 scene::Scene* SpiralRenderTest::scene_ = nullptr;
+std::vector<Photo>* SpiralRenderTest::photos_ = nullptr;
 SpiralObject* SpiralRenderTest::object_ = nullptr;
 
 TEST_F(SpiralRenderTest, SilhouetteMatchesRayTracedTruth) {
@@ -93,17 +101,11 @@ TEST_F(SpiralRenderTest, ViewDependentPartAddsHighlights) {
 }
 
 TEST_F(SpiralRenderTest, PerspectiveLayeredDepthImagesRenderLikeParallelOnes) {
-  PhotoRigOptions rig;
-  rig.count = 60;
-  rig.width = rig.height = 128;
-  const std::vector<Photo> photos = RenderPhotosAround(*scene_, rig);
-  BuildOptions options;
-  options.k = 1.0 / 16;
   // Centres 4 m in front of the faces: rays within 7° of the normal. Nearer centres spread the
   // rays and coarsen the sampling far from the faces' centres (2 m: about 2 dB lower).
   std::vector<SupportRect> rects = BoxSupportRects(scene_->bounds(), 0.02, 48);
   SetPerspectiveCentres(4.0, &rects);
-  const SpiralObject perspective = BuildSpiralObject(*scene_, rects, photos, options);
+  const SpiralObject perspective = BuildSpiralObject(*scene_, rects, *photos_, BuildOptionsK16());
   const SpiralRenderer renderer(perspective), parallel(*object_);
   for (const PinholeCamera& view : Views()) {
     const scene::RenderedView truth = scene::RenderPinhole(*scene_, view, {});
