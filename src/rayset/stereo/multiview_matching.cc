@@ -294,9 +294,7 @@ void MultiviewMatchingOptions::Check(int width, int height) const {
   for (const float lambda : discontinuity_costs)
     CheckInput(lambda >= 0, "discontinuity cost {} must be >= 0", lambda);
   CheckInput(occlusion_cost >= 0, "occlusion cost {} must be >= 0", occlusion_cost);
-  CheckInput(reliability_tolerance >= 0 && reliability_tolerance <= ReliabilityDp::kMaxTolerance,
-             "reliability tolerance {} must lie in [0, {}]", reliability_tolerance,
-             ReliabilityDp::kMaxTolerance);
+  ReliabilityDp::CheckTolerance(reliability_tolerance);
   CheckInput(max_iterations_per_stage > 0, "iterations per stage {} must be positive",
              max_iterations_per_stage);
   CheckInput(converged_fraction >= 0 && converged_fraction <= 1,

@@ -98,11 +98,15 @@ void FindTwoSmallest(float* s, int num_d, float lowest, int tolerance, int& best
 }
 }  // namespace
 
+void ReliabilityDp::CheckTolerance(int tolerance) {
+  CheckInput(tolerance >= 0 && tolerance <= kMaxTolerance,
+             "reliability tolerance {} must lie in [0, {}]", tolerance, kMaxTolerance);
+}
+
 float ReliabilityDp::Solve(const float* costs, int length, int num_disparities,
                            float discontinuity_cost, const DisparityIndex* ground_control,
                            DisparityIndex* path, float* reliability, int tolerance) {
-  CheckInput(tolerance >= 0 && tolerance <= kMaxTolerance,
-             "reliability tolerance {} must lie in [0, {}]", tolerance, kMaxTolerance);
+  CheckTolerance(tolerance);
   const int num_d = num_disparities;
   const float lambda = discontinuity_cost;
   s_prev_.resize(num_d);

@@ -37,6 +37,8 @@ class ReliabilityDp {
               int tolerance = 0);
 
   static constexpr int kMaxTolerance = 8;
+  // Throws InputError unless 0 ≤ tolerance ≤ kMaxTolerance.
+  static void CheckTolerance(int tolerance);
 
  private:
   std::vector<float> s_prev_, s_cur_;

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "rayset/core/error.h"
 #include "rayset/stereo/scanline_optimization.h"
 
 namespace rayset::stereo {
@@ -151,6 +152,9 @@ TEST(ReliabilityDpTest, ToleranceCountsOnlyAlternativesFartherThanIt) {
       }
     }
   }
+  EXPECT_THROW(RunDp(costs, length, num_d, 0.0f, nullptr, -1), InputError);
+  EXPECT_THROW(RunDp(costs, length, num_d, 0.0f, nullptr, ReliabilityDp::kMaxTolerance + 1),
+               InputError);
   // No disparity lies farther than the tolerance: nothing contests the path.
   const DpResult narrow = RunDp(RandomCosts(10, 3, rng), 10, 3, 1.0f, nullptr, 2);
   for (const float r : narrow.reliability) EXPECT_EQ(r, kInf);
