@@ -23,9 +23,10 @@ struct StereoArgs {
   std::string left, right, output, reliability, mode = "dense";
   stereo::DenseMatchingOptions options;
   int threads = 0;
+  bool keep_slant_gaps = false;
 };
 
-void RunStereo(const StereoArgs& args) {
+void RunStereo(StereoArgs& args) {
   CheckNotAnInput(args.output, {args.left, args.right});
   if (!args.reliability.empty()) {
     CheckNotAnInput(args.reliability, {args.left, args.right});
@@ -37,6 +38,7 @@ void RunStereo(const StereoArgs& args) {
   CheckInput(left.width() == right.width() && left.height() == right.height(),
              "{} is {}x{} but {} is {}x{}", args.left, left.width(), left.height(), args.right,
              right.width(), right.height());
+  args.options.unambiguous.close_slant_gaps = !args.keep_slant_gaps;
   args.options.Check(left.width());
   SetNumThreads(args.threads);
 
@@ -56,6 +58,9 @@ void RunStereo(const StereoArgs& args) {
   for (const stereo::StageReport& stage : result.stages)
     std::printf("stage lambda=%g: %d iterations, %lld matches\n", stage.discontinuity_cost,
                 stage.iterations, static_cast<long long>(stage.matches));
+  if (result.closed_slant_gaps > 0)
+    std::printf("closed %lld one-pixel slant gaps (both views)\n",
+                static_cast<long long>(result.closed_slant_gaps));
   std::printf("%s: %.1f%% of pixels have a disparity (%s mode, %.2f s)\n", args.output.c_str(),
               100.0 * double(given) / (double(left.width()) * left.height()), args.mode.c_str(),
               seconds);
@@ -82,6 +87,9 @@ void AddStereo(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")
       ->capture_default_str();
   AddMatchingOptions(cmd, u);
+  cmd->add_flag("--keep-slant-gaps", args->keep_slant_gaps,
+                "Unambiguous mode: leave the one-pixel gaps of slanted surfaces open (each value "
+                "then strongly consistent)");
   cmd->add_option("--fill-lambda", args->options.fill_discontinuity_cost,
                   "Discontinuity cost of the dense mode's filling pass")
       ->capture_default_str();

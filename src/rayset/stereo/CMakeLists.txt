@@ -8,6 +8,7 @@ rayset_library(stereo
     relaxation.cc
     reliability_dp.cc
     scanline_optimization.cc
+    slant_gaps.cc
     unambiguous_matching.cc
     view_warps.cc
     weak_consistency.cc
@@ -19,6 +20,7 @@ rayset_library(stereo
     metrics_test.cc
     multiview_matching_test.cc
     reliability_dp_test.cc
+    slant_gaps_test.cc
     unambiguous_matching_test.cc
     view_warps_test.cc
     weak_consistency_test.cc

@@ -6,6 +6,7 @@
 #include "rayset/core/progress.h"
 #include "rayset/stereo/relaxation.h"
 #include "rayset/stereo/reliability_dp.h"
+#include "rayset/stereo/slant_gaps.h"
 
 namespace rayset::stereo {
 namespace {
@@ -73,9 +74,16 @@ StereoResult MatchUnambiguous(const ImageU8& left, const ImageU8& right,
                                  options.occlusion_cost, options.reliability_tolerance);
   StereoResult result;
   result.stages = RunStages(relaxation, options);
-  result.left_disparity_px = ToDisparityPx(relaxation.left(), options.cost.min_disparity);
-  result.right_disparity_px = ToDisparityPx(relaxation.right(), options.cost.min_disparity);
+  DisparityIndexImage left_index = relaxation.left().Clone();
+  DisparityIndexImage right_index = relaxation.right().Clone();
   result.left_reliability = relaxation.left_reliability().Clone();
+  if (options.close_slant_gaps) {
+    ImageF right_reliability = relaxation.right_reliability().Clone();
+    result.closed_slant_gaps =
+        CloseSlantGaps(left_index, result.left_reliability, right_index, right_reliability);
+  }
+  result.left_disparity_px = ToDisparityPx(left_index, options.cost.min_disparity);
+  result.right_disparity_px = ToDisparityPx(right_index, options.cost.min_disparity);
   return result;
 }
 

@@ -33,9 +33,13 @@ struct UnambiguousMatchingOptions {
   // Cost given to the matches in a confirmed match's occlusion zone (§5.3, disparity-space
   // update); the thesis gives no value. Somewhat below the cost of a poor match: an occluded
   // pixel takes a background match only when it is a good one. It trades density for accuracy:
-  // on Aloe at half size 3, 4, 4.5 and 5 gave 72.6 %, 78.1 %, 79.9 % and 81.3 % density at
-  // 0.9 %, 1.4 %, 1.7 % and 2.0 % error (docs/stereo.md).
-  float occlusion_cost = 4;
+  // on Aloe at half size (slant gaps closed) 3, 4, 4.2, 4.5 and 5 gave 73.8 %, 79.5 %, 80.4 %,
+  // 81.4 % and 82.9 % density at 0.86 %, 1.34 %, 1.47 %, 1.67 % and 1.94 % error
+  // (docs/stereo.md).
+  float occlusion_cost = 4.2f;
+  // Close the one-pixel gaps that the one-to-one matching leaves on slanted surfaces
+  // (slant_gaps.h): on Aloe at half size they add 1.5 % density at the same error.
+  bool close_slant_gaps = true;
 
   // Throws InputError for an empty schedule, a negative λ or occlusion cost, no iterations, or
   // a converged fraction outside [0, 1].
@@ -54,9 +58,12 @@ struct StereoResult {
   // Approximate reliability R' of each value (+inf at values that no alternate path contests).
   ImageF left_reliability;
   std::vector<StageReport> stages;
+  // Pixels of both views given a value by CloseSlantGaps (unambiguous mode).
+  std::int64_t closed_slant_gaps = 0;
 };
 
-// The partial solution of both views; every value is strongly consistent.
+// The partial solution of both views; every value is strongly consistent, except those that
+// close slant gaps (when the option is set), which lie within one disparity of two that are.
 StereoResult MatchUnambiguous(const ImageU8& left, const ImageU8& right,
                               const UnambiguousMatchingOptions& options);
 

@@ -66,7 +66,9 @@ TEST(UnambiguousMatchingTest, RandomDotStereogramIsDenseAndAccurate) {
 
 TEST(UnambiguousMatchingTest, EveryMatchIsStronglyConsistent) {
   const RandomDotPair pair = MakeRandomDots(100, 40);
-  const StereoResult result = MatchUnambiguous(pair.left, pair.right, DotOptions());
+  UnambiguousMatchingOptions options = DotOptions();
+  options.close_slant_gaps = false;  // closed gaps lie within one of consistent matches only
+  const StereoResult result = MatchUnambiguous(pair.left, pair.right, options);
   int matches = 0;
   for (int y = 0; y < 40; ++y)
     for (int x = 0; x < 100; ++x) {
