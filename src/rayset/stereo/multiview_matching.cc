@@ -152,12 +152,19 @@ class MultiviewRelaxation {
     ws.dp.Solve(ws.b_costs.data(), length, num_d, discontinuity_cost, ws.gcp_b.data(),
                 ws.path_b.data(), ws.rel_b.data(), options_.reliability_tolerance);
     const float threshold = options_.reliability_threshold;
+    // A pixel whose range reaches past the other view's border is not suggested: where its true
+    // match lies outside, the DP finds the best match inside, and on the scene module's field
+    // such matches made up half the errors of the outer views (docs/stereo.md).
+    const int d_max = pair.space.max_disparity();
     for (int c = 0; c < length; ++c) {
       const PixelIndex p = pair.ViewPixel(c, r);
+      const bool full_range_a = c >= d_max, full_range_b = c + d_max < length;
       pair.suggest_a.at(p[0], p[1]) =
-          ws.gcp_a[c] == kNoDisparity && ws.rel_a[c] >= threshold ? ws.path_a[c] : kNoDisparity;
+          full_range_a && ws.gcp_a[c] == kNoDisparity && ws.rel_a[c] >= threshold ? ws.path_a[c]
+                                                                                  : kNoDisparity;
       pair.suggest_b.at(p[0], p[1]) =
-          ws.gcp_b[c] == kNoDisparity && ws.rel_b[c] >= threshold ? ws.path_b[c] : kNoDisparity;
+          full_range_b && ws.gcp_b[c] == kNoDisparity && ws.rel_b[c] >= threshold ? ws.path_b[c]
+                                                                                  : kNoDisparity;
     }
   }
 

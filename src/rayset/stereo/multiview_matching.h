@@ -15,7 +15,9 @@ namespace rayset::stereo {
 // below s) has its own disparity space S_st, initialised with the pair's matching cost; each
 // view thus takes part in N ≤ 4 pairs. Each iteration of the relaxation (§5.3):
 //  1. suggestion: the reliability thresholding process (§5.2) on S_st for both views of every
-//     pair, each view's matches serving as ground control points;
+//     pair, each view's matches serving as ground control points; only pixels whose whole
+//     disparity range lies inside the other view of the pair are suggested (those within
+//     d_max of its border are left to the view's other pairs and to projection);
 //  2. validation: a match H suggested for pixel p of s through <s, t> is confirmed when t
 //     suggests it too (strong consistency per pair, Eq. 5-1) and H occludes no existing or
 //     suggested match of any view (weak consistency across all views, Eq. 5-2); H may be
@@ -32,8 +34,9 @@ struct MultiviewMatchingOptions {
   // The matching cost of every pair; the disparity range is in pixels between horizontally
   // adjacent views (vertical pairs use the same range: the lattice is square). The census term
   // over an 11 × 3 window (taller ones fatten the tops of objects) with the two-view colour
-  // term; on the scene module's 4 × 4 field the matches have 0.65–1.33 % error against 1.9–3.3 %
-  // with the colour-only cost (truncation 20) used before (docs/stereo.md).
+  // term; on the scene module's 4 × 4 field the matches had 0.65–1.33 % error against 1.9–3.3 %
+  // with the colour-only cost (truncation 20) used before, and have 0.37–0.68 % with the
+  // full-range rule of step 1 (docs/stereo.md).
   MatchingCostOptions cost{
       .min_disparity = 0, .max_disparity = 31, .census_radius_x = 5, .census_radius_y = 1};
   // λ of each stage, in cost units (§5.4.2: three stages, λ = 0, 1, 2).
@@ -41,9 +44,9 @@ struct MultiviewMatchingOptions {
   // Reliability threshold on R' (Fig. 5-4), the same in every stage (§5.4.2: 2).
   float reliability_threshold = 2;
   // 0: Fig. 5-4 exactly. The maps are for rendering, where a disparity one pixel off blurs the
-  // view: tolerance 1 (and no box) takes the matches' error on the scene module's field down to
-  // 0.34–0.91 % (|d − gt| > 1), but the combined camera-field rendering from them loses 0.3 dB
-  // there and 1.9 dB on the POV-Ray field (docs/stereo.md).
+  // view: before the full-range rule, tolerance 1 (and no box) took the matches' error on the
+  // scene module's field down to 0.34–0.91 % (|d − gt| > 1), but the combined camera-field
+  // rendering from them lost 0.3 dB there and 1.9 dB on the POV-Ray field (docs/stereo.md).
   int reliability_tolerance = 0;
   // Iterations per stage at most; a stage also ends when an iteration confirms no match.
   int max_iterations_per_stage = 8;
@@ -54,8 +57,9 @@ struct MultiviewMatchingOptions {
   float occlusion_cost = 4;
   // Pairs with the views above and below as well as those left and right (§5.4.3 uses the four
   // neighbours of the centre view). Off by default: on the scene module's field the top–bottom
-  // pairs raised the error of the matches from 0.65–1.33 % to 1.4–2.5 % (the slanted, periodic
-  // floor and the diagonal stripes of the box are ambiguous along image columns).
+  // pairs raised the error of the matches from 0.65–1.33 % to 1.4–2.5 % (before the full-range
+  // rule; the slanted, periodic floor and the diagonal stripes of the box are ambiguous along
+  // image columns).
   bool vertical_pairs = false;
   // Fill the pixels without a value (§5.3.2, median filtering under weak consistency).
   bool fill = true;

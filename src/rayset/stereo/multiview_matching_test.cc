@@ -83,7 +83,9 @@ MultiviewMatchingOptions SceneOptions() {
 }
 
 TEST(MultiviewMatchingTest, EveryViewOfALayeredSceneIsAccurate) {
-  const LayeredScene scene = MakeLayeredScene(3, 3, 72, 56);
+  // Views wide against the range 0–15: a pair suggests no match within 15 pixels of the border
+  // it compares across, which the views at the lattice's sides do not see through another pair.
+  const LayeredScene scene = MakeLayeredScene(3, 3, 96, 72);
   const MultiviewResult result = MatchMultiview(scene.images, scene.warps, SceneOptions());
   EXPECT_EQ(result.num_pairs, 12);
   ASSERT_EQ(result.disparity_px.size(), 9u);
@@ -100,7 +102,7 @@ TEST(MultiviewMatchingTest, EveryViewOfALayeredSceneIsAccurate) {
 }
 
 TEST(MultiviewMatchingTest, MatchesAreWeaklyConsistentAcrossViews) {
-  const LayeredScene scene = MakeLayeredScene(3, 2, 64, 48);
+  const LayeredScene scene = MakeLayeredScene(3, 2, 96, 64);
   const MultiviewResult result = MatchMultiview(scene.images, scene.warps, SceneOptions());
   std::int64_t matches = 0;
   for (const ImageF& map : result.matched_px)
@@ -111,8 +113,8 @@ TEST(MultiviewMatchingTest, MatchesAreWeaklyConsistentAcrossViews) {
   EXPECT_EQ(CountWeakViolations(scene.truth, scene.warps), 0);
   std::int64_t occluding = 0;
   for (int s = 0; s < scene.warps.num_views(); ++s)
-    for (int y = 0; y < 48; ++y)
-      for (int x = 0; x < 64; ++x) {
+    for (int y = 0; y < 64; ++y)
+      for (int x = 0; x < 96; ++x) {
         const float d = result.matched_px[s].at(x, y);
         if (!std::isfinite(d)) continue;
         for (int t = 0; t < scene.warps.num_views(); ++t) {
@@ -121,7 +123,7 @@ TEST(MultiviewMatchingTest, MatchesAreWeaklyConsistentAcrossViews) {
             ++occluding;
         }
       }
-  EXPECT_GT(matches, 6 * 64 * 48 * 8 / 10);
+  EXPECT_GT(matches, 6 * 96 * 64 * 8 / 10);
   EXPECT_LE(occluding, matches / 1000);
 }
 
