@@ -31,6 +31,7 @@ struct BuildArgs {
   int rows = 0;
   int resolution = 336;
   int depth_bits = 8;
+  int coverage_rays = 4;
   bool allow_open = false;
   bool from_parallel_images = false;
   int threads = 0;
@@ -68,6 +69,7 @@ void RunBuild(const BuildArgs& args) {
   options.sampling.rows = args.rows;
   options.sampling.resolution = args.resolution;
   options.depth_bits = args.depth_bits;
+  options.coverage_rays = args.coverage_rays;
   options.shading.background = Vec3::Zero();
   options.progress_label = "occm build";
   const raysets::OccmRayset rayset = OccmRaysetForObject(setup.scene, object, options);
@@ -175,6 +177,11 @@ void AddOccm(CLI::App& app) {
       ->capture_default_str();
   build_cmd->add_option("--depth-bits", build->depth_bits, "Depth code width (Eq. 4-2): 8 or 16")
       ->check(CLI::IsMember({8, 16}))
+      ->capture_default_str();
+  build_cmd
+      ->add_option("--coverage-rays", build->coverage_rays,
+                   "Silhouette samples' coverage from N x N rays a cell (1: point samples)")
+      ->check(CLI::Range(1, 16))
       ->capture_default_str();
   build_cmd->add_option("--mesh-up", build->mesh_up, "Up axis of a mesh file: x, y or z")
       ->check(CLI::IsMember({"x", "y", "z"}))

@@ -23,6 +23,7 @@ TEST(OccmPipelineTest, RaySamplingAndDepthParallelImagesGiveTheSameMosaics) {
   OccmBuildOptions options;
   options.sampling.mosaics = 40;
   options.depth_bits = 16;
+  options.coverage_rays = 1;  // the images are point samples too
   const raysets::OccmRayset rayset = OccmRaysetForObject(setup.scene, object, options);
   EXPECT_NEAR(rayset.radius_step_m(), rayset.row_step_m(), 1e-12);
   const raysets::Occm direct = BuildOccmFromScene(setup.scene, rayset, options);
@@ -48,6 +49,48 @@ TEST(OccmPipelineTest, RaySamplingAndDepthParallelImagesGiveTheSameMosaics) {
   // The ball fills most of the cylinder's rays, and the colours agree but for rare roundings.
   EXPECT_GT(hits, size.samples() / 2);
   EXPECT_LT(different, size.samples() / 200);
+}
+
+// The silhouette samples' coverages against a parallel view of the same rays at 8 × 8 pixels a
+// cell (the scene module's parallel camera): about one 16th of a cell off on average, where a
+// point sample (coverage 0 or 1) is off by a quarter.
+TEST(OccmPipelineTest, SilhouetteCoveragesMatchAFinerParallelView) {
+  const scene::SceneSetup setup = BallScene();
+  const int object = FindOccmObject(setup.scene, "");
+  OccmBuildOptions options;
+  options.sampling.mosaics = 40;
+  const raysets::OccmRayset rayset = OccmRaysetForObject(setup.scene, object, options);
+  const raysets::Occm occm = BuildOccmFromScene(setup.scene, rayset, options);
+  options.coverage_rays = 1;
+  const raysets::Occm points = BuildOccmFromScene(setup.scene, rayset, options);
+  const raysets::OccmSize& size = rayset.size();
+  constexpr int kFine = 8;
+  double error = 0, point_error = 0;
+  int cells = 0;
+  for (int j : {0, 5, 17}) {
+    const scene::RenderedView view = scene::RenderParallel(
+        setup.scene, DepthParallelCamera(rayset, j, 1.01 * rayset.cylinder().radius_m, kFine),
+        options.shading);
+    for (int c = 0; c < size.mosaics; ++c) {
+      const int i = size.mosaics - 1 - c;  // image x runs against r
+      for (int k = 0; k < size.rows; ++k) {
+        int hits = 0;
+        for (int y = 0; y < kFine; ++y)
+          for (int x = 0; x < kFine; ++x)
+            hits += view.object_id.at(c * kFine + x, k * kFine + y) == object;
+        const double truth = double(hits) / (kFine * kFine);
+        if (truth == 0 || truth == 1) continue;
+        ++cells;
+        error += std::abs(occm.coverage(i, j, k) / 255.0 - truth);
+        point_error += std::abs(points.coverage(i, j, k) / 255.0 - truth);
+      }
+    }
+  }
+  ASSERT_GT(cells, 3 * 100);
+  EXPECT_LT(error / cells, 0.07);
+  EXPECT_GT(point_error / cells, 0.2);
+  std::printf("silhouette cells %d: coverage off by %.3f on average, point samples by %.3f\n",
+              cells, error / cells, point_error / cells);
 }
 
 TEST(OccmPipelineTest, TurnaroundWritesTheOccmFramesAndVideo) {
@@ -124,13 +167,13 @@ TEST(OccmPipelineTest, BunnyViewsMatchRayTracing) {
                               {30, 0.98});
 }
 
-// A mesh the renderer was not tuned on. At this size it does not reach the targets
-// (docs/occm.md: 28.9-33.7 dB, IoU 0.970-0.972; IoU 0.979-0.985 at 300 pixels); the bounds
-// hold what it reaches.
+// A mesh the renderer was not tuned on. With the silhouette samples' coverages it reaches the
+// issue's IoU target; the close wide-angle view stays just under 30 dB (docs/occm.md: 29.9 dB,
+// the near parts magnified beyond the OCCM's sampling), so the PSNR bound holds what it reaches.
 TEST(OccmPipelineTest, ParasaurolophusViewsNearRayTracing) {
   ExpectMeshMatchesRayTracing(
       "/usr/share/doc/opencv-doc/examples/surface_matching/data/parasaurolophus_6700.ply", 'x',
-      {28, 0.965});
+      {29.5, 0.98});
 }
 
 TEST(OccmPipelineTest, OrbitStaysOutsideTheCylinderWithinItsHeight) {

@@ -329,6 +329,7 @@ Occm::Occm(OccmRayset rayset, int depth_bits)
              "an OCCM holds the whole rayset, not an angle slab");
   const std::size_t samples = std::size_t(rayset_.size().samples());
   color_.assign(samples * 3, 0);
+  coverage_.assign(samples, 0);
   if (depth_bits == 8) {
     depth8_.assign(samples, 0);
   } else {
@@ -342,6 +343,14 @@ void Occm::set_depth_code(int i, int j, int k, std::uint16_t code) {
   } else {
     depth16_column(i, j)[k] = code;
   }
+  coverage_[ColumnOffset(i, j) + k] = code == 0 ? 0 : 255;
+}
+
+void Occm::set_coverage(int i, int j, int k, std::uint8_t coverage) {
+  const bool hit = depth_code(i, j, k) != 0;
+  CheckInput(hit == (coverage != 0), "OCCM sample ({}, {}, {}): coverage {} on a {}", i, j, k,
+             coverage, hit ? "hit" : "miss");
+  coverage_[ColumnOffset(i, j) + k] = coverage;
 }
 
 void Occm::StoreSamples(const OccmRayset& slab, const AttributeStore& samples) {
@@ -454,12 +463,15 @@ Occm OccmFromDepthParallelImages(const OccmRayset& rayset,
 
 // ----------------------------------------------------------------------------------------------
 // The .occm file (docs/formats.md): magic, version, header length, JSON header, colour bytes,
-// depth codes (little-endian), and an FNV-1a checksum of everything before it.
+// depth codes (little-endian), coverages (from version 2), and an FNV-1a checksum of everything
+// before it.
 
 namespace {
 
 constexpr char kMagic[8] = {'R', 'A', 'Y', 'S', 'O', 'C', 'C', 'M'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;
+// Version 1 has no coverages: its hits are point samples (coverage 255).
+constexpr std::uint32_t kPointSampledVersion = 1;
 constexpr std::size_t kPreambleBytes = 8 + 4 + 4 + 8;
 
 // FNV-1a over 64-bit words (the tail byte by byte); fast enough for hundreds of megabytes.
@@ -506,7 +518,9 @@ void WriteOccm(const std::string& path, const Occm& occm) {
       {"depth_bits", occm.depth_bits()},
       {"layout", "column (i, j) at (j * mosaics + i) * rows, rows top to bottom"},
       {"color_bytes", samples * 3},
-      {"depth_bytes", samples * (occm.depth_bits() / 8)}};
+      {"depth_bytes", samples * (occm.depth_bits() / 8)},
+      {"coverage", "u8, 255 = the whole cell"},
+      {"coverage_bytes", samples}};
   const std::string header_text = header.dump();
   std::string preamble(kMagic, 8);
   PutU32(preamble, kVersion);
@@ -531,6 +545,7 @@ void WriteOccm(const std::string& path, const Occm& occm) {
   checksum.Add(header_text.data(), header_text.size());
   checksum.Add(occm.color_bytes().data(), occm.color_bytes().size());
   checksum.Add(depth_data, depth_size);
+  checksum.Add(occm.coverage_bytes().data(), occm.coverage_bytes().size());
   std::string trailer;
   PutU64(trailer, checksum.value());
 
@@ -541,6 +556,8 @@ void WriteOccm(const std::string& path, const Occm& occm) {
   out.write(reinterpret_cast<const char*>(occm.color_bytes().data()),
             std::streamsize(occm.color_bytes().size()));
   out.write(static_cast<const char*>(depth_data), std::streamsize(depth_size));
+  out.write(reinterpret_cast<const char*>(occm.coverage_bytes().data()),
+            std::streamsize(occm.coverage_bytes().size()));
   out.write(trailer.data(), std::streamsize(trailer.size()));
   out.close();
   CheckInput(bool(out), "writing '{}' failed", path);
@@ -566,8 +583,10 @@ Occm ReadOccm(const std::string& path) {
              "'{}' is not an .occm file (it does not start with RAYSOCCM)", path);
   CheckInput(file_size >= kPreambleBytes, "'{}' is truncated ({} bytes)", path, file_size);
   const std::uint32_t version = std::uint32_t(GetLe(preamble + 8, 4));
-  CheckInput(version == kVersion, "'{}' is .occm version {}; this build reads version {}", path,
-             version, kVersion);
+  CheckInput(version == kVersion || version == kPointSampledVersion,
+             "'{}' is .occm version {}; this build reads versions {} and {}", path, version,
+             kPointSampledVersion, kVersion);
+  const bool has_coverage = version == kVersion;
   const std::uint64_t header_size = GetLe(preamble + 16, 8);
   CheckInput(header_size <= file_size - kPreambleBytes, "'{}' is truncated in its header", path);
   std::string header_text(header_size, '\0');
@@ -601,8 +620,8 @@ Occm ReadOccm(const std::string& path) {
   CheckInput(rayset.lattice().axis(1).count == rayset.size().angles,
              "'{}' has a corrupt header: it describes an angle slab", path);
   const std::uint64_t samples = std::uint64_t(rayset.size().samples());
-  const std::uint64_t expected =
-      kPreambleBytes + header_size + samples * 3 + samples * (depth_bits / 8) + 8;
+  const std::uint64_t expected = kPreambleBytes + header_size + samples * 3 +
+                                 samples * (depth_bits / 8) + (has_coverage ? samples : 0) + 8;
   CheckInput(file_size == expected, "'{}' is {}: {} bytes where its header implies {}", path,
              file_size < expected ? "truncated" : "corrupt (trailing bytes)", file_size, expected);
 
@@ -622,11 +641,26 @@ Occm ReadOccm(const std::string& path) {
     for (std::uint64_t n = 0; n < samples; ++n)
       occm.depth16_values()[n] = std::uint16_t(bytes[2 * n] | (bytes[2 * n + 1] << 8));
   }
+  std::vector<std::uint8_t>& coverage = occm.coverage_bytes();
+  if (has_coverage) {
+    in.read(reinterpret_cast<char*>(coverage.data()), std::streamsize(samples));
+    checksum.Add(coverage.data(), samples);
+  }
   unsigned char trailer[8];
   in.read(reinterpret_cast<char*>(trailer), 8);
   CheckInput(bool(in), "cannot read '{}' to its end", path);
   CheckInput(GetLe(trailer, 8) == checksum.value(), "'{}' is corrupt: its checksum does not match",
              path);
+  // A coverage is 0 exactly on the misses (version 1: 255 on every hit).
+  for (std::uint64_t n = 0; n < samples; ++n) {
+    const bool hit = depth_bits == 8 ? occm.depth8_bytes()[n] != 0 : occm.depth16_values()[n] != 0;
+    if (!has_coverage) {
+      coverage[n] = hit ? 255 : 0;
+    } else {
+      CheckInput(hit == (coverage[n] != 0), "'{}' is corrupt: sample {} has coverage {} on a {}",
+                 path, n, coverage[n], hit ? "hit" : "miss");
+    }
+  }
   return occm;
 }
 

@@ -135,12 +135,20 @@ double DequantizeDepth(std::uint16_t code, double chord_m, int bits);
 // The 8-bit sRGB code of a linear [0, 1] value, exactly as core's LinearToSrgb8 rounds it.
 std::uint8_t LinearToSrgbCode(float linear);
 
-// A sampled OCCM: the rayset and, per sample, an sRGB colour and a depth code of Eq. 4-2.
-// Columns (fixed r and α, all v from the top down) are contiguous, column (i, j) at index
-// j · N + i, because rendering reads one column per output column (Section 4.1.3).
+// A sampled OCCM: the rayset and, per sample, an sRGB colour, a depth code of Eq. 4-2 and a
+// coverage. Columns (fixed r and α, all v from the top down) are contiguous, column (i, j) at
+// index j · N + i, because rendering reads one column per output column (Section 4.1.3).
+//
+// The coverage is the fraction of the sample's cell (one radial by one vertical spacing around
+// (r_i, v_k)) whose lines meet the object, in 1/255: a point-sampled silhouette is off by up to
+// half a cell, and at about one cell a pixel that scatter alone keeps a long outline's IoU
+// under 0.98; with the fraction the renderer places the silhouette inside the cell. It is 0
+// exactly where the depth code is 0; set_depth_code sets it to 255 (a point sample) for a hit,
+// set_coverage refines it.
 class Occm {
  public:
-  // All samples "no intersection", black. `depth_bits` is 8 or 16 (else InputError).
+  // All samples "no intersection", black, coverage 0. `depth_bits` is 8 or 16 (else
+  // InputError).
   Occm(OccmRayset rayset, int depth_bits);
 
   const OccmRayset& rayset() const { return rayset_; }
@@ -164,7 +172,15 @@ class Occm {
   std::uint16_t depth_code(int i, int j, int k) const {
     return depth_bits_ == 8 ? depth8_column(i, j)[k] : depth16_column(i, j)[k];
   }
+  // Also sets the coverage: 0 for code 0, else 255.
   void set_depth_code(int i, int j, int k, std::uint16_t code);
+  // V coverages of column (i, j), top to bottom (255: the whole cell).
+  const std::uint8_t* coverage_column(int i, int j) const {
+    return coverage_.data() + ColumnOffset(i, j);
+  }
+  std::uint8_t coverage(int i, int j, int k) const { return coverage_column(i, j)[k]; }
+  // Throws InputError for a coverage of 0 on a hit or above 0 on a miss (set the depth first).
+  void set_coverage(int i, int j, int k, std::uint8_t coverage);
 
   // Stores what a renderer sampled for `slab` (an AngleSlab of this rayset, or the rayset
   // itself): channel::kColor (linear RGB, encoded to sRGB here) and channel::kDepth (distance
@@ -185,6 +201,8 @@ class Occm {
   const std::vector<std::uint8_t>& depth8_bytes() const { return depth8_; }
   std::vector<std::uint16_t>& depth16_values() { return depth16_; }
   const std::vector<std::uint16_t>& depth16_values() const { return depth16_; }
+  std::vector<std::uint8_t>& coverage_bytes() { return coverage_; }
+  const std::vector<std::uint8_t>& coverage_bytes() const { return coverage_; }
 
  private:
   std::int64_t ColumnOffset(int i, int j) const {
@@ -196,6 +214,7 @@ class Occm {
   std::vector<std::uint8_t> color_;
   std::vector<std::uint8_t> depth8_;
   std::vector<std::uint16_t> depth16_;
+  std::vector<std::uint8_t> coverage_;
 };
 
 // One depth parallel image of the turntable capture of Section 4.1.2, for angle α_j: all rays

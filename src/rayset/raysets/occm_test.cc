@@ -5,6 +5,8 @@
 #include <fstream>
 #include <numbers>
 #include <random>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -281,7 +283,25 @@ Occm SmallOccm(int depth_bits) {
     for (int i = 0; i < 5; ++i)
       for (int k = 0; k < 7; ++k)
         occm.set_depth_code(i, j, k, std::uint16_t(rng() % (depth_bits == 8 ? 256 : 65536)));
+  for (int j = 0; j < 12; ++j)
+    for (int i = 0; i < 5; ++i)
+      for (int k = 0; k < 7; ++k)
+        if (occm.depth_code(i, j, k) != 0)
+          occm.set_coverage(i, j, k, std::uint8_t(1 + rng() % 255));
   return occm;
+}
+
+TEST(OccmCoverageTest, FollowsTheDepthCode) {
+  Occm occm(OccmRayset(TiltedCylinder(), {3, 4, 5}), 8);
+  EXPECT_EQ(occm.coverage(1, 2, 3), 0);
+  occm.set_depth_code(1, 2, 3, 40);
+  EXPECT_EQ(occm.coverage(1, 2, 3), 255);
+  occm.set_coverage(1, 2, 3, 17);
+  EXPECT_EQ(occm.coverage_column(1, 2)[3], 17);
+  EXPECT_THROW(occm.set_coverage(1, 2, 3, 0), InputError);
+  EXPECT_THROW(occm.set_coverage(1, 2, 4, 9), InputError);
+  occm.set_depth_code(1, 2, 3, 0);
+  EXPECT_EQ(occm.coverage(1, 2, 3), 0);
 }
 
 TEST(OccmFileTest, RoundTripsBothDepthWidths) {
@@ -295,6 +315,7 @@ TEST(OccmFileTest, RoundTripsBothDepthWidths) {
     EXPECT_EQ(back.color_bytes(), occm.color_bytes());
     EXPECT_EQ(back.depth8_bytes(), occm.depth8_bytes());
     EXPECT_EQ(back.depth16_values(), occm.depth16_values());
+    EXPECT_EQ(back.coverage_bytes(), occm.coverage_bytes());
   }
 }
 
@@ -317,6 +338,58 @@ void ExpectLoadError(const std::string& path, const std::string& words) {
     EXPECT_NE(message.find(path), std::string::npos) << message;
     EXPECT_NE(message.find(words), std::string::npos) << message;
   }
+}
+
+// The 64-bit FNV-1a of docs/formats.md: each part of the file in turn (preamble, header,
+// colours, depth codes, coverages), over its 8-byte little-endian words, then its tail bytes.
+std::uint64_t FormatChecksum(const std::string& bytes, const std::vector<std::size_t>& parts) {
+  std::uint64_t hash = 0xcbf29ce484222325ull;
+  std::size_t begin = 0;
+  for (const std::size_t part : parts) {
+    std::size_t n = begin;
+    for (; n + 8 <= begin + part; n += 8) {
+      std::uint64_t word = 0;
+      for (int b = 7; b >= 0; --b) word = (word << 8) | std::uint8_t(bytes[n + b]);
+      hash = (hash ^ word) * 0x100000001b3ull;
+    }
+    for (; n < begin + part; ++n) hash = (hash ^ std::uint8_t(bytes[n])) * 0x100000001b3ull;
+    begin += part;
+  }
+  return hash;
+}
+
+// `bytes` (a file without its checksum) with the checksum appended.
+std::string WithChecksum(std::string bytes, const std::vector<std::size_t>& parts) {
+  const std::uint64_t hash = FormatChecksum(bytes, parts);
+  for (int b = 0; b < 8; ++b) bytes.push_back(char((hash >> (8 * b)) & 0xff));
+  return bytes;
+}
+
+TEST(OccmFileTest, ReadsVersion1AsPointSamples) {
+  // A version 1 file is a version 2 file without the coverage block (the header's keys for it
+  // are ignored): its hits read back with coverage 255.
+  const Occm occm = SmallOccm(8);
+  const std::string path = TempPath("version1.occm");
+  WriteOccm(path, occm);
+  const std::string bytes = ReadAll(path);
+  const std::size_t samples = std::size_t(occm.size().samples());
+  std::size_t header = 0;
+  for (int b = 7; b >= 0; --b) header = (header << 8) | std::uint8_t(bytes[16 + b]);
+  std::string version1 = bytes.substr(0, bytes.size() - 8 - samples);
+  version1[8] = 1;
+  WriteAll(path, WithChecksum(version1, {24, header, 3 * samples, samples}));
+  const Occm back = ReadOccm(path);
+  EXPECT_EQ(back.depth8_bytes(), occm.depth8_bytes());
+  for (std::size_t n = 0; n < samples; ++n)
+    ASSERT_EQ(back.coverage_bytes()[n], occm.depth8_bytes()[n] == 0 ? 0 : 255);
+
+  // A version 2 file whose coverage disagrees with its depth codes is refused.
+  std::string inconsistent = bytes.substr(0, bytes.size() - 8);
+  std::size_t miss = 0;
+  while (occm.depth8_bytes()[miss] != 0) ++miss;
+  inconsistent[inconsistent.size() - samples + miss] = 7;
+  WriteAll(path, WithChecksum(inconsistent, {24, header, 3 * samples, samples, samples}));
+  ExpectLoadError(path, "coverage 7 on a miss");
 }
 
 TEST(OccmFileTest, RejectsMissingForeignTruncatedAndCorruptFiles) {

@@ -212,6 +212,7 @@ void OccmRenderer::WarpColumns(const IntermediateGeometry& g, const DepthCode* d
   const std::uint8_t* bg = options_.background.data();
   const std::uint32_t background = PackRgba(bg, 0);
   const std::uint8_t* colors = occm_.color_bytes().data();
+  const std::uint8_t* coverages = occm_.coverage_bytes().data();
   // The continuous row index of the viewer's height: rows above it are warped top down, rows
   // below it bottom up, each half towards the viewer's height (occlusion-compatible order).
   const double eye_row = (rayset.cylinder().height_m / 2 - g.center.z()) / row_step - 0.5;
@@ -238,6 +239,7 @@ void OccmRenderer::WarpColumns(const IntermediateGeometry& g, const DepthCode* d
     const std::int64_t offset = (std::int64_t(j) * size.mosaics + i) * rows;
     const DepthCode* codes = depth_codes + offset;
     const std::uint8_t* rgb = colors + offset * 3;
+    const std::uint8_t* cover = coverages + offset;
     auto depth_of = [&](int k) { return (levels - double(codes[k])) * depth_step; };
     // Intermediate row coordinate of the point at height z and intermediate depth 1 / inverse.
     auto project = [&](double z, double inverse) { return focal * (eye_z - z) * inverse - y0; };
@@ -254,61 +256,82 @@ void OccmRenderer::WarpColumns(const IntermediateGeometry& g, const DepthCode* d
       if (codes[k] == 0) return;
       const double t = depth_of(k);
       const double zc = depths[k], inverse = inverses[k];
-      // The edge shared with neighbour n (k ± 1): the 3D midpoint when they are one surface, or
-      // when their separate edges would leave a gap (a step whose riser faces the viewer, the
-      // grazing surface the horizontal rays sample sparsely); else the sample's own half row.
+      // The edge shared with neighbour n (k ± 1), and the colour and coverage there: the 3D
+      // midpoint and the mean of both samples when they are one surface, or when their separate
+      // edges would leave a gap (a step whose riser faces the viewer, the grazing surface the
+      // horizontal rays sample sparsely); the sample's own half row at an occlusion edge; and
+      // where n is empty (a silhouette), n's centre, at which the coverage reaches n's 0: the
+      // coverage is interpolated linearly between sample centres, so that its ½ level, the
+      // mask's edge, lies where the cells' coverages put the silhouette.
+      const std::uint8_t* own = rgb + 3 * k;
+      const float own_value[4] = {float(own[0]), float(own[1]), float(own[2]), float(cover[k])};
       struct Edge {
         double y;
-        bool joined;
+        float value[4];
       };
-      auto edge = [&](int n, double own_z) {
-        const double own = project(own_z, inverse);
-        if (n < 0 || n >= rows || codes[n] == 0) return Edge{own, false};
+      auto edge = [&](int n, double own_z, double open_z) {
+        Edge result{project(own_z, inverse),
+                    {own_value[0], own_value[1], own_value[2], own_value[3]}};
+        if (n < 0 || n >= rows || codes[n] == 0) {
+          result.y = project(open_z, inverse);
+          result.value[3] = 0;
+          return result;
+        }
         const double tn = depth_of(n);
-        const double joined = project((heights[k] + heights[n]) / 2, 2 / (zc + depths[n]));
-        if (std::abs(tn - t) <= max_step) return Edge{joined, true};
-        if (std::abs(tn - t) > max_riser) return Edge{own, false};
-        const double other = project(own_z, inverses[n]);
-        const bool gap = n < k ? other < own : other > own;
-        return gap ? Edge{joined, true} : Edge{own, false};
+        const bool one_surface = std::abs(tn - t) <= max_step;
+        if (!one_surface) {
+          if (std::abs(tn - t) > max_riser) return result;
+          const double other = project(own_z, inverses[n]);
+          if (n < k ? other >= result.y : other <= result.y) return result;
+        }
+        result.y = project((heights[k] + heights[n]) / 2, 2 / (zc + depths[n]));
+        const std::uint8_t* next = rgb + 3 * n;
+        for (int ch = 0; ch < 3; ++ch) result.value[ch] = 0.5f * (own_value[ch] + float(next[ch]));
+        result.value[3] = 0.5f * (own_value[3] + float(cover[n]));
+        return result;
       };
-      const Edge top = edge(k - 1, heights[k] + row_step / 2);
-      const Edge bottom = edge(k + 1, heights[k] - row_step / 2);
+      const Edge top = edge(k - 1, heights[k] + row_step / 2, heights[k] + row_step);
+      const Edge bottom = edge(k + 1, heights[k] - row_step / 2, heights[k] - row_step);
       const int first = std::max(0, int(std::ceil(top.y - 0.5)));
       const int end = std::min(height, int(std::ceil(bottom.y - 0.5)));
       if (first >= end) return;
-      // The colour runs linearly from the sample's own (at its projection) to the midpoint
-      // colour of a joined edge, so that a magnified surface is interpolated, not stepped.
+      // Each half is a linear ramp in y of colour and coverage, from the edge's to the sample's
+      // own at its projection, so that a magnified surface is interpolated, not stepped.
       const double centre = project(heights[k], inverse);
-      const std::uint8_t* own = rgb + 3 * k;
-      const std::uint8_t* above = top.joined ? rgb + 3 * (k - 1) : own;
-      const std::uint8_t* below = bottom.joined ? rgb + 3 * (k + 1) : own;
       const float z = float(zc);
-      // Each half is a linear ramp in y: from the edge's mixed colour (half way to the
-      // neighbour's) to the sample's own at its projection.
-      auto ramp = [&](int y_begin, int y_end, const std::uint8_t* toward, double edge_y) {
+      auto ramp = [&](int y_begin, int y_end, const Edge& to) {
         if (y_begin >= y_end) return;
-        const float span = float(std::max(std::abs(centre - edge_y), 1e-6));
-        float colour[3], step[3];
-        for (int ch = 0; ch < 3; ++ch) {
-          const float delta = 0.5f * (float(toward[ch]) - float(own[ch])) / span;
-          const float distance = std::abs(float(y_begin + 0.5 - centre));
-          step[ch] = y_begin + 0.5 < centre ? -delta : delta;
-          colour[ch] = float(own[ch]) + 0.5f + delta * distance;
+        const float span = float(std::max(std::abs(centre - to.y), 1e-6));
+        const float distance = std::abs(float(y_begin + 0.5 - centre));
+        const float sign = y_begin + 0.5 < centre ? -1.f : 1.f;
+        float value[4], step[4];
+        for (int ch = 0; ch < 4; ++ch) {
+          const float delta = (to.value[ch] - own_value[ch]) / span;
+          step[ch] = sign * delta;
+          value[ch] = own_value[ch] + 0.5f + delta * distance;
         }
         for (int y = y_begin; y < y_end; ++y) {
-          if (!depth_test || depth[y] > z) {
-            const std::uint8_t mixed[3] = {std::uint8_t(colour[0]), std::uint8_t(colour[1]),
-                                           std::uint8_t(colour[2])};
-            column[y] = PackRgba(mixed, 255);
-            depth[y] = z;
+          // Of two samples on one pixel, the front one's colour (the later, as the order is
+          // occlusion-compatible, or with the depth test the nearer) and the larger coverage:
+          // both sides of one line share one coverage, so their union is not larger, and
+          // blending the back one's colour in at the silhouettes measured worse.
+          const std::uint32_t alpha = std::uint32_t(value[3]);
+          const std::uint32_t held = column[y] >> 24;
+          if (alpha != 0) {
+            if (held == 0 || !depth_test || depth[y] > z) {
+              column[y] = std::uint32_t(value[0]) | (std::uint32_t(value[1]) << 8) |
+                          (std::uint32_t(value[2]) << 16) | (std::max(alpha, held) << 24);
+              depth[y] = z;
+            } else if (alpha > held) {
+              column[y] = (column[y] & 0xffffffu) | (alpha << 24);
+            }
           }
-          for (int ch = 0; ch < 3; ++ch) colour[ch] += step[ch];
+          for (int ch = 0; ch < 4; ++ch) value[ch] += step[ch];
         }
       };
       const int middle = std::clamp(int(std::ceil(centre - 0.5)), first, end);
-      ramp(first, middle, above, top.y);
-      ramp(middle, end, below, bottom.y);
+      ramp(first, middle, top);
+      ramp(middle, end, bottom);
     };
     for (int k = 0; k <= last_upper; ++k) splat(k);
     for (int k = rows - 1; k > last_upper; --k) splat(k);
@@ -361,10 +384,11 @@ void OccmRenderer::WarpColumns(const IntermediateGeometry& g, const DepthCode* d
       for (int n = 0; n < 4; ++n) {
         const std::uint32_t texel = scratch[std::size_t(n) * height + y];
         if ((texel >> 24) == 0) continue;
-        coverage += weights[n];
-        sum[0] += weights[n] * float(texel & 0xff);
-        sum[1] += weights[n] * float((texel >> 8) & 0xff);
-        sum[2] += weights[n] * float((texel >> 16) & 0xff);
+        const float weight = weights[n] * float(texel >> 24) * (1 / 255.f);
+        coverage += weight;
+        sum[0] += weight * float(texel & 0xff);
+        sum[1] += weight * float((texel >> 8) & 0xff);
+        sum[2] += weight * float((texel >> 16) & 0xff);
       }
       if (coverage <= 0) {
         column[y] = background;
@@ -443,7 +467,9 @@ ImageU8 OccmRenderer::IntermediateImage() const {
   ImageU8 image(intermediate_width_, intermediate_height_, 3);
   for (int c = 0; c < intermediate_width_; ++c) {
     for (int r = 0; r < intermediate_height_; ++r) {
-      const std::uint32_t texel = intermediate_[std::size_t(c) * intermediate_height_ + r];
+      std::uint32_t texel = intermediate_[std::size_t(c) * intermediate_height_ + r];
+      // What the view's mask holds: coverage ½ or more.
+      if ((texel >> 24) < 128) texel = PackRgba(options_.background.data(), 0);
       std::uint8_t* p = image.pixel(c, r);
       p[0] = std::uint8_t(texel & 0xff);
       p[1] = std::uint8_t((texel >> 8) & 0xff);

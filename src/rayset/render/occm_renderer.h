@@ -59,9 +59,12 @@ struct OccmView {
 //     are projected into the intermediate column in occlusion-compatible order (from the ends
 //     of the column towards the viewer's height, so nearer points are drawn last and no
 //     Z-buffer is needed), each covering the rows up to its neighbours' when they are one
-//     surface, with its colour interpolated towards theirs; then the same lines' reverse
-//     column, (−r, α + π), which sees the far side, is warped behind it (a depth test): a
-//     viewer above or below a row sees that side past the near side's top or bottom;
+//     surface, with its colour and coverage (raysets::Occm) interpolated towards theirs, and
+//     at a silhouette up to its empty neighbour's centre, where the coverage reaches 0 (so the
+//     mask's edge, coverage ½, falls inside the cell where its coverage puts it); then the
+//     same lines' reverse column, (−r, α + π), which sees the far side, is warped behind it
+//     (a depth test): a viewer above or below a row sees that side past the near side's top or
+//     bottom (of two samples on one pixel the more covering wins);
 //  3. post-warping: the rotation from the intermediate camera to the wanted one is a projective
 //     map of the image plane, applied by inverse mapping, scanline by scanline.
 // Columns and scanlines run in parallel (core/parallel.h). The renderer keeps its buffers
@@ -78,7 +81,8 @@ class OccmRenderer {
   OccmView Render(const PinholeCamera& camera);
 
   // The intermediate image of the last Render (Fig. 4-3b: horizontal and vertical parallax,
-  // before the post-warp), RGB with the background where nothing was warped.
+  // before the post-warp), RGB with the background where less than half of a pixel is covered
+  // (as the view's mask).
   ImageU8 IntermediateImage() const;
 
  private:
