@@ -138,7 +138,7 @@ int main(int argc, char** argv) {
   const std::vector<std::vector<float>> schedules = {
       {0}, {0, 1}, {0, 1, 2}, {0, 1, 2, 4}, {0, 1, 2, 4, 8}};
   for (const auto& schedule : schedules) {
-    options.discontinuity_costs = schedule;
+    options.schedule.discontinuity_costs = schedule;
     rayset::stereo::StereoResult result;
     const double ms = MedianMs(1, [&] { result = MatchUnambiguous(left, right, options); });
     std::string label = "unambiguous lambda";

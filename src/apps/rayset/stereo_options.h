@@ -3,15 +3,17 @@
 #include <CLI/CLI.hpp>
 
 #include "rayset/stereo/matching_cost.h"
+#include "rayset/stereo/relaxation_schedule.h"
 
 namespace rayset::cli {
 
 // The options that `rayset stereo` and `rayset mvs` share: the disparity range, the matching
 // cost and the relaxation schedule. `Options` is UnambiguousMatchingOptions or
-// MultiviewMatchingOptions, which name these fields alike.
+// MultiviewMatchingOptions, which both hold `cost` and `schedule`.
 template <typename Options>
-void AddMatchingOptions(CLI::App* cmd, Options& o) {
-  stereo::MatchingCostOptions& cost = o.cost;
+void AddMatchingOptions(CLI::App* cmd, Options& options) {
+  stereo::MatchingCostOptions& cost = options.cost;
+  stereo::RelaxationSchedule& o = options.schedule;
   cmd->add_option("--min-disp", cost.min_disparity, "Smallest disparity searched (inclusive)")
       ->capture_default_str();
   cmd->add_option("--max-disp", cost.max_disparity, "Largest disparity searched (inclusive)")

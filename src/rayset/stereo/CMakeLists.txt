@@ -6,6 +6,7 @@ rayset_library(stereo
     metrics.cc
     multiview_matching.cc
     relaxation.cc
+    relaxation_schedule.cc
     reliability_dp.cc
     scanline_optimization.cc
     slant_gaps.cc

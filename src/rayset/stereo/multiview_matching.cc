@@ -6,7 +6,6 @@
 
 #include "rayset/core/error.h"
 #include "rayset/core/parallel.h"
-#include "rayset/core/progress.h"
 #include "rayset/stereo/reliability_dp.h"
 
 namespace rayset::stereo {
@@ -145,13 +144,13 @@ class MultiviewRelaxation {
       ws.gcp_b[c] = matches_[pair.b].at(p[0], p[1]);
     }
     ws.dp.Solve(row, length, num_d, discontinuity_cost, ws.gcp_a.data(), ws.path_a.data(),
-                ws.rel_a.data(), options_.reliability_tolerance);
+                ws.rel_a.data(), options_.schedule.reliability_tolerance);
     // View b reads the same disparity space skewed: its pixel c at index k is a's c + d_k.
     ws.b_costs.resize(pair.space.row_size());
-    pair.space.SkewedRow(r, options_.occlusion_cost, ws.b_costs.data());
+    pair.space.SkewedRow(r, options_.schedule.occlusion_cost, ws.b_costs.data());
     ws.dp.Solve(ws.b_costs.data(), length, num_d, discontinuity_cost, ws.gcp_b.data(),
-                ws.path_b.data(), ws.rel_b.data(), options_.reliability_tolerance);
-    const float threshold = options_.reliability_threshold;
+                ws.path_b.data(), ws.rel_b.data(), options_.schedule.reliability_tolerance);
+    const float threshold = options_.schedule.reliability_threshold;
     // A pixel whose range reaches past the other view's border is not suggested: where its true
     // match lies outside, the DP finds the best match inside, and on the scene module's field
     // such matches made up half the errors of the outer views (docs/stereo.md).
@@ -222,7 +221,7 @@ class MultiviewRelaxation {
         const int ca = side_a ? c : c + d_min + j;  // the cell of u's pixel c at index j
         if (ca >= length) continue;
         float& cell = row[std::size_t(ca) * num_d + j];
-        cell = j > k ? kInf : (cell < kInf ? options_.occlusion_cost : kInf);
+        cell = j > k ? kInf : (cell < kInf ? options_.schedule.occlusion_cost : kInf);
       }
     }
   }
@@ -297,15 +296,7 @@ void MultiviewMatchingOptions::Check(int width, int height) const {
   CheckInput(!vertical_pairs || cost.max_disparity < height,
              "maximum disparity {} must be smaller than the image height {} (vertical pairs)",
              cost.max_disparity, height);
-  CheckInput(!discontinuity_costs.empty(), "the schedule of discontinuity costs is empty");
-  for (const float lambda : discontinuity_costs)
-    CheckInput(lambda >= 0, "discontinuity cost {} must be >= 0", lambda);
-  CheckInput(occlusion_cost >= 0, "occlusion cost {} must be >= 0", occlusion_cost);
-  ReliabilityDp::CheckTolerance(reliability_tolerance);
-  CheckInput(max_iterations_per_stage > 0, "iterations per stage {} must be positive",
-             max_iterations_per_stage);
-  CheckInput(converged_fraction >= 0 && converged_fraction <= 1,
-             "converged fraction {} must lie in [0, 1]", converged_fraction);
+  schedule.Check();
   CheckInput(fill_radius >= 0, "fill radius {} must be >= 0", fill_radius);
 }
 
@@ -324,21 +315,10 @@ MultiviewResult MatchMultiview(const std::vector<ImageU8>& images, const ViewWar
 
   MultiviewResult result;
   result.num_pairs = relaxation.num_pairs();
-  const std::int64_t pixels = std::int64_t(warps.width()) * warps.height() * warps.num_views();
-  Progress progress("multi-view matching", std::int64_t(options.discontinuity_costs.size()) *
-                                               options.max_iterations_per_stage);
-  for (const float lambda : options.discontinuity_costs) {
-    StageReport stage{lambda, 0, 0};
-    while (stage.iterations < options.max_iterations_per_stage) {
-      ++stage.iterations;
-      progress.Advance();
-      const std::int64_t confirmed = relaxation.Iterate(lambda);
-      if (confirmed == 0 || double(confirmed) < options.converged_fraction * double(pixels)) break;
-    }
-    progress.Advance(options.max_iterations_per_stage - stage.iterations);
-    stage.matches = relaxation.CountMatches();
-    result.stages.push_back(stage);
-  }
+  result.stages = RunRelaxationStages(
+      options.schedule, std::int64_t(warps.width()) * warps.height() * warps.num_views(),
+      "multi-view matching", [&](float lambda) { return relaxation.Iterate(lambda); },
+      [&] { return relaxation.CountMatches(); });
   const int d_min = options.cost.min_disparity;
   const std::vector<IndexImage> filled =
       options.fill ? FillMedian(relaxation.matches(), warps, d_min, options.fill_radius)

@@ -5,7 +5,7 @@
 
 #include "rayset/core/image.h"
 #include "rayset/stereo/matching_cost.h"
-#include "rayset/stereo/unambiguous_matching.h"
+#include "rayset/stereo/relaxation_schedule.h"
 #include "rayset/stereo/view_warps.h"
 
 namespace rayset::stereo {
@@ -39,22 +39,13 @@ struct MultiviewMatchingOptions {
   // full-range rule of step 1 (docs/stereo.md).
   MatchingCostOptions cost{
       .min_disparity = 0, .max_disparity = 31, .census_radius_x = 5, .census_radius_y = 1};
-  // λ of each stage, in cost units (§5.4.2: three stages, λ = 0, 1, 2).
-  std::vector<float> discontinuity_costs = {0, 1, 2};
-  // Reliability threshold on R' (Fig. 5-4), the same in every stage (§5.4.2: 2).
-  float reliability_threshold = 2;
-  // 0: Fig. 5-4 exactly. The maps are for rendering, where a disparity one pixel off blurs the
-  // view: before the full-range rule, tolerance 1 (and no box) took the matches' error on the
-  // scene module's field down to 0.34–0.91 % (|d − gt| > 1), but the combined camera-field
-  // rendering from them lost 0.3 dB there and 1.9 dB on the POV-Ray field (docs/stereo.md).
-  int reliability_tolerance = 0;
-  // Iterations per stage at most; a stage also ends when an iteration confirms no match.
-  int max_iterations_per_stage = 8;
-  // A stage also ends when an iteration confirms fewer matches than this share of the pixels
-  // of all views (as in two-view matching).
-  float converged_fraction = 0.001f;
-  // Cost of the matches in an occlusion zone (§5.3), as in two-view matching.
-  float occlusion_cost = 4;
+  // §5.4.2's schedule (λ = 0, 1, 2, threshold 2) with exact R' (tolerance 0) and occlusion
+  // cost 4, as in two-view matching. The maps are for rendering, where a disparity one pixel off
+  // blurs the view: before the full-range rule of step 1, tolerance 1 (and no box) took the
+  // matches' error on the scene module's field down to 0.34–0.91 % (|d − gt| > 1), but the
+  // combined camera-field rendering from them lost 0.3 dB there and 1.9 dB on the POV-Ray field
+  // (docs/stereo.md). The converged fraction counts the pixels of all views.
+  RelaxationSchedule schedule;
   // Pairs with the views above and below as well as those left and right (§5.4.3 uses the four
   // neighbours of the centre view). Off by default: on the scene module's field the top–bottom
   // pairs raised the error of the matches from 0.65–1.33 % to 1.4–2.5 % (before the full-range
@@ -66,9 +57,8 @@ struct MultiviewMatchingOptions {
   // Radius of the median filter's square window.
   int fill_radius = 2;
 
-  // Throws InputError for an empty schedule, negative λ or occlusion cost, no iterations, a
-  // negative fill radius, a converged fraction outside [0, 1], or a disparity range the views
-  // cannot hold.
+  // Throws InputError for a bad schedule (RelaxationSchedule::Check), a negative fill radius,
+  // or a disparity range the views cannot hold.
   void Check(int width, int height) const;
 };
 

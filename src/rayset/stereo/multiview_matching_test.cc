@@ -76,8 +76,8 @@ MultiviewMatchingOptions SceneOptions() {
   options.cost.colour_weight = 1;
   options.cost.census_weight = 0;
   options.cost.window_radius = 2;
-  options.reliability_tolerance = 0;
-  options.occlusion_cost = 10;
+  options.schedule.reliability_tolerance = 0;
+  options.schedule.occlusion_cost = 10;
   options.vertical_pairs = true;
   return options;
 }

@@ -5,6 +5,7 @@
 
 #include "rayset/core/image.h"
 #include "rayset/stereo/matching_cost.h"
+#include "rayset/stereo/relaxation_schedule.h"
 
 namespace rayset::stereo {
 
@@ -14,42 +15,18 @@ namespace rayset::stereo {
 // periodically textured areas without lowering the threshold.
 struct UnambiguousMatchingOptions {
   MatchingCostOptions cost;
-  // λ of each stage, in cost units (§5.4.2: three stages, λ = 0, 1, 2).
-  std::vector<float> discontinuity_costs = {0, 1, 2};
-  // Reliability threshold on R' (Fig. 5-4), the same in every stage (§5.4.2: 2).
-  float reliability_threshold = 2;
-  // Alternate paths count only where they leave the best path by more than this many
-  // disparities (ReliabilityDp::Solve; 0: Fig. 5-4 exactly). 1 matches the error criterion
-  // |d − d_true| > 1: on Aloe at half size it took the unambiguous matches from 72 % to 78 %
-  // density at about the same error (docs/stereo.md).
-  int reliability_tolerance = 1;
-  // Iterations per stage at most; a stage also ends when an iteration adds no match (§5.3.1:
-  // "normally takes three to five iterations").
-  int max_iterations_per_stage = 8;
-  // A stage also ends when an iteration confirms fewer matches than this share of the pixels:
-  // after three to five iterations (§5.3.1) each further one adds a tail of a few hundred
-  // matches along occlusion edges that hardly changes density or error (Aloe, docs/stereo.md).
-  float converged_fraction = 0.001f;
-  // Cost given to the matches in a confirmed match's occlusion zone (§5.3, disparity-space
-  // update); the thesis gives no value. Somewhat below the cost of a poor match: an occluded
-  // pixel takes a background match only when it is a good one. It trades density for accuracy:
-  // on Aloe at half size (slant gaps closed) 3, 4, 4.2, 4.5 and 5 gave 73.8 %, 79.5 %, 80.4 %,
-  // 81.4 % and 82.9 % density at 0.86 %, 1.34 %, 1.47 %, 1.67 % and 1.94 % error
-  // (docs/stereo.md).
-  float occlusion_cost = 4.2f;
+  // §5.4.2's schedule (λ = 0, 1, 2, threshold 2) with a reliability tolerance of 1, which
+  // matches the error criterion |d − d_true| > 1: on Aloe at half size it took the unambiguous
+  // matches from 72 % to 78 % density at about the same error. Occlusion cost 4.2: on Aloe at
+  // half size (slant gaps closed) 3, 4, 4.2, 4.5 and 5 gave 73.8 %, 79.5 %, 80.4 %, 81.4 % and
+  // 82.9 % density at 0.86 %, 1.34 %, 1.47 %, 1.67 % and 1.94 % error (docs/stereo.md).
+  RelaxationSchedule schedule{.reliability_tolerance = 1, .occlusion_cost = 4.2f};
   // Close the one-pixel gaps that the one-to-one matching leaves on slanted surfaces
   // (slant_gaps.h): on Aloe at half size they add 1.5 % density at the same error.
   bool close_slant_gaps = true;
 
-  // Throws InputError for an empty schedule, a negative λ or occlusion cost, no iterations, or
-  // a converged fraction outside [0, 1].
+  // Throws InputError for bad cost options or a bad schedule (RelaxationSchedule::Check).
   void Check(int image_width) const;
-};
-
-struct StageReport {
-  float discontinuity_cost = 0;
-  int iterations = 0;
-  std::int64_t matches = 0;  // confirmed matches in the left view after the stage
 };
 
 struct StereoResult {

@@ -95,10 +95,10 @@ TEST(UnambiguousMatchingTest, DenseModeFillsEveryPixelAccurately) {
 TEST(UnambiguousMatchingTest, RejectsBadOptions) {
   const RandomDotPair pair = MakeRandomDots(40, 8);
   UnambiguousMatchingOptions options = DotOptions();
-  options.discontinuity_costs.clear();
+  options.schedule.discontinuity_costs.clear();
   EXPECT_THROW(MatchUnambiguous(pair.left, pair.right, options), InputError);
   options = DotOptions();
-  options.discontinuity_costs = {0, -1};
+  options.schedule.discontinuity_costs = {0, -1};
   EXPECT_THROW(MatchUnambiguous(pair.left, pair.right, options), InputError);
   options = DotOptions();
   options.cost.max_disparity = 40;
