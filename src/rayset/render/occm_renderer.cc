@@ -310,21 +310,33 @@ void OccmRenderer::WarpColumns(const IntermediateGeometry& g, const DepthCode* d
           step[ch] = sign * delta;
           value[ch] = own_value[ch] + 0.5f + delta * distance;
         }
+        // Of two samples on one pixel, the front one's colour (the later, as the order is
+        // occlusion-compatible, or with the depth test the nearer) and the larger coverage: both
+        // sides of one line share one coverage, so their union is not larger, and blending the
+        // back one's colour in at the silhouettes measured worse.
+        if (own_value[3] == 255 && to.value[3] == 255) {
+          // A fully covered span, as most are: the colour alone.
+          for (int y = y_begin; y < y_end; ++y) {
+            if (!depth_test || depth[y] > z) {
+              column[y] = std::uint32_t(value[0]) | (std::uint32_t(value[1]) << 8) |
+                          (std::uint32_t(value[2]) << 16) | 0xff000000u;
+              depth[y] = z;
+            } else {
+              column[y] |= 0xff000000u;
+            }
+            for (int ch = 0; ch < 3; ++ch) value[ch] += step[ch];
+          }
+          return;
+        }
         for (int y = y_begin; y < y_end; ++y) {
-          // Of two samples on one pixel, the front one's colour (the later, as the order is
-          // occlusion-compatible, or with the depth test the nearer) and the larger coverage:
-          // both sides of one line share one coverage, so their union is not larger, and
-          // blending the back one's colour in at the silhouettes measured worse.
           const std::uint32_t alpha = std::uint32_t(value[3]);
           const std::uint32_t held = column[y] >> 24;
-          if (alpha != 0) {
-            if (held == 0 || !depth_test || depth[y] > z) {
-              column[y] = std::uint32_t(value[0]) | (std::uint32_t(value[1]) << 8) |
-                          (std::uint32_t(value[2]) << 16) | (std::max(alpha, held) << 24);
-              depth[y] = z;
-            } else if (alpha > held) {
-              column[y] = (column[y] & 0xffffffu) | (alpha << 24);
-            }
+          if (alpha != 0 && (!depth_test || depth[y] > z)) {
+            column[y] = std::uint32_t(value[0]) | (std::uint32_t(value[1]) << 8) |
+                        (std::uint32_t(value[2]) << 16) | (std::max(alpha, held) << 24);
+            depth[y] = z;
+          } else if (alpha > held) {
+            column[y] = (column[y] & 0xffffffu) | (alpha << 24);
           }
           for (int ch = 0; ch < 4; ++ch) value[ch] += step[ch];
         }
