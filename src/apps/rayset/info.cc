@@ -44,16 +44,22 @@ void InfoContainer(const std::string& path) {
 }
 
 // An .occm file (4.1, docs/formats.md): read and verified whole (checksum included), then
-// described: its lattice, depth codes, bounding cylinder and how many rays meet the object.
+// described: its lattice, depth codes, bounding cylinder, how many rays meet the object and how
+// many of those cover only part of their cell.
 void InfoOccm(const std::string& path) {
   const raysets::Occm occm = raysets::ReadOccm(path);
   const raysets::OccmRayset& rayset = occm.rayset();
   const raysets::OccmSize& size = occm.size();
   const raysets::OccmCylinder& cylinder = rayset.cylinder();
-  std::int64_t hits = 0;
-  for (int j = 0; j < size.angles; ++j)
-    for (int i = 0; i < size.mosaics; ++i)
-      for (int k = 0; k < size.rows; ++k) hits += occm.depth_code(i, j, k) != 0;
+  std::int64_t hits = 0, partial = 0;
+  for (int j = 0; j < size.angles; ++j) {
+    for (int i = 0; i < size.mosaics; ++i) {
+      for (int k = 0; k < size.rows; ++k) {
+        hits += occm.depth_code(i, j, k) != 0;
+        partial += occm.coverage(i, j, k) != 0 && occm.coverage(i, j, k) != 255;
+      }
+    }
+  }
   fmt::print("{}: object centred concentric mosaics (4.1), {} bytes\n", path, fs::file_size(path));
   fmt::print(
       "size: {} mosaics x {} angles x {} rows = {} rays, sRGB colour, {}-bit depth (Eq. 4-2)\n",
@@ -70,6 +76,7 @@ void InfoOccm(const std::string& path) {
              rayset.row_step_m());
   fmt::print("rays meeting the object: {} ({:.1f} %)\n", hits,
              100.0 * double(hits) / double(std::max<std::int64_t>(size.samples(), 1)));
+  fmt::print("of them covering part of their cell (silhouette samples): {}\n", partial);
   PrintTaxonomy(rayset.taxonomy());
 }
 

@@ -41,6 +41,7 @@ std::string WriteOccm(const std::string& dir) {
   occm.set_depth_code(0, 0, 0, 100);
   occm.set_depth_code(1, 2, 3, 200);
   occm.set_depth_code(3, 7, 4, 65535);
+  occm.set_coverage(1, 2, 3, 60);
   const std::string path = JoinPath(dir, "object.occm");
   raysets::WriteOccm(path, occm);
   return path;
@@ -83,6 +84,8 @@ TEST(InfoTest, OccmFileShowsItsSizeDepthCodesAndCylinder) {
       << result.output;
   EXPECT_TRUE(Contains(result.output, "angular 45 deg")) << result.output;
   EXPECT_TRUE(Contains(result.output, "rays meeting the object: 3 (1.9 %)")) << result.output;
+  EXPECT_TRUE(Contains(result.output, "part of their cell (silhouette samples): 1"))
+      << result.output;
   EXPECT_TRUE(Contains(result.output, "dimension: 3D")) << result.output;
   EXPECT_TRUE(Contains(result.output, "object centered concentric mosaics")) << result.output;
 }

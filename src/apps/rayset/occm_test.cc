@@ -1,4 +1,5 @@
 // Command-line tests of `rayset occm build` and `rayset occm render`, good and bad input.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include "apps/rayset/cli_util.h"
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/io/transforms.h"
+#include "rayset/raysets/occm.h"
 #include "rayset/scene/triangle_mesh.h"
 
 namespace rayset::cli {
@@ -170,6 +172,25 @@ TEST(OccmCliTest, OpenEmptyAndOverwrittenMeshesAreOneLineErrors) {
                      "empty.ply");
   ExpectOneLineError(fmt::format("occm build {} -o {}", b.mesh, b.mesh), "input");
   EXPECT_GT(fs::file_size(b.mesh), 1000u);
+  ExpectOneLineError(
+      fmt::format("occm build {} -o {} --coverage-rays 0", b.mesh, JoinPath(b.dir, "none.occm")),
+      "--coverage-rays");
+}
+
+TEST(OccmCliTest, CoverageRaysOneBuildsPointSamples) {
+  // The default build holds partial coverages on the silhouette; with one ray a cell every hit
+  // covers its cell.
+  const Built& b = SmallOccm();
+  const std::string out = JoinPath(b.dir, "points.occm");
+  const testing::CommandResult result = testing::RunRayset(
+      fmt::format("occm build {} -o {} --mosaics 40 --coverage-rays 1", b.mesh, out));
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  auto partial = [](const raysets::Occm& occm) {
+    return std::count_if(occm.coverage_bytes().begin(), occm.coverage_bytes().end(),
+                         [](std::uint8_t c) { return c != 0 && c != 255; });
+  };
+  EXPECT_EQ(partial(raysets::ReadOccm(out)), 0);
+  EXPECT_GT(partial(raysets::ReadOccm(b.occm)), 100);
 }
 
 TEST(OccmCliTest, OpenMeshBuildsWhenAllowed) {
