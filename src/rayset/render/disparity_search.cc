@@ -4,6 +4,10 @@
 #include <cmath>
 #include <cstdint>
 
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
 #include "rayset/core/error.h"
 
 namespace rayset {
@@ -46,24 +50,37 @@ std::int32_t RoundHalfAway(double v) {
 // most kSkip + 1 (rounding) = kTileSize pixels from its pixel, where the tile bound holds.
 constexpr int kSkip = TileMaxMap::kTileSize - 1;
 
+// One pixel in the walks' 16.16 fixed point.
+constexpr double kFixedOne = 65536;
+
+// A margin inside the map on both sides, above the rounding of the fixed-point steps, keeps
+// every sample inside.
+constexpr double kInside = 1e-2;
+
 struct Crossing {
   double disparity_px;  // D of the crossing point
   double x, y;          // where it lies in the view
 };
 
-// The samples of Fig. 6-9 in one reference between λ = hi and λ = lo: everything the walk needs,
-// set up before it.
-struct Walk {
-  const FieldRayReference* ref;
-  double x0, y0, dx, dy, sigma0, dsigma;
-  int first, n;
-  std::int32_t px, py, pdx, pdy;
-  float fs0, fds;
-  int last_skip, lowest_of_skip;
+// One ray's search (6.3.1): the samples of Fig. 6-9 in each reference between λ = hi and the
+// stop, set up before the walks. Lane i is the ray's reference i; one array per quantity, so
+// that four set-ups are computed and stored as vectors.
+struct RaySearch {
+  // Pixel position and σ of the segment's sample 0 (at hi) and their change per sample.
+  double x0[4], y0[4], dx[4], dy[4], sigma0[4], dsigma[4];
+  // The walk: samples first ... first + n lie inside the map; from there, 16.16 fixed-point
+  // positions and steps and the ray's disparity in single precision.
+  std::int32_t first[4], n[4], px[4], py[4], pdx[4], pdy[4];
+  float fs0[4], fds[4];
+  bool walkable[4];
+  // The ray's range in λ, 1/κ, the stop the walks are set up for, and whether to set up four
+  // references at once.
+  double lo, hi, inv_kappa, set_up_for;
+  bool vector;
 };
 
-// False when no sample of [lo, hi] is visible inside the map.
-bool SetUpWalk(const FieldRayReference& ref, double lo, double hi, Walk* walk) {
+// Sets up lane i; false when no sample of [lo, hi] is visible inside the map.
+bool SetUpWalk(const FieldRayReference& ref, double lo, double hi, int i, RaySearch* search) {
   if (!ClipVisible(ref, &lo, &hi)) return false;
   // Divisions are the costly part of the set-up: one reciprocal per endpoint and per axis.
   const double inv_hi = 1 / ref.Depth(hi), inv_lo = 1 / ref.Depth(lo);
@@ -78,9 +95,6 @@ bool SetUpWalk(const FieldRayReference& ref, double lo, double hi, Walk* walk) {
   const double dx = (x1 - x0) * inv_steps, dy = (y1 - y0) * inv_steps,
                dsigma = (sigma1 - sigma0) * inv_steps;
   const ImageF& map = ref.view->disparity;
-  // A margin on both sides, above the rounding of the fixed-point steps below, keeps every
-  // sample inside.
-  constexpr double kInside = 1e-2;
   const double width_in = map.width() - kInside, height_in = map.height() - kInside;
   auto inside = [&](double x, double y) {
     return x >= kInside && x < width_in && y >= kInside && y < height_in;
@@ -103,46 +117,44 @@ bool SetUpWalk(const FieldRayReference& ref, double lo, double hi, Walk* walk) {
     clip(y0, dy, height_in);
   }
   const int first = int(std::ceil(k_first)), last = int(std::floor(k_last));
-  walk->ref = &ref;
-  walk->x0 = x0;
-  walk->y0 = y0;
-  walk->dx = dx;
-  walk->dy = dy;
-  walk->sigma0 = sigma0;
-  walk->dsigma = dsigma;
-  walk->first = first;
-  walk->n = last - first;
+  search->x0[i] = x0;
+  search->y0[i] = y0;
+  search->dx[i] = dx;
+  search->dy[i] = dy;
+  search->sigma0[i] = sigma0;
+  search->dsigma[i] = dsigma;
+  search->first[i] = first;
+  search->n[i] = last - first;
   // Positions in 16.16 fixed point from the first sample inside the map: one add and one shift
   // per axis and step (the error after n steps, n · 2^-17 px, stays inside the margin).
-  constexpr double kOne = 65536;
-  walk->px = std::int32_t((x0 + first * dx) * kOne);
-  walk->py = std::int32_t((y0 + first * dy) * kOne);
-  walk->pdx = RoundHalfAway(dx * kOne);
-  walk->pdy = RoundHalfAway(dy * kOne);
-  walk->fs0 = float(sigma0 + first * dsigma);
-  walk->fds = float(dsigma);
-  // Skips are tried from samples k <= last_skip (none without a bound).
-  walk->last_skip = ref.view->disparity_bound.empty() ? -1 : walk->n - kSkip;
-  // The ray's disparity is monotonic in k: its smallest over samples k + 1 ... k + kSkip is at
-  // one end.
-  walk->lowest_of_skip = walk->fds >= 0 ? 1 : kSkip;
+  search->px[i] = std::int32_t((x0 + first * dx) * kFixedOne);
+  search->py[i] = std::int32_t((y0 + first * dy) * kFixedOne);
+  search->pdx[i] = RoundHalfAway(dx * kFixedOne);
+  search->pdy[i] = RoundHalfAway(dy * kFixedOne);
+  search->fs0[i] = float(sigma0 + first * dsigma);
+  search->fds[i] = float(dsigma);
   return true;
 }
 
-// Fig. 6-9 along a set-up walk: its first zero crossing of F.
-bool WalkReference(const Walk& walk, double kappa, double threshold_px, Crossing* out) {
-  const FieldRayReference& ref = *walk.ref;
+// Fig. 6-9 along the set-up walk of lane i: its first zero crossing of F.
+bool WalkReference(const FieldRayReference& ref, const RaySearch& walk, int i, double kappa,
+                   double threshold_px, Crossing* out) {
   const ImageF& map = ref.view->disparity;
   const float* data = map.row(0);
   const std::ptrdiff_t stride = map.row_stride();
-  std::int32_t px = walk.px, py = walk.py;
-  const std::int32_t pdx = walk.pdx, pdy = walk.pdy;
+  std::int32_t px = walk.px[i], py = walk.py[i];
+  const std::int32_t pdx = walk.pdx[i], pdy = walk.pdy[i];
   auto sample = [&] { return data[std::ptrdiff_t(py >> 16) * stride + (px >> 16)]; };
-  const float fs0 = walk.fs0, fds = walk.fds;
+  const float fs0 = walk.fs0[i], fds = walk.fds[i];
   auto ray_disparity = [&](int k) { return fs0 + float(k) * fds; };
   const float threshold = float(threshold_px);
   const TileMaxMap& bound = ref.view->disparity_bound;
-  const int n = walk.n, last_skip = walk.last_skip, lowest_of_skip = walk.lowest_of_skip;
+  const int n = walk.n[i];
+  // Skips are tried from samples k <= last_skip (none without a bound).
+  const int last_skip = bound.empty() ? -1 : n - kSkip;
+  // The ray's disparity is monotonic in k: its smallest over samples k + 1 ... k + kSkip is at
+  // one end.
+  const int lowest_of_skip = fds >= 0 ? 1 : kSkip;
   // Non-finite disparities (no value) need no test of their own: NaN compares false and ±inf
   // fails the threshold test, so no crossing is ever computed next to one.
   float f_previous = 1, d_previous = 0;
@@ -152,11 +164,10 @@ bool WalkReference(const Walk& walk, double kappa, double threshold_px, Crossing
     const float f = d - ray_disparity(k);
     if (f >= 0 && f_previous < 0 && std::abs(d - d_previous) <= threshold) {
       const double alpha = double(f_previous) / (double(f_previous) - f);
-      const double at = walk.first + k - 1 + alpha;
-      const double s = (walk.sigma0 + at * walk.dsigma) / ref.disparity_scale;
-      out->disparity_px = kappa * ref.LambdaFromInverseDepth(s);
-      out->x = walk.x0 + at * walk.dx;
-      out->y = walk.y0 + at * walk.dy;
+      const double at = walk.first[i] + k - 1 + alpha;
+      out->disparity_px = kappa * ref.LambdaFromDisparity(walk.sigma0[i] + at * walk.dsigma[i]);
+      out->x = walk.x0[i] + at * walk.dx[i];
+      out->y = walk.y0[i] + at * walk.dy[i];
       return true;
     }
     f_previous = f;
@@ -177,30 +188,115 @@ bool WalkReference(const Walk& walk, double kappa, double threshold_px, Crossing
 // The best crossing's disparity before any is found: below every crossing's.
 constexpr double kNoCrossing = -1;
 
-// One ray's search (6.3.1): the set-ups of its references' walks and the range they span.
-struct RaySearch {
-  double lo, hi, inv_kappa;
-  Walk walks[4];
-  bool walkable[4];
-};
+#if defined(__AVX2__)
 
-// Sets up the walks of references [from, to) for the best crossing so far.
-void SetUpWalks(const FieldRay& ray, const DisparitySearchOptions& options, double best, int from,
-                int to, RaySearch* search) {
-  // Only crossings in front of the coincidence band of the best so far can matter.
-  const double stop = std::max(search->lo, (best - options.coincidence_px) * search->inv_kappa);
-  for (int j = from; j < to; ++j)
-    search->walkable[j] =
-        stop < search->hi && SetUpWalk(ray.refs[j], stop, search->hi, &search->walks[j]);
+// SetUpWalk for the four references of a ray at once: lane by lane the same operations, so the
+// same samples bit for bit. Lanes whose segment needs clipping (to the view's front or to the
+// map) are left to SetUpWalk.
+void SetUpFourWalks(const FieldRay& ray, double lo, double hi, RaySearch* search) {
+  const FieldRayReference* refs = ray.refs;
+  auto lanes = [&](double FieldRayReference::*member) {
+    return _mm256_setr_pd(refs[0].*member, refs[1].*member, refs[2].*member, refs[3].*member);
+  };
+  const __m256d ax = lanes(&FieldRayReference::ax), ay = lanes(&FieldRayReference::ay);
+  const __m256d az = lanes(&FieldRayReference::az), bx = lanes(&FieldRayReference::bx);
+  const __m256d by = lanes(&FieldRayReference::by), bz = lanes(&FieldRayReference::bz);
+  const __m256d scale = lanes(&FieldRayReference::disparity_scale);
+  const __m256d vlo = _mm256_set1_pd(lo), vhi = _mm256_set1_pd(hi), one = _mm256_set1_pd(1);
+  const __m256d depth_hi = _mm256_add_pd(_mm256_mul_pd(az, vhi), bz);
+  const __m256d depth_lo = _mm256_add_pd(_mm256_mul_pd(az, vlo), bz);
+  const __m256d inv_hi = _mm256_div_pd(one, depth_hi), inv_lo = _mm256_div_pd(one, depth_lo);
+  auto project = [](__m256d a, __m256d b, __m256d lambda, __m256d inv_depth) {
+    return _mm256_mul_pd(_mm256_add_pd(_mm256_mul_pd(a, lambda), b), inv_depth);
+  };
+  const __m256d x0 = project(ax, bx, vhi, inv_hi), y0 = project(ay, by, vhi, inv_hi);
+  const __m256d x1 = project(ax, bx, vlo, inv_lo), y1 = project(ay, by, vlo, inv_lo);
+  const __m256d sigma0 = _mm256_mul_pd(_mm256_mul_pd(scale, vhi), inv_hi);
+  const __m256d sigma1 = _mm256_mul_pd(_mm256_mul_pd(scale, vlo), inv_lo);
+  const __m256d abs_mask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
+  const __m256d length = _mm256_max_pd(_mm256_and_pd(_mm256_sub_pd(x1, x0), abs_mask),
+                                       _mm256_and_pd(_mm256_sub_pd(y1, y0), abs_mask));
+  const __m256d steps =
+      _mm256_max_pd(one, _mm256_round_pd(length, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC));
+  const __m256d inv_steps = _mm256_div_pd(one, steps);
+  const __m256d dx = _mm256_mul_pd(_mm256_sub_pd(x1, x0), inv_steps);
+  const __m256d dy = _mm256_mul_pd(_mm256_sub_pd(y1, y0), inv_steps);
+  const __m256d dsigma = _mm256_mul_pd(_mm256_sub_pd(sigma1, sigma0), inv_steps);
+  // Every view's map has the field's image size (CameraField checks it).
+  const ImageF& map = refs[0].view->disparity;
+  const __m256d margin = _mm256_set1_pd(kInside);
+  const __m256d width_in = _mm256_set1_pd(map.width() - kInside);
+  const __m256d height_in = _mm256_set1_pd(map.height() - kInside);
+  auto inside = [&](__m256d x, __m256d y) {
+    return _mm256_and_pd(
+        _mm256_and_pd(_mm256_cmp_pd(x, margin, _CMP_GE_OQ), _mm256_cmp_pd(x, width_in, _CMP_LT_OQ)),
+        _mm256_and_pd(_mm256_cmp_pd(y, margin, _CMP_GE_OQ),
+                      _mm256_cmp_pd(y, height_in, _CMP_LT_OQ)));
+  };
+  // Both ends in front of the view and inside the map: no clipping, first = 0, n = steps.
+  const __m256d min_depth = _mm256_set1_pd(kMinDepth);
+  const int plain = _mm256_movemask_pd(
+      _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(depth_lo, min_depth, _CMP_GT_OQ),
+                                  _mm256_cmp_pd(depth_hi, min_depth, _CMP_GT_OQ)),
+                    _mm256_and_pd(inside(x0, y0), inside(x1, y1))));
+  _mm256_storeu_pd(search->x0, x0);
+  _mm256_storeu_pd(search->y0, y0);
+  _mm256_storeu_pd(search->dx, dx);
+  _mm256_storeu_pd(search->dy, dy);
+  _mm256_storeu_pd(search->sigma0, sigma0);
+  _mm256_storeu_pd(search->dsigma, dsigma);
+  auto store = [](std::int32_t* to, __m128i values) {
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(to), values);
+  };
+  const __m256d fixed_one = _mm256_set1_pd(kFixedOne);
+  // RoundHalfAway, lane by lane.
+  auto round_half_away = [&](__m256d v) {
+    const __m256d whole = _mm256_round_pd(v, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
+    const __m256d fraction = _mm256_sub_pd(v, whole);
+    const __m256d up = _mm256_and_pd(_mm256_cmp_pd(fraction, _mm256_set1_pd(0.5), _CMP_GE_OQ), one);
+    const __m256d down =
+        _mm256_and_pd(_mm256_cmp_pd(fraction, _mm256_set1_pd(-0.5), _CMP_LE_OQ), one);
+    return _mm256_cvttpd_epi32(_mm256_sub_pd(_mm256_add_pd(whole, up), down));
+  };
+  store(search->first, _mm_setzero_si128());
+  store(search->n, _mm256_cvttpd_epi32(steps));
+  store(search->px, _mm256_cvttpd_epi32(_mm256_mul_pd(x0, fixed_one)));
+  store(search->py, _mm256_cvttpd_epi32(_mm256_mul_pd(y0, fixed_one)));
+  store(search->pdx, round_half_away(_mm256_mul_pd(dx, fixed_one)));
+  store(search->pdy, round_half_away(_mm256_mul_pd(dy, fixed_one)));
+  _mm_storeu_ps(search->fs0, _mm256_cvtpd_ps(sigma0));
+  _mm_storeu_ps(search->fds, _mm256_cvtpd_ps(dsigma));
+  for (int i = 0; i < 4; ++i)
+    search->walkable[i] = (plain >> i & 1) || SetUpWalk(refs[i], lo, hi, i, search);
 }
 
-// The set-up of the first reference, which no crossing found so far limits.
-void StartSearch(const FieldRay& ray, const DisparityRange& range,
-                 const DisparitySearchOptions& options, RaySearch* search) {
+#endif
+
+// Sets up references [from, count) for the part of the range in front of `stop`: four at once
+// in vectors where the CPU has AVX2 and the search asks for it (lanes before `from` are then
+// set up too; their walks are done).
+void SetUpWalks(const FieldRay& ray, double stop, int from, RaySearch* search) {
+  if (!(stop < search->hi)) {
+    std::fill(search->walkable + from, search->walkable + 4, false);
+    return;
+  }
+#if defined(__AVX2__)
+  if (search->vector && ray.count == 4) return SetUpFourWalks(ray, stop, search->hi, search);
+#endif
+  for (int i = from; i < ray.count; ++i)
+    search->walkable[i] = SetUpWalk(ray.refs[i], stop, search->hi, i, search);
+}
+
+// Every reference set up for the whole range: the first one's walk needs no more, and the
+// others' set-ups stand as long as no crossing moves their stop (DisparitySearchRow issues this
+// for the next ray before this ray's walks).
+void StartSearch(const FieldRay& ray, const DisparityRange& range, bool vector, RaySearch* search) {
+  search->vector = vector;
   search->inv_kappa = 1 / ray.kappa;
   search->lo = range.min_px * search->inv_kappa;
   search->hi = std::min(range.max_px * search->inv_kappa, ray.lambda_max);
-  SetUpWalks(ray, options, kNoCrossing, 0, std::min(ray.count, 1), search);
+  search->set_up_for = search->lo;
+  SetUpWalks(ray, search->lo, 0, search);
 }
 
 // The walks, in order, after StartSearch; the colour as DisparitySearchRay writes it.
@@ -210,20 +306,16 @@ bool FinishSearch(const FieldRay& ray, const DisparityRange& range,
   Crossing found[4];
   bool has[4] = {false, false, false, false};
   double best = kNoCrossing;
-  // Each reference is searched only in front of the best crossing so far. The first was set up
-  // alone (its crossing usually sets the others' stop); the rest are set up together, so that
-  // their divisions overlap instead of each waiting for the walk before it, and again only when
-  // a crossing moves the best one.
-  int set_up = std::min(ray.count, 1);  // walks i < set_up hold the set-up for best == set_for
-  double set_for = best;
   for (int i = 0; i < ray.count; ++i) {
-    if (i == set_up || best != set_for) {
-      set_up = ray.count;
-      set_for = best;
-      SetUpWalks(ray, options, best, i, set_up, search);
+    // Each reference is searched only in front of the coincidence band of the best crossing so
+    // far; the references not yet walked are set up again, together, when a crossing moves it.
+    const double stop = std::max(search->lo, (best - options.coincidence_px) * search->inv_kappa);
+    if (stop != search->set_up_for) {
+      search->set_up_for = stop;
+      SetUpWalks(ray, stop, i, search);
     }
     if (!search->walkable[i]) continue;
-    has[i] = WalkReference(search->walks[i], ray.kappa, threshold_px, &found[i]);
+    has[i] = WalkReference(ray.refs[i], *search, i, ray.kappa, threshold_px, &found[i]);
     if (has[i]) best = std::max(best, found[i].disparity_px);
   }
   if (best < 0) return false;
@@ -246,7 +338,7 @@ bool FinishSearch(const FieldRay& ray, const DisparityRange& range,
 bool DisparitySearchRay(const FieldRay& ray, const DisparityRange& range,
                         const DisparitySearchOptions& options, float* rgb) {
   RaySearch search;
-  StartSearch(ray, range, options, &search);
+  StartSearch(ray, range, false, &search);
   return FinishSearch(ray, range, options, &search, rgb);
 }
 
@@ -256,14 +348,14 @@ void DisparitySearchRow(const FieldRay* rays, int count, const DisparityRange& r
     for (; x < count && !rays[x].in_field; ++x) found[x] = 0;
     return x;
   };
-  // Two searches in flight: the next ray's first set-up comes before this ray's walks, whose
-  // exits (branches on loaded data) would otherwise hold it back.
+  // Two searches in flight: the next ray's set-ups come before this ray's walks, whose exits
+  // (branches on loaded data) would otherwise hold them back.
   RaySearch searches[2];
   int x = next_in_field(0);
-  if (x < count) StartSearch(rays[x], range, options, &searches[0]);
+  if (x < count) StartSearch(rays[x], range, true, &searches[0]);
   for (int slot = 0; x < count; slot ^= 1) {
     const int next = next_in_field(x + 1);
-    if (next < count) StartSearch(rays[next], range, options, &searches[slot ^ 1]);
+    if (next < count) StartSearch(rays[next], range, true, &searches[slot ^ 1]);
     found[x] = FinishSearch(rays[x], range, options, &searches[slot], rgb + 3 * x);
     x = next;
   }

@@ -59,40 +59,46 @@ TEST(DisparitySearch, SkippingByTheTileBoundChangesNoRay) {
   EXPECT_GT(found, compared / 2);
 }
 
-// The row search pipelines its rays only: it must find per ray what DisparitySearchRay finds,
-// with rays outside the field among them.
+// The row search pipelines its rays and sets up four references at once in vectors: it must
+// find per ray, bit for bit, what DisparitySearchRay finds, with rays outside the field among
+// them and references clipped to the map and to the view's front, for cameras in front of, on
+// and behind the surface.
 TEST(DisparitySearch, RowFindsWhatEachRayFinds) {
   const CameraField field = LayersField();
   const DisparityRange range = ResolveDisparityRange(field, FieldRenderOptions());
   const DisparitySearchOptions options;
-  PinholeCamera camera = field.Rayset().IdealCamera(0.6, 1.3);
-  camera = PinholeCamera(camera.intrinsics(),
-                         LookAt(camera.center() + Vec3(0.1, -0.05, -1),
-                                camera.center() + Vec3(0.3, 0.2, 4), -Vec3::UnitY()));
-  const FieldRayBuilder builder(field, camera);
-  const int w = builder.width();
-  std::vector<FieldRay> rays(w);
-  std::vector<float> row_rgb(3 * std::size_t(w), -1);
-  std::vector<std::uint8_t> found(w);
-  int outside = 0, hits = 0;
-  for (int y = 0; y < builder.height(); ++y) {
-    builder.Row(y, rays.data());
-    DisparitySearchRow(rays.data(), w, range, options, row_rgb.data(), found.data());
-    for (int x = 0; x < w; ++x) {
-      if (!rays[x].in_field) {
-        ASSERT_EQ(found[x], 0);
-        ++outside;
-        continue;
+  int outside = 0, hits = 0, rays_in_field = 0;
+  for (const double depth : {-1.0, 0.0, 0.7}) {
+    PinholeCamera camera = field.Rayset().IdealCamera(0.6, 1.3);
+    camera = PinholeCamera(camera.intrinsics(),
+                           LookAt(camera.center() + Vec3(0.1, -0.05, depth),
+                                  camera.center() + Vec3(0.3, 0.2, 4), -Vec3::UnitY()));
+    const FieldRayBuilder builder(field, camera);
+    const int w = builder.width();
+    std::vector<FieldRay> rays(w);
+    std::vector<float> row_rgb(3 * std::size_t(w), -1);
+    std::vector<std::uint8_t> found(w);
+    for (int y = 0; y < builder.height(); ++y) {
+      builder.Row(y, rays.data());
+      DisparitySearchRow(rays.data(), w, range, options, row_rgb.data(), found.data());
+      for (int x = 0; x < w; ++x) {
+        if (!rays[x].in_field) {
+          ASSERT_EQ(found[x], 0);
+          ++outside;
+          continue;
+        }
+        ++rays_in_field;
+        float rgb[3];
+        ASSERT_EQ(bool(found[x]), DisparitySearchRay(rays[x], range, options, rgb))
+            << x << " " << y;
+        if (!found[x]) continue;
+        for (int c = 0; c < 3; ++c) ASSERT_EQ(row_rgb[3 * std::size_t(x) + c], rgb[c]);
+        ++hits;
       }
-      float rgb[3];
-      ASSERT_EQ(bool(found[x]), DisparitySearchRay(rays[x], range, options, rgb)) << x << " " << y;
-      if (!found[x]) continue;
-      for (int c = 0; c < 3; ++c) ASSERT_EQ(row_rgb[3 * std::size_t(x) + c], rgb[c]);
-      ++hits;
     }
   }
   EXPECT_GT(outside, 0);
-  EXPECT_GT(hits, w * builder.height() / 4);
+  EXPECT_GT(hits, rays_in_field / 2);
 }
 
 }  // namespace

@@ -30,8 +30,10 @@ struct FieldRayReference {
   double Depth(double lambda) const { return az * lambda + bz; }
   // The view's inverse depth of X(λ); valid where Depth(λ) > 0.
   double InverseDepth(double lambda) const { return lambda / (az * lambda + bz); }
-  // λ of the point whose inverse depth in this view is s.
-  double LambdaFromInverseDepth(double s) const { return s * bz / (1 - s * az); }
+  // λ of the point whose disparity in this view is σ = disparity_scale · s (one division).
+  double LambdaFromDisparity(double sigma) const {
+    return sigma * bz / (disparity_scale - sigma * az);
+  }
 };
 
 struct FieldRay {
