@@ -310,10 +310,11 @@ void OccmRenderer::WarpColumns(const IntermediateGeometry& g, const DepthCode* d
           step[ch] = sign * delta;
           value[ch] = own_value[ch] + 0.5f + delta * distance;
         }
-        // Of two samples on one pixel, the front one's colour (the later, as the order is
-        // occlusion-compatible, or with the depth test the nearer) and the larger coverage: both
-        // sides of one line share one coverage, so their union is not larger, and blending the
-        // back one's colour in at the silhouettes measured worse.
+        // Of two samples on one pixel the larger coverage is kept: both sides of one line share
+        // one coverage, so their union is not larger. The colour is the front one's (the later,
+        // as the order is occlusion-compatible, or with the depth test the nearer), laid "over"
+        // the earlier one's within the column (a nearer edge before a farther surface); blending
+        // the reverse column's colour in behind measured worse at the silhouettes.
         if (own_value[3] == 255 && to.value[3] == 255) {
           // A fully covered span, as most are: the colour alone.
           for (int y = y_begin; y < y_end; ++y) {
@@ -331,7 +332,20 @@ void OccmRenderer::WarpColumns(const IntermediateGeometry& g, const DepthCode* d
         for (int y = y_begin; y < y_end; ++y) {
           const std::uint32_t alpha = std::uint32_t(value[3]);
           const std::uint32_t held = column[y] >> 24;
-          if (alpha != 0 && (!depth_test || depth[y] > z)) {
+          if (alpha != 0 && !depth_test && held != 0) {
+            const float front = float(alpha) * (1 / 255.f);
+            const float back = (1 - front) * float(held) * (1 / 255.f);
+            const std::uint32_t behind = column[y];
+            std::uint32_t over = std::max(alpha, held) << 24;
+            for (int ch = 0; ch < 3; ++ch) {
+              // value[] carries the rounding's ½.
+              const float c =
+                  front * (value[ch] - 0.5f) + back * float((behind >> (8 * ch)) & 0xff);
+              over |= std::uint32_t(c / (front + back) + 0.5f) << (8 * ch);
+            }
+            column[y] = over;
+            depth[y] = z;
+          } else if (alpha != 0 && (!depth_test || depth[y] > z)) {
             column[y] = std::uint32_t(value[0]) | (std::uint32_t(value[1]) << 8) |
                         (std::uint32_t(value[2]) << 16) | (std::max(alpha, held) << 24);
             depth[y] = z;
