@@ -64,7 +64,8 @@ struct OccmView {
 //     mask's edge, coverage ½, falls inside the cell where its coverage puts it); then the
 //     same lines' reverse column, (−r, α + π), which sees the far side, is warped behind it
 //     (a depth test): a viewer above or below a row sees that side past the near side's top or
-//     bottom (of two samples on one pixel the more covering wins);
+//     bottom (of two samples on one pixel the larger coverage is kept, with the front one's
+//     colour);
 //  3. post-warping: the rotation from the intermediate camera to the wanted one is a projective
 //     map of the image plane, applied by inverse mapping, scanline by scanline.
 // Columns and scanlines run in parallel (core/parallel.h). The renderer keeps its buffers
