@@ -57,6 +57,9 @@ constexpr double kFixedOne = 65536;
 // every sample inside.
 constexpr double kInside = 1e-2;
 
+// The best crossing's disparity before any is found: below every crossing's.
+constexpr double kNoCrossing = -1;
+
 struct Crossing {
   double disparity_px;  // D of the crossing point
   double x, y;          // where it lies in the view
@@ -77,6 +80,10 @@ struct RaySearch {
   // references at once.
   double lo, hi, inv_kappa, set_up_for;
   bool vector;
+  // The walks' crossings so far and the nearest of them.
+  Crossing found[4];
+  bool has[4];
+  double best;
 };
 
 // Sets up lane i; false when no sample of [lo, hi] is visible inside the map.
@@ -185,9 +192,6 @@ bool WalkReference(const FieldRayReference& ref, const RaySearch& walk, int i, d
   return false;
 }
 
-// The best crossing's disparity before any is found: below every crossing's.
-constexpr double kNoCrossing = -1;
-
 #if defined(__AVX2__)
 
 // SetUpWalk for the four references of a ray at once: lane by lane the same operations, so the
@@ -288,43 +292,45 @@ void SetUpWalks(const FieldRay& ray, double stop, int from, RaySearch* search) {
 }
 
 // Every reference set up for the whole range: the first one's walk needs no more, and the
-// others' set-ups stand as long as no crossing moves their stop (DisparitySearchRow issues this
-// for the next ray before this ray's walks).
+// others' set-ups stand as long as no crossing moves their stop.
 void StartSearch(const FieldRay& ray, const DisparityRange& range, bool vector, RaySearch* search) {
   search->vector = vector;
   search->inv_kappa = 1 / ray.kappa;
   search->lo = range.min_px * search->inv_kappa;
   search->hi = std::min(range.max_px * search->inv_kappa, ray.lambda_max);
   search->set_up_for = search->lo;
+  search->best = kNoCrossing;
+  std::fill(search->has, search->has + 4, false);
   SetUpWalks(ray, search->lo, 0, search);
 }
 
-// The walks, in order, after StartSearch; the colour as DisparitySearchRay writes it.
-bool FinishSearch(const FieldRay& ray, const DisparityRange& range,
-                  const DisparitySearchOptions& options, RaySearch* search, float* rgb) {
-  const double threshold_px = options.threshold * range.max_px;
-  Crossing found[4];
-  bool has[4] = {false, false, false, false};
-  double best = kNoCrossing;
-  for (int i = 0; i < ray.count; ++i) {
-    // Each reference is searched only in front of the coincidence band of the best crossing so
-    // far; the references not yet walked are set up again, together, when a crossing moves it.
-    const double stop = std::max(search->lo, (best - options.coincidence_px) * search->inv_kappa);
-    if (stop != search->set_up_for) {
-      search->set_up_for = stop;
-      SetUpWalks(ray, stop, i, search);
-    }
-    if (!search->walkable[i]) continue;
-    has[i] = WalkReference(ray.refs[i], *search, i, ray.kappa, threshold_px, &found[i]);
-    if (has[i]) best = std::max(best, found[i].disparity_px);
+// Reference i's walk, after those before it: each reference is searched only in front of the
+// coincidence band of the best crossing so far, and the references not yet walked are set up
+// again, together, when a crossing moves it.
+void SearchReference(const FieldRay& ray, const DisparitySearchOptions& options,
+                     double threshold_px, int i, RaySearch* search) {
+  const double stop =
+      std::max(search->lo, (search->best - options.coincidence_px) * search->inv_kappa);
+  if (stop != search->set_up_for) {
+    search->set_up_for = stop;
+    SetUpWalks(ray, stop, i, search);
   }
-  if (best < 0) return false;
+  search->has[i] = search->walkable[i] && WalkReference(ray.refs[i], *search, i, ray.kappa,
+                                                        threshold_px, &search->found[i]);
+  if (search->has[i]) search->best = std::max(search->best, search->found[i].disparity_px);
+}
+
+// After every reference's walk: the colour as DisparitySearchRay writes it.
+bool Blend(const FieldRay& ray, const DisparitySearchOptions& options, const RaySearch& search,
+           float* rgb) {
+  if (search.best < 0) return false;
   float sum[3] = {0, 0, 0};
   double total = 0;
   for (int i = 0; i < ray.count; ++i) {
-    if (!has[i] || found[i].disparity_px < best - options.coincidence_px) continue;
+    if (!search.has[i] || search.found[i].disparity_px < search.best - options.coincidence_px)
+      continue;
     float color[3];
-    ray.refs[i].view->color.SampleBilinear(found[i].x, found[i].y, color);
+    ray.refs[i].view->color.SampleBilinear(search.found[i].x, search.found[i].y, color);
     const double weight = ray.refs[i].weight + 1e-6;
     for (int c = 0; c < 3; ++c) sum[c] += float(weight * color[c]);
     total += weight;
@@ -339,7 +345,9 @@ bool DisparitySearchRay(const FieldRay& ray, const DisparityRange& range,
                         const DisparitySearchOptions& options, float* rgb) {
   RaySearch search;
   StartSearch(ray, range, false, &search);
-  return FinishSearch(ray, range, options, &search, rgb);
+  const double threshold_px = options.threshold * range.max_px;
+  for (int i = 0; i < ray.count; ++i) SearchReference(ray, options, threshold_px, i, &search);
+  return Blend(ray, options, search, rgb);
 }
 
 void DisparitySearchRow(const FieldRay* rays, int count, const DisparityRange& range,
@@ -348,16 +356,25 @@ void DisparitySearchRow(const FieldRay* rays, int count, const DisparityRange& r
     for (; x < count && !rays[x].in_field; ++x) found[x] = 0;
     return x;
   };
-  // Two searches in flight: the next ray's set-ups come before this ray's walks, whose exits
-  // (branches on loaded data) would otherwise hold them back.
+  const double threshold_px = options.threshold * range.max_px;
+  // Two rays in lockstep, reference by reference: each ray's walks and set-ups wait on each
+  // other (a walk's crossing sets the next set-up's stop, a set-up starts the next walk), the
+  // other ray's fill the wait.
   RaySearch searches[2];
-  int x = next_in_field(0);
-  if (x < count) StartSearch(rays[x], range, true, &searches[0]);
-  for (int slot = 0; x < count; slot ^= 1) {
-    const int next = next_in_field(x + 1);
-    if (next < count) StartSearch(rays[next], range, true, &searches[slot ^ 1]);
-    found[x] = FinishSearch(rays[x], range, options, &searches[slot], rgb + 3 * x);
-    x = next;
+  for (int a = next_in_field(0); a < count;) {
+    const int b = next_in_field(a + 1);
+    const bool pair = b < count;
+    StartSearch(rays[a], range, true, &searches[0]);
+    if (pair) StartSearch(rays[b], range, true, &searches[1]);
+    for (int i = 0; i < 4; ++i) {
+      if (i < rays[a].count) SearchReference(rays[a], options, threshold_px, i, &searches[0]);
+      if (pair && i < rays[b].count)
+        SearchReference(rays[b], options, threshold_px, i, &searches[1]);
+    }
+    found[a] = Blend(rays[a], options, searches[0], rgb + 3 * a);
+    if (!pair) break;
+    found[b] = Blend(rays[b], options, searches[1], rgb + 3 * b);
+    a = next_in_field(b + 1);
   }
 }
 

@@ -37,8 +37,8 @@ bool DisparitySearchRay(const FieldRay& ray, const DisparityRange& range,
 
 // DisparitySearchRay for `count` rays of a row: found[x] says whether it wrote rgb[3x ... 3x+2]
 // (0 for rays outside the field). The same results, bit for bit, faster than a call per ray:
-// the next ray's set-ups overlap this ray's walks, and four references are set up at once in
-// vectors where the CPU has AVX2.
+// two rays are searched in lockstep, so that one's walks overlap the other's set-ups, and four
+// references are set up at once in vectors where the CPU has AVX2.
 void DisparitySearchRow(const FieldRay* rays, int count, const DisparityRange& range,
                         const DisparitySearchOptions& options, float* rgb, std::uint8_t* found);
 
