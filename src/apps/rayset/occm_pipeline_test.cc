@@ -135,14 +135,14 @@ struct MeshTarget {
 };
 
 // The targets against direct ray tracing (CompareOccmViewWithRayTracing: 3 x 3 rays a
-// pixel) for a far telephoto, a middle and a close wide-angle view, at an OCCM resolution
-// matching the 200-pixel views (the object spans about 180 of them).
+// pixel) for a far telephoto, a middle and a close wide-angle view of an OCCM built with the
+// defaults of `rayset occm build` (336 samples along the larger side, the thesis's Buddha rows,
+// which it rendered into 320-pixel views); the object spans about 180 of the 200 pixels.
 void ExpectMeshMatchesRayTracing(const std::string& path, char up, const MeshTarget& target) {
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is not installed";
   const scene::SceneSetup setup = scene::LoadScene(path, up);
   const int object = FindOccmObject(setup.scene, "");
-  OccmBuildOptions options;
-  options.sampling.resolution = 200;
+  const OccmBuildOptions options;
   const raysets::OccmRayset rayset = OccmRaysetForObject(setup.scene, object, options);
   const raysets::Occm occm = BuildOccmFromScene(setup.scene, rayset, options);
   render::OccmRenderer renderer(occm);
@@ -167,13 +167,12 @@ TEST(OccmPipelineTest, BunnyViewsMatchRayTracing) {
                               {30, 0.98});
 }
 
-// A mesh the renderer was not tuned on. With the silhouette samples' coverages it reaches the
-// issue's IoU target; the close wide-angle view stays just under 30 dB (docs/occm.md: 29.9 dB,
-// the near parts magnified beyond the OCCM's sampling), so the PSNR bound holds what it reaches.
-TEST(OccmPipelineTest, ParasaurolophusViewsNearRayTracing) {
+// A mesh the renderer was not tuned on (docs/occm.md: at resolution 200, about one sample a
+// pixel, its close wide-angle view is 29.9 dB; the other targets hold there too).
+TEST(OccmPipelineTest, ParasaurolophusViewsMatchRayTracing) {
   ExpectMeshMatchesRayTracing(
       "/usr/share/doc/opencv-doc/examples/surface_matching/data/parasaurolophus_6700.ply", 'x',
-      {29.5, 0.98});
+      {30, 0.98});
 }
 
 TEST(OccmPipelineTest, OrbitStaysOutsideTheCylinderWithinItsHeight) {
