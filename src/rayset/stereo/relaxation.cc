@@ -11,7 +11,7 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 
 struct RowWorkspace {
   ReliabilityDp dp;
-  std::vector<float> right_costs, left_rel, right_rel;
+  std::vector<float> left_rel, right_rel;
   std::vector<DisparityIndex> left_path, right_path;
   std::vector<int> new_matches;  // left pixels
 };
@@ -20,13 +20,19 @@ struct RowWorkspace {
 BinocularRelaxation::BinocularRelaxation(CostVolume disparity_space, float occlusion_cost,
                                          int reliability_tolerance)
     : space_(std::move(disparity_space)),
+      right_space_(space_.width(), space_.height(), space_.min_disparity(),
+                   space_.num_disparities()),
       occlusion_cost_(occlusion_cost),
       tolerance_(reliability_tolerance),
       left_(space_.width(), space_.height(), 1, kNoDisparity),
       right_(space_.width(), space_.height(), 1, kNoDisparity),
       left_reliability_(space_.width(), space_.height(), 1, kInf),
       right_reliability_(space_.width(), space_.height(), 1, kInf),
-      row_changed_(space_.height(), 1) {}
+      row_changed_(space_.height(), 1) {
+  ParallelFor(0, space_.height(), [&](std::int64_t y) {
+    space_.SkewedRow(int(y), occlusion_cost_, right_space_.row(int(y)));
+  });
+}
 
 std::int64_t BinocularRelaxation::Iterate(float discontinuity_cost, float reliability_threshold) {
   if (discontinuity_cost != last_discontinuity_cost_ || reliability_threshold != last_threshold_)
@@ -61,20 +67,19 @@ int BinocularRelaxation::IterateRow(int y, float discontinuity_cost, float relia
   const int width = space_.width(), num_d = space_.num_disparities();
   const int d_min = space_.min_disparity();
   float* row = space_.row(y);
+  float* right_row = right_space_.row(y);
   DisparityIndex* left = left_.row(y);
   DisparityIndex* right = right_.row(y);
 
-  // Step 1: suggestions in the left view, then in the right view, which reads the same
-  // disparity space skewed: right pixel q at index k is left pixel q + d_k.
+  // Step 1: suggestions in the left view, then in the right view, whose pixel q at index k is
+  // left pixel q + d_k.
   ws.left_path.resize(width);
   ws.right_path.resize(width);
   ws.left_rel.resize(width);
   ws.right_rel.resize(width);
   ws.dp.Solve(row, width, num_d, discontinuity_cost, left, ws.left_path.data(), ws.left_rel.data(),
               tolerance_);
-  ws.right_costs.resize(space_.row_size());
-  space_.SkewedRow(y, occlusion_cost_, ws.right_costs.data());
-  ws.dp.Solve(ws.right_costs.data(), width, num_d, discontinuity_cost, right, ws.right_path.data(),
+  ws.dp.Solve(right_row, width, num_d, discontinuity_cost, right, ws.right_path.data(),
               ws.right_rel.data(), tolerance_);
 
   // Step 2: strong consistency. A new left match <x, k> is confirmed when the right pixel
@@ -99,17 +104,21 @@ int BinocularRelaxation::IterateRow(int y, float discontinuity_cost, float relia
 
   // Step 3: weak consistency. Occlusion zones first, inhibition zones second, so that a cell
   // both inhibited and occluded by this iteration's matches, or inhibited before, stays +inf.
+  // Every cell <x, j> is written in both layouts; right pixel x − d_j < 0 has no cell.
+  const auto update = [&](int x, int j, bool inhibit) {
+    float& cell = row[std::size_t(x) * num_d + j];
+    cell = inhibit ? kInf : (cell < kInf ? occlusion_cost_ : kInf);
+    const int q = x - d_min - j;
+    if (q >= 0) right_row[std::size_t(q) * num_d + j] = cell;
+  };
   for (const bool inhibit : {false, true}) {
     for (const int x : ws.new_matches) {
       const int k = ws.left_path[x], q = x - d_min - k;
       const int k_begin = inhibit ? k + 1 : 0, k_end = inhibit ? num_d : k;
-      float* column = row + std::size_t(x) * num_d;  // left pixel x, all disparities
       for (int j = k_begin; j < k_end; ++j) {
-        column[j] = inhibit ? kInf : (column[j] < kInf ? occlusion_cost_ : kInf);
-        const int xr = q + d_min + j;  // right pixel q at disparity index j
-        if (xr >= width) continue;
-        float& cell = row[std::size_t(xr) * num_d + j];
-        cell = inhibit ? kInf : (cell < kInf ? occlusion_cost_ : kInf);
+        update(x, j, inhibit);         // left pixel x
+        const int xr = q + d_min + j;  // right pixel q; beyond the row its cost stays
+        if (xr < width) update(xr, j, inhibit);
       }
     }
   }

@@ -50,6 +50,10 @@ class BinocularRelaxation {
   int IterateRow(int y, float discontinuity_cost, float reliability_threshold);
 
   CostVolume space_;
+  // The same disparity space in the right view's layout (CostVolume::SkewedRow), updated
+  // together with space_: gathering the diagonals anew for every scanline of every iteration
+  // took as long as both DPs.
+  CostVolume right_space_;
   float occlusion_cost_;
   int tolerance_;
   DisparityIndexImage left_, right_;
