@@ -1,5 +1,7 @@
 #include "rayset/stereo/relaxation.h"
 
+#include <algorithm>
+#include <experimental/simd>
 #include <limits>
 
 #include "rayset/core/parallel.h"
@@ -9,12 +11,94 @@ namespace rayset::stereo {
 namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
+namespace stdx = std::experimental;
+using FloatV = stdx::native_simd<float>;
+constexpr int kLanes = int(FloatV::size());
+
 struct RowWorkspace {
   ReliabilityDp dp;
-  std::vector<float> left_rel, right_rel;
-  std::vector<DisparityIndex> left_path, right_path;
-  std::vector<int> new_matches;  // left pixels
+  std::vector<float> costs;                         // a range's updated disparity space
+  std::vector<DisparityIndex> left_ext, right_rev;  // partner matches, see PartnerMatches
+  std::vector<int> new_matches;                     // left pixels
 };
+
+// One view's matches on a scanline, laid out so that the partners of pixel p of the other view,
+// at disparity indices j = 0 .. D − 1, sit at [base + step · p + j]: left pixel q + d_min + j for
+// right pixel q (as they are, step +1), right pixel x − d_min − j for left pixel x (reversed,
+// step −1). Padded with kNoDisparity for partners beyond the row.
+struct PartnerMatches {
+  const DisparityIndex* matches;
+  int base, step;
+};
+
+PartnerMatches LayOutPartners(const DisparityIndex* matches, int width, int min_disparity,
+                              int num_d, bool reversed, std::vector<DisparityIndex>& storage) {
+  storage.assign(std::size_t(width + min_disparity + num_d), kNoDisparity);
+  if (reversed) {
+    std::reverse_copy(matches, matches + width, storage.begin());
+    return {storage.data(), width - 1 + min_disparity, -1};
+  }
+  std::copy(matches, matches + width, storage.begin());
+  return {storage.data(), min_disparity, 1};
+}
+
+// The disparity space as step 3 has updated it, for pixels [begin, end) of a scanline: where
+// cell <p, j>'s partner has a match k, the cell lies in its occlusion zone (j < k: the occlusion
+// cost, unless forbidden) or its inhibition zone (j > k: forbidden).
+void UpdatedCosts(const float* costs, int begin, int end, int num_d, PartnerMatches partners,
+                  float occlusion_cost, float* out) {
+  const FloatV occlusion(occlusion_cost), inf(kInf);
+  const FloatV lane([](int i) { return float(i); });
+  for (int p = begin; p < end; ++p) {
+    const float* c = costs + std::size_t(p) * num_d;
+    float* o = out + std::size_t(p - begin) * num_d;
+    const DisparityIndex* k = partners.matches + partners.base + partners.step * p;
+    int j = 0;
+    FloatV index = lane;  // j as floats, stepped rather than converted (a false dependency)
+    for (; j + kLanes <= num_d; j += kLanes, index += float(kLanes)) {
+      FloatV cost(c + j, stdx::element_aligned);
+      const FloatV match(k + j, stdx::element_aligned);  // −1: none
+      const auto matched = match >= 0.0f;
+      stdx::where(matched && index < match && cost < inf, cost) = occlusion;
+      stdx::where(matched && index > match, cost) = inf;
+      cost.copy_to(o + j, stdx::element_aligned);
+    }
+    for (; j < num_d; ++j) {
+      const bool matched = k[j] != kNoDisparity;
+      o[j] = matched && j > k[j]                  ? kInf
+             : matched && j < k[j] && c[j] < kInf ? occlusion_cost
+                                                  : c[j];
+    }
+  }
+}
+
+// Step 1 on one view's scanline: re-solves each range between neighbouring ground control points
+// (or the ends) that holds a changed pixel; the others keep their path and R', which the DP
+// would give again (ReliabilityDp::Solve). Clears `changed`.
+void SolveChangedRanges(RowWorkspace& ws, const float* costs, int width, int num_d,
+                        PartnerMatches partners, float occlusion_cost, float discontinuity_cost,
+                        const DisparityIndex* ground_control, int tolerance, std::uint8_t* changed,
+                        DisparityIndex* path, float* reliability) {
+  for (int a = 0;;) {
+    int b = a + 1;  // the next ground control point, or width
+    while (b < width && ground_control[b] == kNoDisparity) ++b;
+    const int end = std::min(b + 1, width);
+    if (std::find(changed + a, changed + end, 1) != changed + end) {
+      ws.costs.resize(std::size_t(end - a) * num_d);
+      UpdatedCosts(costs, a, end, num_d, partners, occlusion_cost, ws.costs.data());
+      ws.dp.Solve(ws.costs.data(), end - a, num_d, discontinuity_cost, ground_control + a, path + a,
+                  reliability + a, tolerance);
+    }
+    if (b >= width - 1) break;
+    a = b;
+  }
+  std::fill(changed, changed + width, 0);
+}
+
+// Marks pixels [begin, end) of a scanline as changed, clipped to the row.
+void MarkChanged(std::uint8_t* changed, int width, int begin, int end) {
+  std::fill(changed + std::max(begin, 0), changed + std::min(end, width), 1);
+}
 }  // namespace
 
 BinocularRelaxation::BinocularRelaxation(CostVolume disparity_space, float occlusion_cost,
@@ -29,14 +113,23 @@ BinocularRelaxation::BinocularRelaxation(CostVolume disparity_space, float occlu
       left_reliability_(space_.width(), space_.height(), 1, kInf),
       right_reliability_(space_.width(), space_.height(), 1, kInf),
       row_changed_(space_.height(), 1) {
+  for (Suggestions* view : {&left_suggestions_, &right_suggestions_}) {
+    view->path = DisparityIndexImage(space_.width(), space_.height(), 1);
+    view->reliability = ImageF(space_.width(), space_.height(), 1);
+    view->changed = Image<std::uint8_t>(space_.width(), space_.height(), 1, 1);
+  }
   ParallelFor(0, space_.height(), [&](std::int64_t y) {
     space_.SkewedRow(int(y), occlusion_cost_, right_space_.row(int(y)));
   });
 }
 
 std::int64_t BinocularRelaxation::Iterate(float discontinuity_cost, float reliability_threshold) {
-  if (discontinuity_cost != last_discontinuity_cost_ || reliability_threshold != last_threshold_)
+  if (discontinuity_cost != last_discontinuity_cost_ || reliability_threshold != last_threshold_) {
     std::fill(row_changed_.begin(), row_changed_.end(), 1);
+    for (Suggestions* view : {&left_suggestions_, &right_suggestions_})
+      for (int y = 0; y < view->changed.height(); ++y)
+        std::fill(view->changed.row(y), view->changed.row(y) + view->changed.width(), 1);
+  }
   last_discontinuity_cost_ = discontinuity_cost;
   last_threshold_ = reliability_threshold;
   std::vector<int> added(space_.height(), 0);
@@ -52,12 +145,17 @@ std::int64_t BinocularRelaxation::Iterate(float discontinuity_cost, float reliab
 
 DisparityIndexImage BinocularRelaxation::CompleteLeft(float discontinuity_cost,
                                                       ImageF& reliability) const {
-  DisparityIndexImage full(space_.width(), space_.height(), 1, kNoDisparity);
-  reliability = ImageF(space_.width(), space_.height(), 1);
+  const int width = space_.width(), num_d = space_.num_disparities();
+  DisparityIndexImage full(width, space_.height(), 1, kNoDisparity);
+  reliability = ImageF(width, space_.height(), 1);
   ParallelFor(0, space_.height(), [&](std::int64_t y) {
-    thread_local ReliabilityDp dp;
-    dp.Solve(space_.row(int(y)), space_.width(), space_.num_disparities(), discontinuity_cost,
-             left_.row(int(y)), full.row(int(y)), reliability.row(int(y)), tolerance_);
+    thread_local RowWorkspace ws;
+    const PartnerMatches partners = LayOutPartners(
+        right_.row(int(y)), width, space_.min_disparity(), num_d, true, ws.right_rev);
+    ws.costs.resize(space_.row_size());
+    UpdatedCosts(space_.row(int(y)), 0, width, num_d, partners, occlusion_cost_, ws.costs.data());
+    ws.dp.Solve(ws.costs.data(), width, num_d, discontinuity_cost, left_.row(int(y)),
+                full.row(int(y)), reliability.row(int(y)), tolerance_);
   });
   return full;
 }
@@ -66,61 +164,47 @@ int BinocularRelaxation::IterateRow(int y, float discontinuity_cost, float relia
   thread_local RowWorkspace ws;
   const int width = space_.width(), num_d = space_.num_disparities();
   const int d_min = space_.min_disparity();
-  float* row = space_.row(y);
-  float* right_row = right_space_.row(y);
   DisparityIndex* left = left_.row(y);
   DisparityIndex* right = right_.row(y);
 
   // Step 1: suggestions in the left view, then in the right view, whose pixel q at index k is
   // left pixel q + d_k.
-  ws.left_path.resize(width);
-  ws.right_path.resize(width);
-  ws.left_rel.resize(width);
-  ws.right_rel.resize(width);
-  ws.dp.Solve(row, width, num_d, discontinuity_cost, left, ws.left_path.data(), ws.left_rel.data(),
-              tolerance_);
-  ws.dp.Solve(right_row, width, num_d, discontinuity_cost, right, ws.right_path.data(),
-              ws.right_rel.data(), tolerance_);
+  DisparityIndex* left_path = left_suggestions_.path.row(y);
+  DisparityIndex* right_path = right_suggestions_.path.row(y);
+  float* left_rel = left_suggestions_.reliability.row(y);
+  float* right_rel = right_suggestions_.reliability.row(y);
+  std::uint8_t* left_changed = left_suggestions_.changed.row(y);
+  std::uint8_t* right_changed = right_suggestions_.changed.row(y);
+  SolveChangedRanges(ws, space_.row(y), width, num_d,
+                     LayOutPartners(right, width, d_min, num_d, true, ws.right_rev),
+                     occlusion_cost_, discontinuity_cost, left, tolerance_, left_changed, left_path,
+                     left_rel);
+  SolveChangedRanges(ws, right_space_.row(y), width, num_d,
+                     LayOutPartners(left, width, d_min, num_d, false, ws.left_ext), occlusion_cost_,
+                     discontinuity_cost, right, tolerance_, right_changed, right_path, right_rel);
 
   // Step 2: strong consistency. A new left match <x, k> is confirmed when the right pixel
   // q = x − d_k suggests the same match; confirmed pixels are ground control points already.
   ws.new_matches.clear();
   for (int x = 0; x < width; ++x) {
-    if (left[x] != kNoDisparity || ws.left_rel[x] < reliability_threshold) continue;
-    const int k = ws.left_path[x];
+    if (left[x] != kNoDisparity || left_rel[x] < reliability_threshold) continue;
+    const int k = left_path[x];
     const int q = x - d_min - k;
-    if (q < 0 || right[q] != kNoDisparity || ws.right_rel[q] < reliability_threshold ||
-        ws.right_path[q] != k)
+    if (q < 0 || right[q] != kNoDisparity || right_rel[q] < reliability_threshold ||
+        right_path[q] != k)
       continue;
     ws.new_matches.push_back(x);
   }
   for (const int x : ws.new_matches) {
-    const int k = ws.left_path[x], q = x - d_min - k;
+    const int k = left_path[x], q = x - d_min - k;
     left[x] = DisparityIndex(k);
     right[q] = DisparityIndex(k);
-    left_reliability_.row(y)[x] = ws.left_rel[x];
-    right_reliability_.row(y)[q] = ws.right_rel[q];
-  }
-
-  // Step 3: weak consistency. Occlusion zones first, inhibition zones second, so that a cell
-  // both inhibited and occluded by this iteration's matches, or inhibited before, stays +inf.
-  // Every cell <x, j> is written in both layouts; right pixel x − d_j < 0 has no cell.
-  const auto update = [&](int x, int j, bool inhibit) {
-    float& cell = row[std::size_t(x) * num_d + j];
-    cell = inhibit ? kInf : (cell < kInf ? occlusion_cost_ : kInf);
-    const int q = x - d_min - j;
-    if (q >= 0) right_row[std::size_t(q) * num_d + j] = cell;
-  };
-  for (const bool inhibit : {false, true}) {
-    for (const int x : ws.new_matches) {
-      const int k = ws.left_path[x], q = x - d_min - k;
-      const int k_begin = inhibit ? k + 1 : 0, k_end = inhibit ? num_d : k;
-      for (int j = k_begin; j < k_end; ++j) {
-        update(x, j, inhibit);         // left pixel x
-        const int xr = q + d_min + j;  // right pixel q; beyond the row its cost stays
-        if (xr < width) update(xr, j, inhibit);
-      }
-    }
+    left_reliability_.row(y)[x] = left_rel[x];
+    right_reliability_.row(y)[q] = right_rel[q];
+    // Step 3: the cells whose partner is q (left pixels x − k .. x − k + D − 1) or x (right
+    // pixels q + k − D + 1 .. q + k) change; UpdatedCosts gives them.
+    MarkChanged(left_changed, width, x - k, x - k + num_d);
+    MarkChanged(right_changed, width, q + k - num_d + 1, q + k + 1);
   }
   return int(ws.new_matches.size());
 }

@@ -21,6 +21,11 @@ using DisparityIndexImage = Image<DisparityIndex>;
 //     larger disparity) become +inf, the matches it occludes (its occlusion zone: the same pixel
 //     at a smaller disparity) cost the occlusion cost.
 // Matches are only ever added, so the process converges.
+//
+// Step 3 writes nothing: a cell <p, j> of one view pairs p with one pixel of the other view, and
+// only that pixel's match (its occlusion or inhibition zone) or p's own changes it. A matched p
+// is a ground control point, whose costs the DP does not read, so the updated disparity space of
+// a scanline follows from the original costs and the other view's matches when it is needed.
 class BinocularRelaxation {
  public:
   // `occlusion_cost` is also the cost of a right pixel's matches whose left pixel lies outside
@@ -43,21 +48,27 @@ class BinocularRelaxation {
   const DisparityIndexImage& right() const { return right_; }
   const ImageF& left_reliability() const { return left_reliability_; }
   const ImageF& right_reliability() const { return right_reliability_; }
-  const CostVolume& disparity_space() const { return space_; }
 
  private:
   // Steps 1–3 on scanline y; returns the number of new matches.
   int IterateRow(int y, float discontinuity_cost, float reliability_threshold);
 
   CostVolume space_;
-  // The same disparity space in the right view's layout (CostVolume::SkewedRow), updated
-  // together with space_: gathering the diagonals anew for every scanline of every iteration
-  // took as long as both DPs.
+  // The same costs in the right view's layout (CostVolume::SkewedRow): gathering the diagonals
+  // for every scanline of every iteration took as long as both DPs.
   CostVolume right_space_;
   float occlusion_cost_;
   int tolerance_;
   DisparityIndexImage left_, right_;
   ImageF left_reliability_, right_reliability_;
+  // Step 1's output per view for the current parameters: on every scanline the best path and
+  // R', and which pixels' costs or ground control changed since their range was last solved.
+  struct Suggestions {
+    DisparityIndexImage path;
+    ImageF reliability;
+    Image<std::uint8_t> changed;
+  };
+  Suggestions left_suggestions_, right_suggestions_;
   std::vector<std::uint8_t> row_changed_;
   float last_discontinuity_cost_ = -1;
   float last_threshold_ = -1;

@@ -18,38 +18,28 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 // Fig. 5-2: at most two paths reach <p, d>: from <p − 1, d> without a discontinuity, or from the
 // best path of the first p − 1 pixels at cost λ. So S[p, d] = C[p, d] + min(S[p − 1, d], via_best)
 // with via_best = S[p − 1, m] + λ, m = m[p − 1]. After a ground control point (`s_prev` null) only
-// m continues without a jump. Returns min_d S[p, d].
+// m continues without a jump. Returns min_d S[p, d]. Which index is m does not matter otherwise:
+// S[p − 1, m] ≤ via_best, so m continues without a jump either way.
 float Relax(const float* s_prev, int m_prev, float s_m_prev, float lambda, const float* c,
-            int num_d, float* s, bool* jumped) {
+            int num_d, float* s) {
   const float via_best = s_m_prev + lambda;
   const FloatV via(via_best);
   FloatV lowest(kInf);
-  // (A mask broadcast from `true` and stored with copy_to fills only 4 lanes under GCC 12 with
-  // AVX-512, so the all-jump case is a plain fill.)
-  if (s_prev == nullptr) std::fill(jumped, jumped + num_d, true);
   int d = 0;
   for (; d + kLanes <= num_d; d += kLanes) {
     const FloatV cost(c + d, stdx::element_aligned);
-    FloatV value;
-    if (s_prev == nullptr) {
-      value = via + cost;
-    } else {
-      const FloatV previous(s_prev + d, stdx::element_aligned);
-      value = stdx::min(previous, via) + cost;
-      (!(previous < via)).copy_to(jumped + d, stdx::element_aligned);
-    }
+    const FloatV value = s_prev == nullptr
+                             ? via + cost
+                             : stdx::min(FloatV(s_prev + d, stdx::element_aligned), via) + cost;
     value.copy_to(s + d, stdx::element_aligned);
     lowest = stdx::min(lowest, value);
   }
   float result = stdx::hmin(lowest);
   for (; d < num_d; ++d) {
     const float previous = s_prev == nullptr ? kInf : s_prev[d];
-    jumped[d] = !(previous < via_best);
     s[d] = std::min(previous, via_best) + c[d];
     result = std::min(result, s[d]);
   }
-  // m itself never jumps: S[p − 1, m] ≤ via_best.
-  jumped[m_prev] = false;
   if (s_prev == nullptr) {
     s[m_prev] = s_m_prev + c[m_prev];
     result = std::min(result, s[m_prev]);
@@ -57,44 +47,95 @@ float Relax(const float* s_prev, int m_prev, float s_m_prev, float lambda, const
   return result;
 }
 
-// The first d with s[d] == value, or −1.
-int FirstIndexOf(const float* s, int num_d, float value) {
-  const FloatV target(value);
-  int d = 0;
-  for (; d + kLanes <= num_d; d += kLanes) {
-    const auto equal = FloatV(s + d, stdx::element_aligned) == target;
-    if (stdx::any_of(equal)) return d + stdx::find_first_set(equal);
-  }
-  for (; d < num_d; ++d)
-    if (s[d] == value) return d;
-  return -1;
+// The index of each lane, as a float (exact: D ≤ 32767), for the branch-free searches below: a
+// branch on where the minimum lies mispredicts about once a pixel, and each misprediction
+// throws away the next pixel's work already under way.
+const FloatV kLane([](int i) { return float(i); });
+constexpr float kNoIndex = 1e9f;
+
+// Lanes of the disparities d .. d + kLanes − 1 that lie in [begin, end).
+FloatV::mask_type InRange(const FloatV& index, int begin, int end) {
+  return index >= float(begin) && index < float(end);
 }
 
-float Minimum(const float* s, int num_d) {
+// The first d outside [hidden_begin, hidden_end) with s[d] == value, or −1.
+int FirstIndexOf(const float* s, int num_d, float value, int hidden_begin = 0, int hidden_end = 0) {
+  const FloatV target(value);
+  FloatV first(kNoIndex);
+  int d = 0;
+  FloatV index = kLane;  // stepped: converting d would wait on the register's last writer
+  for (; d + kLanes <= num_d; d += kLanes, index += float(kLanes)) {
+    const auto equal =
+        FloatV(s + d, stdx::element_aligned) == target && !InRange(index, hidden_begin, hidden_end);
+    stdx::where(equal, first) = stdx::min(first, index);
+  }
+  float result = stdx::hmin(first);
+  for (; d < num_d && result == kNoIndex; ++d)
+    if (s[d] == value && (d < hidden_begin || d >= hidden_end)) result = float(d);
+  return result < kNoIndex ? int(result) : -1;
+}
+
+// min s[d] over d outside [hidden_begin, hidden_end); masked rather than overwritten, because
+// a vector load of cells just written one by one stalls on store forwarding.
+float Minimum(const float* s, int num_d, int hidden_begin = 0, int hidden_end = 0) {
   FloatV lowest(kInf);
   int d = 0;
-  for (; d + kLanes <= num_d; d += kLanes)
-    lowest = stdx::min(lowest, FloatV(s + d, stdx::element_aligned));
+  FloatV index = kLane;
+  for (; d + kLanes <= num_d; d += kLanes, index += float(kLanes)) {
+    FloatV value(s + d, stdx::element_aligned);
+    stdx::where(InRange(index, hidden_begin, hidden_end), value) = kInf;
+    lowest = stdx::min(lowest, value);
+  }
   float result = stdx::hmin(lowest);
-  for (; d < num_d; ++d) result = std::min(result, s[d]);
+  for (; d < num_d; ++d)
+    if (d < hidden_begin || d >= hidden_end) result = std::min(result, s[d]);
   return result;
 }
 
 // m[p] and m'[p]: the first index of the smallest S[p, ·], and the first index of the smallest
 // S[p, d] with |d − m[p]| > tolerance; second = −1 when no such d exists.
-void FindTwoSmallest(float* s, int num_d, float lowest, int tolerance, int& best, int& second) {
+void FindTwoSmallest(const float* s, int num_d, float lowest, int tolerance, int& best,
+                     int& second) {
   best = FirstIndexOf(s, num_d, lowest);
   const int hidden_begin = std::max(best - tolerance, 0);
   const int hidden_end = std::min(best + tolerance + 1, num_d);
   second = -1;
   if (hidden_end - hidden_begin == num_d) return;
-  float saved[2 * ReliabilityDp::kMaxTolerance + 1];
-  std::copy(s + hidden_begin, s + hidden_end, saved);
-  std::fill(s + hidden_begin, s + hidden_end, kInf);
-  const float runner_up = Minimum(s, num_d);
-  second =
-      runner_up < kInf ? FirstIndexOf(s, num_d, runner_up) : (hidden_begin > 0 ? 0 : hidden_end);
-  std::copy(saved, saved + (hidden_end - hidden_begin), s + hidden_begin);
+  const float runner_up = Minimum(s, num_d, hidden_begin, hidden_end);
+  second = runner_up < kInf ? FirstIndexOf(s, num_d, runner_up, hidden_begin, hidden_end)
+                            : (hidden_begin > 0 ? 0 : hidden_end);
+}
+
+// λ = 0: a jump costs nothing, so the best path is every pixel's cheapest match and the
+// alternate path merges with it at every pixel, which makes R' the margin of the best match more
+// than `tolerance` away (Fig. 5-4 with one-pixel segments). No pixel waits for the one before,
+// and the margin is exact rather than a difference of two running sums.
+float SolveWithoutDiscontinuityCost(const float* costs, int length, int num_d,
+                                    const DisparityIndex* ground_control, DisparityIndex* path,
+                                    float* reliability, int tolerance) {
+  float total = 0;
+  for (int p = 0; p < length; ++p) {
+    const float* c = costs + std::size_t(p) * num_d;
+    const DisparityIndex g = ground_control != nullptr ? ground_control[p] : kNoDisparity;
+    if (g != kNoDisparity) {
+      path[p] = g;
+      reliability[p] = kInf;
+      total += c[g] < kInf ? c[g] : 0.0f;
+      continue;
+    }
+    const float lowest = Minimum(c, num_d);
+    if (!(lowest < kInf)) {
+      path[p] = 0;
+      reliability[p] = -kInf;
+      continue;
+    }
+    int best, second;
+    FindTwoSmallest(c, num_d, lowest, tolerance, best, second);
+    path[p] = DisparityIndex(best);
+    reliability[p] = second >= 0 ? c[second] - lowest : kInf;
+    total += lowest;
+  }
+  return total;
 }
 }  // namespace
 
@@ -107,59 +148,62 @@ float ReliabilityDp::Solve(const float* costs, int length, int num_disparities,
                            float discontinuity_cost, const DisparityIndex* ground_control,
                            DisparityIndex* path, float* reliability, int tolerance) {
   CheckTolerance(tolerance);
+  CheckInput(discontinuity_cost >= 0, "discontinuity cost {} must be >= 0", discontinuity_cost);
   const int num_d = num_disparities;
   const float lambda = discontinuity_cost;
-  s_prev_.resize(num_d);
-  s_cur_.resize(num_d);
-  const std::size_t cells = std::size_t(length) * num_d;
-  if (jumped_capacity_ < cells) {
-    jumped_ = std::make_unique<bool[]>(cells);
-    jumped_capacity_ = cells;
-  }
+  if (lambda == 0)
+    return SolveWithoutDiscontinuityCost(costs, length, num_d, ground_control, path, reliability,
+                                         tolerance);
+  s_.resize(std::max(s_.size(), std::size_t(length) * num_d));
   best_.resize(length);
   second_.resize(length);
   best_cost_.resize(length);
   second_cost_.resize(length);
+  gcp_jumped_.assign(length, 0);
   blocked_.assign(length, 0);
+  const auto is_gcp = [ground_control](int p) {
+    return ground_control != nullptr && ground_control[p] != kNoDisparity;
+  };
+  const auto row = [&](int p) { return s_.data() + std::size_t(p) * num_d; };
 
-  // The previous pixel is either a ground control point, whose only finite entry is
-  // S[p − 1, g], or a full row in s_prev_.
-  bool prev_is_gcp = false;
+  float total = 0;  // cost of the path up to the last ground control point
+  // Forward pass: S[p, ·] for every pixel, kept for the tracing. Each pixel waits for
+  // min_d S[p − 1, d] only; finding m[p] and m'[p] lies off that chain. A ground control point
+  // has only S[p, g], in best_cost_.
   for (int p = 0; p < length; ++p) {
     const float* c = costs + std::size_t(p) * num_d;
-    bool* jumped = jumped_.get() + std::size_t(p) * num_d;
-    const DisparityIndex g = ground_control != nullptr ? ground_control[p] : kNoDisparity;
-    const DisparityIndex m_prev = p > 0 ? best_[p - 1] : 0;
+    const bool prev_is_gcp = p > 0 && is_gcp(p - 1);
+    const int m_prev = prev_is_gcp ? ground_control[p - 1] : 0;
     const float s_m_prev = p > 0 ? best_cost_[p - 1] : 0.0f;
-
-    if (g != kNoDisparity) {
+    if (is_gcp(p)) {
       // Fig. 5-5: a ground control point costs O(1).
+      const DisparityIndex g = ground_control[p];
       const float c_g = c[g] < kInf ? c[g] : 0.0f;
-      float s_g;
-      if (p == 0) {
-        s_g = c_g;
-      } else {
-        const float s_prev_g = prev_is_gcp ? (g == m_prev ? s_m_prev : kInf) : s_prev_[g];
-        const bool jump = m_prev != g && s_m_prev + lambda < s_prev_g;
-        jumped[g] = jump;
+      float s_g = c_g;
+      if (p > 0) {
+        const float s_prev_g = prev_is_gcp ? (g == m_prev ? s_m_prev : kInf) : row(p - 1)[g];
+        const bool jump = s_m_prev + lambda < s_prev_g;
+        gcp_jumped_[p] = jump;
         s_g = (jump ? s_m_prev + lambda : s_prev_g) + c_g;
       }
+      // Every path passes <p, g>: what follows is the same problem whatever S[p, g] is, so it
+      // restarts from 0. A range between two ground control points is then solved exactly
+      // alike within the scanline and on its own (BinocularRelaxation re-solves only those).
+      total += s_g;
       best_[p] = g;
-      best_cost_[p] = s_g;
+      best_cost_[p] = 0;
       second_[p] = kNoDisparity;
       second_cost_[p] = kInf;
-      prev_is_gcp = true;
       continue;
     }
-
-    float* s = s_cur_.data();
-    const float* s_prev = prev_is_gcp ? nullptr : s_prev_.data();
+    float* s = row(p);
+    const float* s_prev = prev_is_gcp ? nullptr : row(p - 1);
     const auto relax = [&](const float* pixel_costs) {
       if (p == 0) {
         std::copy(pixel_costs, pixel_costs + num_d, s);
         return Minimum(s, num_d);
       }
-      return Relax(s_prev, m_prev, s_m_prev, lambda, pixel_costs, num_d, s, jumped);
+      return Relax(s_prev, m_prev, s_m_prev, lambda, pixel_costs, num_d, s);
     };
     float lowest = relax(c);
     if (!(lowest < kInf)) {
@@ -168,21 +212,28 @@ float ReliabilityDp::Solve(const float* costs, int length, int num_disparities,
       zeros_.assign(num_d, 0.0f);
       lowest = relax(zeros_.data());
     }
+    best_cost_[p] = lowest;  // = S[p, m[p]]
     int i1, i2;
     FindTwoSmallest(s, num_d, lowest, tolerance, i1, i2);
     best_[p] = DisparityIndex(i1);
-    best_cost_[p] = s[i1];
     second_[p] = DisparityIndex(i2);
     second_cost_[p] = i2 >= 0 ? s[i2] : kInf;
-    std::swap(s_prev_, s_cur_);
-    prev_is_gcp = false;
   }
+
+  // T[p, d], the disparity at p − 1 of the best path to <p, d>: m[p − 1] where that path jumps.
+  // After a ground control point every path comes from it.
+  const auto previous = [&](int p, int d) {
+    const int m_prev = best_[p - 1];
+    if (is_gcp(p)) return gcp_jumped_[p] ? m_prev : d;
+    if (is_gcp(p - 1)) return m_prev;
+    return row(p - 1)[d] < best_cost_[p - 1] + lambda ? d : m_prev;
+  };
 
   // Fig. 5-4: trace the best path and the alternate path together from the last pixel; where
   // they merge (always at m[p]; with a tolerance, where they come within it), a new alternate
   // path starts at m'[p], and R' of the segment is S[p, m'[p]] − S[p, m[p]].
   const auto merged = [tolerance](int a, int b) { return std::abs(a - b) <= tolerance; };
-  const float total = best_cost_[length - 1];
+  total += best_cost_[length - 1];
   int best_id = best_[length - 1], second_id = best_id;
   float r = kInf;
   for (int p = length - 1; p >= 0; --p) {
@@ -194,11 +245,9 @@ float ReliabilityDp::Solve(const float* costs, int length, int num_disparities,
     path[p] = DisparityIndex(best_id);
     reliability[p] = blocked_[p] ? -kInf : r;
     if (p == 0) break;
-    const bool* jumped = jumped_.get() + std::size_t(p) * num_d;
-    const int m_prev = best_[p - 1];
     const bool alternate_pending = !merged(second_id, best_id);
-    best_id = jumped[best_id] ? m_prev : best_id;
-    second_id = alternate_pending ? (jumped[second_id] ? m_prev : second_id) : best_id;
+    best_id = previous(p, best_id);
+    second_id = alternate_pending ? previous(p, second_id) : best_id;
   }
   return total;
 }

@@ -2,7 +2,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 #include "rayset/stereo/cost_volume.h"
@@ -24,7 +23,8 @@ class ReliabilityDp {
   // R' (+inf where no alternate path exists, e.g. at ground control points). Returns the path's
   // cost. A pixel whose costs are all +inf is crossed as if its costs were all 0 and gets
   // R' = −inf, so that no threshold keeps it; an infinite cost at a ground control point counts
-  // as 0.
+  // as 0. The path and R' between two ground control points a < b depend only on the pixels
+  // a .. b: solving that range alone gives them bit for bit.
   //
   // `tolerance` > 0 (an extension of Fig. 5-4) counts only alternate paths that leave the best
   // path by more than `tolerance` disparities: m'[p] is the best S[p, d] with |d − m[p]| >
@@ -41,9 +41,8 @@ class ReliabilityDp {
   static void CheckTolerance(int tolerance);
 
  private:
-  std::vector<float> s_prev_, s_cur_;
-  std::unique_ptr<bool[]> jumped_;  // T[p, d] = jumped ? m[p − 1] : d
-  std::size_t jumped_capacity_ = 0;
+  std::vector<float> s_;  // S[p, d] at [p · D + d]; ground control points leave theirs unused
+  std::vector<std::uint8_t> gcp_jumped_;        // the best path to a ground control point jumps
   std::vector<DisparityIndex> best_, second_;   // m[p], m'[p] (kNoDisparity: none)
   std::vector<float> best_cost_, second_cost_;  // S[p, m[p]], S[p, m'[p]]
   std::vector<float> zeros_;

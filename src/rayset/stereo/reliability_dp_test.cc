@@ -125,7 +125,7 @@ TEST(ReliabilityDpTest, WithoutDiscontinuityCostReliabilityIsTheCostMargin) {
     std::vector<float> sorted = c;
     std::sort(sorted.begin(), sorted.end());
     EXPECT_EQ(c[dp.path[p]], sorted[0]);
-    EXPECT_NEAR(dp.reliability[p], sorted[1] - sorted[0], 1e-3);
+    EXPECT_EQ(dp.reliability[p], sorted[1] - sorted[0]);
   }
 }
 
@@ -205,6 +205,34 @@ TEST(ReliabilityDpTest, GroundControlPointsFixThePathAndMatchTheConstrainedOptim
       EXPECT_EQ(dp.path[p], gcp[p]);
       EXPECT_EQ(dp.reliability[p], kInf);
     }
+}
+
+// What lets the relaxation re-solve only the ranges whose costs changed: between two ground
+// control points the path and R' depend on that range alone, bit for bit, also with a tolerance,
+// forbidden matches and neighbouring ground control points.
+TEST(ReliabilityDpTest, RangeBetweenGroundControlPointsSolvesAloneExactlyAsInTheScanline) {
+  std::mt19937 rng(5);
+  const int length = 200, num_d = 40;
+  for (const int tolerance : {0, 1, 3}) {
+    std::vector<float> costs = RandomCosts(length, num_d, rng);
+    for (int i = 0; i < 300; ++i) costs[rng() % costs.size()] = kInf;
+    std::vector<DisparityIndex> gcp(length, kNoDisparity);
+    for (const int p : {17, 18, 60, 61, 62, 120, 181}) gcp[p] = DisparityIndex(rng() % num_d);
+    const DpResult full = RunDp(costs, length, num_d, 1.5f, &gcp, tolerance);
+    const std::vector<std::pair<int, int>> ranges = {
+        {0, 17}, {18, 60}, {62, 120}, {120, 181}, {181, length - 1}};
+    for (const auto& [a, b] : ranges) {
+      const std::vector<float> range_costs(costs.begin() + std::size_t(a) * num_d,
+                                           costs.begin() + std::size_t(b + 1) * num_d);
+      const std::vector<DisparityIndex> range_gcp(gcp.begin() + a, gcp.begin() + b + 1);
+      const DpResult part = RunDp(range_costs, b - a + 1, num_d, 1.5f, &range_gcp, tolerance);
+      for (int p = a; p <= b; ++p) {
+        EXPECT_EQ(part.path[p - a], full.path[p]) << "tolerance " << tolerance << " p " << p;
+        EXPECT_EQ(part.reliability[p - a], full.reliability[p])
+            << "tolerance " << tolerance << " p " << p;
+      }
+    }
+  }
 }
 
 TEST(ReliabilityDpTest, ThresholdKeepsOnlyReliableMatches) {
