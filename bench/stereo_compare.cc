@@ -1,6 +1,7 @@
 // Middlebury Aloe at half size (641×555, disparities 16–111): reliability-based matching against
 // OpenCV's StereoSGBM on the density–error curve, 2 threads each, measured in the same run.
-// Region: known-GT pixels with x ≥ 111. Prints a table and draws both curves into PLOT.png.
+// Region: known-GT pixels with x ≥ 111. Prints a table (times: medians of 3 runs) and draws both
+// curves into PLOT.png.
 //   stereo_compare [DATA_DIR] [PLOT.png]
 #include <algorithm>
 #include <chrono>
@@ -140,7 +141,7 @@ int main(int argc, char** argv) {
   for (const auto& schedule : schedules) {
     options.schedule.discontinuity_costs = schedule;
     rayset::stereo::StereoResult result;
-    const double ms = MedianMs(1, [&] { result = MatchUnambiguous(left, right, options); });
+    const double ms = MedianMs(3, [&] { result = MatchUnambiguous(left, right, options); });
     std::string label = "unambiguous lambda";
     for (const float lambda : schedule) label += " " + cv::format("%g", lambda);
     ours.push_back(
@@ -149,7 +150,7 @@ int main(int argc, char** argv) {
   rayset::stereo::DenseMatchingOptions dense;
   dense.unambiguous.cost = options.cost;
   rayset::stereo::StereoResult dense_result;
-  const double dense_ms = MedianMs(1, [&] { dense_result = MatchDense(left, right, dense); });
+  const double dense_ms = MedianMs(3, [&] { dense_result = MatchDense(left, right, dense); });
   const Point dense_point{
       "dense (lambda 0 1 2, fill " + cv::format("%g", dense.fill_discontinuity_cost) + ")",
       rayset::stereo::EvaluateDisparity(dense_result.left_disparity_px, gt, kMaxD), dense_ms};

@@ -44,14 +44,19 @@ PartnerMatches LayOutPartners(const DisparityIndex* matches, int width, int min_
 
 // The disparity space as step 3 has updated it, for pixels [begin, end) of a scanline: where
 // cell <p, j>'s partner has a match k, the cell lies in its occlusion zone (j < k: the occlusion
-// cost, unless forbidden) or its inhibition zone (j > k: forbidden).
+// cost, unless forbidden) or its inhibition zone (j > k: forbidden). Of a ground control point
+// only the cell of its match is written, the only one the DP reads.
 void UpdatedCosts(const float* costs, int begin, int end, int num_d, PartnerMatches partners,
-                  float occlusion_cost, float* out) {
+                  float occlusion_cost, const DisparityIndex* ground_control, float* out) {
   const FloatV occlusion(occlusion_cost), inf(kInf);
   const FloatV lane([](int i) { return float(i); });
   for (int p = begin; p < end; ++p) {
     const float* c = costs + std::size_t(p) * num_d;
     float* o = out + std::size_t(p - begin) * num_d;
+    if (const DisparityIndex g = ground_control[p]; g != kNoDisparity) {
+      o[g] = c[g];
+      continue;
+    }
     const DisparityIndex* k = partners.matches + partners.base + partners.step * p;
     int j = 0;
     FloatV index = lane;  // j as floats, stepped rather than converted (a false dependency)
@@ -85,7 +90,7 @@ void SolveChangedRanges(RowWorkspace& ws, const float* costs, int width, int num
     const int end = std::min(b + 1, width);
     if (std::find(changed + a, changed + end, 1) != changed + end) {
       ws.costs.resize(std::size_t(end - a) * num_d);
-      UpdatedCosts(costs, a, end, num_d, partners, occlusion_cost, ws.costs.data());
+      UpdatedCosts(costs, a, end, num_d, partners, occlusion_cost, ground_control, ws.costs.data());
       ws.dp.Solve(ws.costs.data(), end - a, num_d, discontinuity_cost, ground_control + a, path + a,
                   reliability + a, tolerance);
     }
@@ -153,7 +158,8 @@ DisparityIndexImage BinocularRelaxation::CompleteLeft(float discontinuity_cost,
     const PartnerMatches partners = LayOutPartners(
         right_.row(int(y)), width, space_.min_disparity(), num_d, true, ws.right_rev);
     ws.costs.resize(space_.row_size());
-    UpdatedCosts(space_.row(int(y)), 0, width, num_d, partners, occlusion_cost_, ws.costs.data());
+    UpdatedCosts(space_.row(int(y)), 0, width, num_d, partners, occlusion_cost_, left_.row(int(y)),
+                 ws.costs.data());
     ws.dp.Solve(ws.costs.data(), width, num_d, discontinuity_cost, left_.row(int(y)),
                 full.row(int(y)), reliability.row(int(y)), tolerance_);
   });
