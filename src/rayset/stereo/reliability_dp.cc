@@ -92,18 +92,15 @@ float Minimum(const float* s, int num_d, int hidden_begin = 0, int hidden_end = 
   return result;
 }
 
-// m[p] and m'[p]: the first index of the smallest S[p, ·], and the first index of the smallest
-// S[p, d] with |d − m[p]| > tolerance; second = −1 when no such d exists.
-void FindTwoSmallest(const float* s, int num_d, float lowest, int tolerance, int& best,
-                     int& second) {
-  best = FirstIndexOf(s, num_d, lowest);
+// m'[p] given m[p] = best: the first index of the smallest S[p, d] with |d − best| > tolerance;
+// −1 when no such d exists.
+int SecondSmallest(const float* s, int num_d, int best, int tolerance) {
   const int hidden_begin = std::max(best - tolerance, 0);
   const int hidden_end = std::min(best + tolerance + 1, num_d);
-  second = -1;
-  if (hidden_end - hidden_begin == num_d) return;
+  if (hidden_end - hidden_begin == num_d) return -1;
   const float runner_up = Minimum(s, num_d, hidden_begin, hidden_end);
-  second = runner_up < kInf ? FirstIndexOf(s, num_d, runner_up, hidden_begin, hidden_end)
-                            : (hidden_begin > 0 ? 0 : hidden_end);
+  return runner_up < kInf ? FirstIndexOf(s, num_d, runner_up, hidden_begin, hidden_end)
+                          : (hidden_begin > 0 ? 0 : hidden_end);
 }
 
 // λ = 0: a jump costs nothing, so the best path is every pixel's cheapest match and the
@@ -129,8 +126,8 @@ float SolveWithoutDiscontinuityCost(const float* costs, int length, int num_d,
       reliability[p] = -kInf;
       continue;
     }
-    int best, second;
-    FindTwoSmallest(c, num_d, lowest, tolerance, best, second);
+    const int best = FirstIndexOf(c, num_d, lowest);
+    const int second = SecondSmallest(c, num_d, best, tolerance);
     path[p] = DisparityIndex(best);
     reliability[p] = second >= 0 ? c[second] - lowest : kInf;
     total += lowest;
@@ -156,9 +153,7 @@ float ReliabilityDp::Solve(const float* costs, int length, int num_disparities,
                                          tolerance);
   s_.resize(std::max(s_.size(), std::size_t(length) * num_d));
   best_.resize(length);
-  second_.resize(length);
   best_cost_.resize(length);
-  second_cost_.resize(length);
   gcp_jumped_.assign(length, 0);
   blocked_.assign(length, 0);
   const auto is_gcp = [ground_control](int p) {
@@ -168,7 +163,7 @@ float ReliabilityDp::Solve(const float* costs, int length, int num_disparities,
 
   float total = 0;  // cost of the path up to the last ground control point
   // Forward pass: S[p, ·] for every pixel, kept for the tracing. Each pixel waits for
-  // min_d S[p − 1, d] only; finding m[p] and m'[p] lies off that chain. A ground control point
+  // min_d S[p − 1, d] only; finding m[p] lies off that chain. A ground control point
   // has only S[p, g], in best_cost_.
   for (int p = 0; p < length; ++p) {
     const float* c = costs + std::size_t(p) * num_d;
@@ -192,8 +187,6 @@ float ReliabilityDp::Solve(const float* costs, int length, int num_disparities,
       total += s_g;
       best_[p] = g;
       best_cost_[p] = 0;
-      second_[p] = kNoDisparity;
-      second_cost_[p] = kInf;
       continue;
     }
     float* s = row(p);
@@ -213,11 +206,7 @@ float ReliabilityDp::Solve(const float* costs, int length, int num_disparities,
       lowest = relax(zeros_.data());
     }
     best_cost_[p] = lowest;  // = S[p, m[p]]
-    int i1, i2;
-    FindTwoSmallest(s, num_d, lowest, tolerance, i1, i2);
-    best_[p] = DisparityIndex(i1);
-    second_[p] = DisparityIndex(i2);
-    second_cost_[p] = i2 >= 0 ? s[i2] : kInf;
+    best_[p] = DisparityIndex(FirstIndexOf(s, num_d, lowest));
   }
 
   // T[p, d], the disparity at p − 1 of the best path to <p, d>: m[p − 1] where that path jumps.
@@ -238,8 +227,9 @@ float ReliabilityDp::Solve(const float* costs, int length, int num_disparities,
   float r = kInf;
   for (int p = length - 1; p >= 0; --p) {
     if (merged(best_id, second_id)) {
-      second_id = second_[p];
-      r = second_id >= 0 ? second_cost_[p] - best_cost_[p] : kInf;
+      // m'[p] matters only where an alternate path starts, so it is found here, not at every p.
+      second_id = is_gcp(p) ? -1 : SecondSmallest(row(p), num_d, best_[p], tolerance);
+      r = second_id >= 0 ? row(p)[second_id] - best_cost_[p] : kInf;
       if (second_id < 0) second_id = best_id;
     }
     path[p] = DisparityIndex(best_id);

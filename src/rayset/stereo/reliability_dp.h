@@ -42,9 +42,9 @@ class ReliabilityDp {
 
  private:
   std::vector<float> s_;  // S[p, d] at [p · D + d]; ground control points leave theirs unused
-  std::vector<std::uint8_t> gcp_jumped_;        // the best path to a ground control point jumps
-  std::vector<DisparityIndex> best_, second_;   // m[p], m'[p] (kNoDisparity: none)
-  std::vector<float> best_cost_, second_cost_;  // S[p, m[p]], S[p, m'[p]]
+  std::vector<std::uint8_t> gcp_jumped_;  // the best path to a ground control point jumps
+  std::vector<DisparityIndex> best_;      // m[p]
+  std::vector<float> best_cost_;          // S[p, m[p]]
   std::vector<float> zeros_;
   std::vector<std::uint8_t> blocked_;  // every match of the pixel is forbidden
 };
