@@ -1,6 +1,6 @@
 // Reliability DP (Fig. 5-2, 5-4) against the O(L·D²) scanline optimisation (5.2.1), on
-// Aloe-sized scanlines of random costs; the matching cost is the same for both, so not timed.
-// Prints the speed ratio measured in the same run.
+// Aloe-sized scanlines of random costs; the matching cost is the same for both, so timed on its
+// own (BM_MatchingCost). Prints the speed ratio measured in the same run.
 #include <cstdio>
 #include <map>
 #include <random>
@@ -11,6 +11,7 @@
 
 #include "rayset/core/parallel.h"
 #include "rayset/stereo/cost_volume.h"
+#include "rayset/stereo/matching_cost.h"
 #include "rayset/stereo/reliability_dp.h"
 #include "rayset/stereo/scanline_optimization.h"
 
@@ -71,11 +72,34 @@ void BM_ReliabilityDpVolume(benchmark::State& state) {
   }
 }
 
+// The default matching cost of an Aloe-sized pair of random RGB images, d = 16 … 111 (the
+// range of Aloe at half size), on 2 threads.
+void BM_MatchingCost(benchmark::State& state) {
+  constexpr int kHeight = 555;
+  std::mt19937 rng(1);
+  rayset::ImageU8 left(kWidth, kHeight, 3), right(kWidth, kHeight, 3);
+  for (rayset::ImageU8* image : {&left, &right})
+    for (int y = 0; y < kHeight; ++y)
+      for (int x = 0; x < 3 * kWidth; ++x) image->row(y)[x] = std::uint8_t(rng());
+  rayset::stereo::MatchingCostOptions options;
+  options.min_disparity = 16;
+  options.max_disparity = 111;
+  rayset::SetNumThreads(2);
+  for (auto _ : state) {
+    const rayset::stereo::CostVolume volume = ComputeMatchingCost(left, right, options);
+    benchmark::DoNotOptimize(volume.row(0));
+  }
+}
+
 BENCHMARK(BM_ReliabilityDp)->Name("BM_ReliabilityDp/641")->Arg(96)->Arg(128)->Arg(240);
 BENCHMARK(BM_ScanlineOptimization)->Name("BM_ScanlineOptimization/641")->Arg(96)->Arg(128);
 BENCHMARK(BM_ReliabilityDpVolume)
     ->Name("BM_ReliabilityDp/641x555x96")
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MatchingCost)
+    ->Name("BM_MatchingCost/641x555x96")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Keeps each run's real time per iteration, to print the ratio of the two kernels.
 class RatioReporter : public benchmark::ConsoleReporter {

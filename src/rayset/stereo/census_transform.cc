@@ -35,41 +35,51 @@ CensusImage CensusTransform(const ImageU8& image, int radius_x, int radius_y) {
   CheckInput(CensusBits(radius_x, radius_y) <= 64, "a census window of {}x{} has more than 64 bits",
              2 * radius_x + 1, 2 * radius_y + 1);
   const int width = image.width(), height = image.height(), channels = image.channels();
-  Image<std::uint16_t> intensity(width, height, 1);
+  // Rows padded by radius_x replicated columns on either side, so that every neighbour of the
+  // row is one shifted load.
+  const int padded_width = width + 2 * radius_x;
+  std::vector<std::uint16_t> intensity(std::size_t(padded_width) * height);
   for (int y = 0; y < height; ++y) {
     const std::uint8_t* in = image.row(y);
-    std::uint16_t* out = intensity.row(y);
-    for (int x = 0; x < width; ++x) {
+    std::uint16_t* out = intensity.data() + std::size_t(y) * padded_width;
+    for (int x = -radius_x; x < width + radius_x; ++x) {
+      const std::uint8_t* pixel = in + std::size_t(std::clamp(x, 0, width - 1)) * channels;
       int sum = 0;
-      for (int c = 0; c < channels; ++c) sum += in[x * channels + c];
-      out[x] = std::uint16_t(sum);
+      for (int c = 0; c < channels; ++c) sum += pixel[c];
+      out[x + radius_x] = std::uint16_t(sum);
     }
   }
+  const auto padded_row = [&](int y) {
+    return intensity.data() + std::size_t(std::clamp(y, 0, height - 1)) * padded_width + radius_x;
+  };
+  const int bits = CensusBits(radius_x, radius_y);
   CensusImage census(width, height, 1);
   ParallelFor(0, height, [&](std::int64_t y) {
-    thread_local std::vector<const std::uint16_t*> rows;
-    rows.resize(2 * radius_y + 1);
-    for (int j = -radius_y; j <= radius_y; ++j)
-      rows[j + radius_y] = intensity.row(std::clamp(int(y) + j, 0, height - 1));
-    const std::uint16_t* centre_row = intensity.row(int(y));
+    // The code in 16-bit parts, part p holding bits [16 p, 16 p + 16), built for the whole row
+    // one neighbour at a time: 16-bit lanes compare twice as many pixels per instruction as
+    // 64-bit codes would.
+    thread_local std::vector<std::uint16_t> parts;
+    parts.assign(std::size_t(4) * width, 0);
+    const std::uint16_t* centre = padded_row(int(y));
+    int bit = bits;
+    for (int j = -radius_y; j <= radius_y; ++j) {
+      const std::uint16_t* row = padded_row(int(y) + j);
+      for (int i = -radius_x; i <= radius_x; ++i) {
+        if (i == 0 && j == 0) continue;
+        --bit;
+        std::uint16_t* part = parts.data() + std::size_t(bit / 16) * width;
+        const std::uint16_t* neighbour = row + i;
+        for (int x = 0; x < width; ++x)
+          part[x] = std::uint16_t(part[x] << 1 | int(neighbour[x] < centre[x]));
+      }
+    }
     std::uint64_t* out = census.row(int(y));
-    const auto code_at = [&](int x, auto column) {
-      const std::uint16_t centre = centre_row[x];
+    for (int x = 0; x < width; ++x) {
       std::uint64_t code = 0;
-      for (int j = 0; j <= 2 * radius_y; ++j)
-        for (int i = -radius_x; i <= radius_x; ++i) {
-          if (i == 0 && j == radius_y) continue;
-          code = (code << 1) | std::uint64_t(rows[j][column(x + i)] < centre);
-        }
-      return code;
-    };
-    const auto clamped = [width](int x) { return std::clamp(x, 0, width - 1); };
-    const auto inside = [](int x) { return x; };
-    const int interior_begin = std::min(radius_x, width);
-    const int interior_end = std::max(interior_begin, width - radius_x);
-    for (int x = 0; x < interior_begin; ++x) out[x] = code_at(x, clamped);
-    for (int x = interior_begin; x < interior_end; ++x) out[x] = code_at(x, inside);
-    for (int x = interior_end; x < width; ++x) out[x] = code_at(x, clamped);
+      for (int p = 0; p < 4; ++p)
+        code |= std::uint64_t(parts[std::size_t(p) * width + x]) << 16 * p;
+      out[x] = code;
+    }
   });
   return census;
 }

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
+#include <experimental/simd>
 #include <vector>
 
 #include "rayset/core/error.h"
@@ -12,86 +14,191 @@
 namespace rayset::stereo {
 namespace {
 
-// One scanline's samples and, for Birchfield–Tomasi, the range spanned by the linear
-// interpolation half a pixel either side: [lo, hi] ∋ I(x).
-struct ScanlineRange {
-  std::vector<float> value, lo, hi;
-};
+namespace stdx = std::experimental;
+using FloatV = stdx::native_simd<float>;
+using Int16V = stdx::native_simd<std::int16_t>;
+constexpr int kLanes = int(FloatV::size());
+constexpr int kInt16Lanes = int(Int16V::size());
 
+FloatV Load(const float* p) { return FloatV(p, stdx::element_aligned); }
+
+// cost + weight · differing bits, rounded as GCC has always compiled it: fused into one FMA
+// where the target has one, else two roundings. The stereo defaults were tuned on these values.
+float AddCensus(float cost, float weight, int differing) {
+#ifdef __FP_FAST_FMAF
+  return std::fma(weight, float(differing), cost);
+#else
+  return cost + weight * float(differing);
+#endif
+}
+
+// One scanline's samples of one channel and, for Birchfield–Tomasi, the range spanned by the
+// linear interpolation half a pixel either side: [lo, hi] ∋ I(x). All three doubled, so that
+// they and the dissimilarities are integers; 16-bit lanes compute twice as many as floats.
 void FillRange(const std::uint8_t* row, int width, int channels, int channel,
-               bool sampling_insensitive, ScanlineRange& out) {
-  out.value.resize(width);
-  out.lo.resize(width);
-  out.hi.resize(width);
-  for (int x = 0; x < width; ++x) out.value[x] = row[x * channels + channel];
+               bool sampling_insensitive, std::int16_t* value, std::int16_t* lo, std::int16_t* hi) {
+  const auto at = [&](int x) { return int(row[std::clamp(x, 0, width - 1) * channels + channel]); };
   for (int x = 0; x < width; ++x) {
-    const float v = out.value[x];
-    if (!sampling_insensitive) {
-      out.lo[x] = out.hi[x] = v;
-      continue;
-    }
-    const float minus = 0.5f * (v + out.value[std::max(x - 1, 0)]);
-    const float plus = 0.5f * (v + out.value[std::min(x + 1, width - 1)]);
-    out.lo[x] = std::min({v, minus, plus});
-    out.hi[x] = std::max({v, minus, plus});
+    const int v = at(x);
+    value[x] = std::int16_t(2 * v);
+    const int minus = sampling_insensitive ? v + at(x - 1) : 2 * v;
+    const int plus = sampling_insensitive ? v + at(x + 1) : 2 * v;
+    lo[x] = std::int16_t(std::min({2 * v, minus, plus}));
+    hi[x] = std::int16_t(std::max({2 * v, minus, plus}));
   }
 }
 
-// Pixel costs of one scanline: the truncated colour dissimilarity averaged over the channels
-// and the census term, weighted.
-void PixelCostRow(const ImageU8& left, const ImageU8& right, const CensusImage* left_census,
-                  const CensusImage* right_census, const std::vector<std::uint64_t>& inside, int y,
-                  const MatchingCostOptions& options, std::vector<ScanlineRange>& scratch,
-                  float* out) {
-  const int width = left.width(), channels = left.channels();
-  const int num_d = options.num_disparities();
-  const bool bt = options.dissimilarity == Dissimilarity::kBirchfieldTomasi;
-  const float truncation_sum = options.truncation * float(channels);
-  const float colour_scale = options.colour_weight / float(channels);
-  scratch.resize(2 * channels);
-  for (int c = 0; c < channels; ++c) {
-    FillRange(left.row(y), width, channels, c, bt, scratch[2 * c]);
-    FillRange(right.row(y), width, channels, c, bt, scratch[2 * c + 1]);
-  }
-  std::fill(out, out + std::size_t(width) * num_d, 0.0f);
-  for (int c = 0; c < channels; ++c) {
-    const ScanlineRange& l = scratch[2 * c];
-    const ScanlineRange& r = scratch[2 * c + 1];
-    for (int x = 0; x < width; ++x) {
-      float* cell = out + std::size_t(x) * num_d;
-      const float lv = l.value[x], llo = l.lo[x], lhi = l.hi[x];
-      // Right pixel xr = x − min_disparity − k; k beyond k_end has xr < 0.
-      const int k_end = std::clamp(x - options.min_disparity + 1, 0, num_d);
-      const int k_begin = std::clamp(x - options.min_disparity - (width - 1), 0, k_end);
-      for (int k = k_begin; k < k_end; ++k) {
-        const int xr = x - options.min_disparity - k;
-        const float rv = r.value[xr];
-        // Birchfield–Tomasi: the smaller of the two one-sided distances.
-        const float left_to_right = std::max({0.0f, lv - r.hi[xr], r.lo[xr] - lv});
-        const float right_to_left = std::max({0.0f, rv - lhi, llo - rv});
-        cell[k] += std::min(left_to_right, right_to_left);
-      }
-    }
-  }
-  const std::uint64_t* left_codes = left_census ? left_census->row(y) : nullptr;
-  const std::uint64_t* right_codes = right_census ? right_census->row(y) : nullptr;
-  const float outside = options.max_pixel_cost();
+// out[i] = (((0 + in[0][i]) + in[1][i]) + …) · scale for i < n: the terms of every sum in a
+// fixed order, so that the result does not depend on how the volume is cut up. The inputs are
+// read a vector at a time, up to kLanes − 1 floats past n.
+void SumRows(const float* const* in, int count, float scale, std::size_t n, float* out) {
+  const auto sum = [&](std::size_t i) {
+    FloatV s = 0.0f;
+    for (int j = 0; j < count; ++j) s += Load(in[j] + i);
+    return s * scale;
+  };
+  std::size_t i = 0;
+  for (; i + kLanes <= n; i += kLanes) sum(i).copy_to(out + i, stdx::element_aligned);
+  if (i == n) return;
+  const FloatV lane([](int l) { return float(l); });
+  stdx::where(lane < float(n - i), sum(i)).copy_to(out + i, stdx::element_aligned);
+}
 
-  for (int x = 0; x < width; ++x) {
-    float* cell = out + std::size_t(x) * num_d;
-    const int k_end = std::clamp(x - options.min_disparity + 1, 0, num_d);
-    const int k_begin = std::clamp(x - options.min_disparity - (width - 1), 0, k_end);
-    std::fill(cell, cell + k_begin, outside);
-    std::fill(cell + k_end, cell + num_d, outside);
-    for (int k = k_begin; k < k_end; ++k) {
-      cell[k] = colour_scale * std::min(cell[k], truncation_sum);
-      if (left_codes != nullptr) {
-        const int xr = x - options.min_disparity - k;
-        const std::uint64_t differ = (left_codes[x] ^ right_codes[xr]) & inside[x] & inside[xr];
-        cell[k] += options.census_weight * float(std::popcount(differ));
-      }
+// Pixel costs of scanlines, summed over the horizontal window (borders replicated): the
+// truncated colour dissimilarity summed over the channels and the census term, weighted. The
+// right scanline is kept reversed, so that the right pixels x − min_disparity − k of left pixel
+// x are contiguous in k and a pixel's costs are computed a vector of disparities at a time. The
+// pixel costs live in a ring of the window's 2 r + 1 cells, which stays in the L1 cache.
+class WindowSums {
+ public:
+  WindowSums(const ImageU8& left, const ImageU8& right, const CensusImage* left_census,
+             const CensusImage* right_census, const MatchingCostOptions& options);
+
+  // Row y's sums into out: W cells of D floats, followed by kLanes floats of scratch.
+  void SumRow(int y, float* out);
+
+ private:
+  // Pixel x's costs into cell[0, D).
+  void PixelCosts(int x, float* cell);
+
+  const ImageU8& left_;
+  const ImageU8& right_;
+  const CensusImage* left_census_;
+  const CensusImage* right_census_;
+  const MatchingCostOptions& options_;
+  const int width_, channels_, num_d_, radius_;
+  const float truncation_sum_, colour_scale_, outside_;
+  // Reversed index W − 1 − x_right of every right pixel a vector of left pixel x reads.
+  const std::size_t padded_;
+  const std::size_t cell_stride_;  // D rounded up to whole vectors
+
+  std::vector<std::uint64_t> inside_, right_inside_;  // census bits inside the image, per column
+  // Per channel: value, lo and hi of the left scanline, then of the reversed right one.
+  std::vector<std::int16_t> left_ranges_, right_ranges_;
+  std::vector<std::int16_t> colour_;           // dissimilarity summed over the channels, per k
+  const std::uint64_t* left_codes_ = nullptr;  // of the row being summed
+  std::vector<std::uint64_t> right_codes_;     // reversed
+  std::vector<float> cells_;                   // ring of pixel costs
+  std::vector<const float*> window_;
+};
+
+WindowSums::WindowSums(const ImageU8& left, const ImageU8& right, const CensusImage* left_census,
+                       const CensusImage* right_census, const MatchingCostOptions& options)
+    : left_(left),
+      right_(right),
+      left_census_(left_census),
+      right_census_(right_census),
+      options_(options),
+      width_(left.width()),
+      channels_(left.channels()),
+      num_d_(options.num_disparities()),
+      radius_(options.window_radius),
+      truncation_sum_(options.truncation * float(channels_)),
+      colour_scale_(options.colour_weight / float(channels_)),
+      outside_(options.max_pixel_cost()),
+      padded_(std::size_t(width_ + options.min_disparity + num_d_ + kInt16Lanes)),
+      cell_stride_(std::size_t(num_d_ + kLanes - 1) / kLanes * kLanes),
+      left_ranges_(3 * channels_ * std::size_t(width_)),
+      right_ranges_(3 * channels_ * padded_),
+      colour_(num_d_ + kInt16Lanes),
+      cells_((2 * radius_ + 1) * cell_stride_),
+      window_(2 * radius_ + 1) {
+  if (left_census == nullptr) return;
+  inside_.resize(width_);
+  for (int x = 0; x < width_; ++x)
+    inside_[x] = CensusInsideBits(x, width_, options.census_radius_x, options.census_radius_y);
+  right_inside_.assign(inside_.rbegin(), inside_.rend());
+  right_codes_.resize(width_);
+}
+
+void WindowSums::SumRow(int y, float* out) {
+  const bool bt = options_.dissimilarity == Dissimilarity::kBirchfieldTomasi;
+  const std::size_t w = std::size_t(width_);
+  for (int c = 0; c < channels_; ++c) {
+    std::int16_t* l = left_ranges_.data() + 3 * c * w;
+    FillRange(left_.row(y), width_, channels_, c, bt, l, l + w, l + 2 * w);
+    std::int16_t* r = right_ranges_.data() + 3 * c * padded_;
+    FillRange(right_.row(y), width_, channels_, c, bt, r, r + padded_, r + 2 * padded_);
+    for (int i = 0; i < 3; ++i) std::reverse(r + i * padded_, r + i * padded_ + w);
+  }
+  if (left_census_ != nullptr) {
+    left_codes_ = left_census_->row(y);
+    std::reverse_copy(right_census_->row(y), right_census_->row(y) + w, right_codes_.begin());
+  }
+
+  const int ring = 2 * radius_ + 1;
+  const auto cell = [&](int x) { return cells_.data() + std::size_t(x % ring) * cell_stride_; };
+  int summed = 0;  // next pixel whose window to sum
+  for (int x = 0; x < width_; ++x) {
+    PixelCosts(x, cell(x));
+    // Pixel x completes the window of x − r; the last one completes all remaining windows.
+    for (const int last = x + 1 < width_ ? x - radius_ : x; summed <= last; ++summed) {
+      for (int j = -radius_; j <= radius_; ++j)
+        window_[j + radius_] = cell(std::clamp(summed + j, 0, width_ - 1));
+      // Whole vectors: the spill into the next cell is overwritten by its own sums.
+      SumRows(window_.data(), ring, 1.0f, cell_stride_, out + std::size_t(summed) * num_d_);
     }
   }
+}
+
+void WindowSums::PixelCosts(int x, float* cell) {
+  const std::size_t w = std::size_t(width_);
+  const int min_d = options_.min_disparity;
+  // Right pixel x − min_d − k at reversed index base + k; k from k_end on has x_right < 0.
+  const std::size_t base = std::size_t(width_ - 1 - x + min_d);
+  const int k_end = std::clamp(x - min_d + 1, 0, num_d_);
+  std::int16_t* colour = colour_.data();
+  for (int k = 0; k < k_end; k += kInt16Lanes) {
+    Int16V sum = 0;
+    for (int c = 0; c < channels_; ++c) {
+      const std::int16_t* l = left_ranges_.data() + 3 * c * w + x;
+      const Int16V lv = l[0], llo = l[w], lhi = l[2 * w];
+      const std::int16_t* r = right_ranges_.data() + 3 * c * padded_ + base + k;
+      const Int16V rv(r, stdx::element_aligned), rlo(r + padded_, stdx::element_aligned),
+          rhi(r + 2 * padded_, stdx::element_aligned);
+      // Birchfield–Tomasi: the smaller of the two one-sided distances.
+      const Int16V left_to_right = stdx::max(stdx::max(Int16V(0), lv - rhi), rlo - lv);
+      const Int16V right_to_left = stdx::max(stdx::max(Int16V(0), rv - lhi), llo - rv);
+      sum += stdx::min(left_to_right, right_to_left);
+    }
+    sum.copy_to(colour + k, stdx::element_aligned);
+  }
+  // Halved back, a sum is exactly the float sum of the channels' dissimilarities it replaces.
+  const auto colour_cost = [&](int k) {
+    return colour_scale_ * std::min(0.5f * float(colour[k]), truncation_sum_);
+  };
+  if (left_codes_ != nullptr) {
+    const std::uint64_t code = left_codes_[x], inside = inside_[x];
+    const std::uint64_t* right_codes = right_codes_.data() + base;
+    const std::uint64_t* right_inside = right_inside_.data() + base;
+    for (int k = 0; k < k_end; ++k) {
+      const std::uint64_t differ = (code ^ right_codes[k]) & inside & right_inside[k];
+      cell[k] = AddCensus(colour_cost(k), options_.census_weight, std::popcount(differ));
+    }
+  } else {
+    for (int k = 0; k < k_end; ++k) cell[k] = colour_cost(k);
+  }
+  std::fill(cell + k_end, cell + num_d_, outside_);
 }
 
 }  // namespace
@@ -145,63 +252,26 @@ CostVolume ComputeMatchingCost(const ImageU8& left, const ImageU8& right,
     left_census = CensusTransform(left, options.census_radius_x, options.census_radius_y);
     right_census = CensusTransform(right, options.census_radius_x, options.census_radius_y);
   }
-  const CensusImage* left_codes = census ? &left_census : nullptr;
-  const CensusImage* right_codes = census ? &right_census : nullptr;
-  std::vector<std::uint64_t> inside(census ? width : 0);  // census bits inside, per column
-  for (std::size_t x = 0; x < inside.size(); ++x)
-    inside[x] = CensusInsideBits(int(x), width, options.census_radius_x, options.census_radius_y);
-  const std::size_t row_size = volume.row_size();
+  const std::size_t row_size = volume.row_size(), padded_row_size = row_size + kLanes;
 
-  // Pass 1, per scanline: pixel costs summed over a horizontal window (borders
-  // replicated). Every sum is over a fixed sequence of terms, so the result does not depend on
-  // the number of threads.
-  ParallelFor(0, height, [&](std::int64_t y) {
-    thread_local std::vector<ScanlineRange> scratch;
-    thread_local std::vector<float> raw;
-    if (r == 0) {
-      PixelCostRow(left, right, left_codes, right_codes, inside, int(y), options, scratch,
-                   volume.row(int(y)));
-      return;
-    }
-    raw.resize(row_size);
-    PixelCostRow(left, right, left_codes, right_codes, inside, int(y), options, scratch,
-                 raw.data());
-    float* out = volume.row(int(y));
-    for (int x = 0; x < width; ++x) {
-      float* o = out + std::size_t(x) * num_d;
-      std::fill(o, o + num_d, 0.0f);
-      for (int j = -r; j <= r; ++j) {
-        const float* in = raw.data() + std::size_t(std::clamp(x + j, 0, width - 1)) * num_d;
-        for (int k = 0; k < num_d; ++k) o[k] += in[k];
-      }
-    }
-  });
-
-  // Pass 2, per strip of columns: the vertical window, keeping the rows it still needs in a ring
-  // because the volume is overwritten in place.
-  const float scale = 1.0f / float((2 * r + 1) * (2 * r + 1));
-  const std::size_t strip = 4096;
-  const std::int64_t num_strips = std::int64_t((row_size + strip - 1) / strip);
-  ParallelFor(0, num_strips, [&](std::int64_t s) {
-    const std::size_t begin = std::size_t(s) * strip;
-    const std::size_t n = std::min(strip, row_size - begin);
-    const int ring_rows = 2 * r + 1;
+  // Each chunk of output rows keeps the horizontal sums of the rows its vertical window still
+  // needs in a ring, so that the volume is written once. A chunk recomputes the 2 r rows it
+  // shares with its neighbours; four chunks per thread keep both that and the imbalance small.
+  const int ring_rows = 2 * r + 1;
+  const int chunk_rows = std::max(1, (height + 4 * NumThreads() - 1) / (4 * NumThreads()));
+  const float scale = 1.0f / float(ring_rows * ring_rows);
+  ParallelFor(0, (height + chunk_rows - 1) / chunk_rows, [&](std::int64_t chunk) {
     thread_local std::vector<float> ring;
-    ring.resize(std::size_t(ring_rows) * n);
-    int loaded = -1;  // last row copied into the ring
-    for (int y = 0; y < height; ++y) {
-      for (; loaded < std::min(height - 1, y + r); ++loaded) {
-        const float* src = volume.row(loaded + 1) + begin;
-        std::copy(src, src + n, ring.data() + std::size_t((loaded + 1) % ring_rows) * n);
-      }
-      float* out = volume.row(y) + begin;
-      std::fill(out, out + n, 0.0f);
-      for (int j = -r; j <= r; ++j) {
-        const float* in =
-            ring.data() + std::size_t(std::clamp(y + j, 0, height - 1) % ring_rows) * n;
-        for (std::size_t i = 0; i < n; ++i) out[i] += in[i];
-      }
-      for (std::size_t i = 0; i < n; ++i) out[i] *= scale;
+    ring.resize(ring_rows * padded_row_size);
+    std::vector<const float*> window(ring_rows);
+    WindowSums sums(left, right, census ? &left_census : nullptr, census ? &right_census : nullptr,
+                    options);
+    const auto ring_row = [&](int y) { return ring.data() + (y % ring_rows) * padded_row_size; };
+    const int begin = int(chunk) * chunk_rows, end = std::min(height, begin + chunk_rows);
+    for (int y = begin, next = std::max(0, begin - r); y < end; ++y) {
+      for (; next <= std::min(height - 1, y + r); ++next) sums.SumRow(next, ring_row(next));
+      for (int j = -r; j <= r; ++j) window[j + r] = ring_row(std::clamp(y + j, 0, height - 1));
+      SumRows(window.data(), ring_rows, scale, row_size, volume.row(y));
     }
   });
   return volume;
