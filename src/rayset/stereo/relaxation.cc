@@ -52,6 +52,9 @@ void UpdatedCosts(const float* costs, int begin, int end, int num_d, PartnerMatc
   const FloatV lane([](int i) { return float(i); });
   for (int p = begin; p < end; ++p) {
     const float* c = costs + std::size_t(p) * num_d;
+    // Ranges are short once matches split the scanlines, too short for the hardware to see a
+    // stream: ask for the costs four pixels ahead.
+    for (int i = 0; i < num_d; i += 16) __builtin_prefetch(c + 4 * num_d + i);
     float* o = out + std::size_t(p - begin) * num_d;
     if (const DisparityIndex g = ground_control[p]; g != kNoDisparity) {
       o[g] = c[g];
