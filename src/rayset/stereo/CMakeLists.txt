@@ -17,6 +17,7 @@ rayset_library(stereo
     rayset_core
   TESTS
     census_transform_test.cc
+    cost_volume_test.cc
     matching_cost_test.cc
     metrics_test.cc
     multiview_matching_test.cc

@@ -1,9 +1,10 @@
 #include "rayset/stereo/cost_volume.h"
 
-#include <immintrin.h>
 #include <sys/mman.h>
 
 #include <algorithm>
+#include <array>
+#include <experimental/simd>
 #include <limits>
 #include <new>
 
@@ -12,6 +13,10 @@
 namespace rayset::stereo {
 
 namespace {
+namespace stdx = std::experimental;
+using FloatV = stdx::native_simd<float>;
+constexpr int kLanes = int(FloatV::size());
+
 // Transparent huge pages for the volume: a 4 KiB page fault per 1024 cells costs about as much
 // as computing the cells (Aloe at half size: 34 M cells, a third of the unambiguous run's time).
 float* AllocateHugePageBacked(std::size_t count) {
@@ -21,20 +26,6 @@ float* AllocateHugePageBacked(std::size_t count) {
   if (p == nullptr) throw std::bad_alloc();
   madvise(p, bytes, MADV_HUGEPAGE);  // advice only: without it the volume still works
   return static_cast<float*>(p);
-}
-// out[i] = base[i · stride] for i < count; a hardware gather reads the diagonal of a skewed row
-// about twice as fast as scalar loads.
-void GatherStrided(const float* base, int stride, int count, float* out) {
-  int i = 0;
-#ifdef __AVX512F__
-  const __m512i step =
-      _mm512_mullo_epi32(_mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15),
-                         _mm512_set1_epi32(stride));
-  for (; i + 16 <= count; i += 16)
-    _mm512_storeu_ps(out + i, _mm512_mask_i32gather_ps(_mm512_setzero_ps(), 0xFFFF, step,
-                                                       base + std::size_t(i) * stride, 4));
-#endif
-  for (; i < count; ++i) out[i] = base[std::size_t(i) * stride];
 }
 }  // namespace
 
@@ -53,14 +44,35 @@ CostVolume::CostVolume(int width, int height, int min_disparity, int num_dispari
 void CostVolume::SkewedRow(int y, float outside_cost, float* out) const {
   const int num_d = num_disparities_;
   const float* in = row(y);
-  for (int q = 0; q < width_; ++q) {
-    float* cell = out + std::size_t(q) * num_d;
-    // Cell (q + d_min + k, k) lies (num_d + 1) · k floats after cell (q + d_min, 0).
-    const float* diagonal = in + std::size_t(q + min_disparity_) * num_d;
-    const int inside = std::clamp(width_ - q - min_disparity_, 0, num_d);
-    GatherStrided(diagonal, num_d + 1, inside, cell);
-    std::fill(cell + inside, cell + num_d, outside_cost);
-  }
+  // out[q · D + k] = in[(q + d_min + k) · D + k]: along k, the cells come from consecutive left
+  // pixels. A tile of kLanes right pixels × kLanes disparities takes its cells from 2 kLanes − 1
+  // contiguous vectors, row r of them being left pixel q0 + d_min + k0 + r; output row i wants
+  // lane k of row i + k, which log2(kLanes) stages of "lanes with bit s take row r + 2^s" build
+  // (a barrel shifter). Hardware gathers of the diagonals took three times as long.
+  std::array<FloatV::mask_type, 8> bit_set;
+  int stages = 0;
+  for (int step = 1; step < kLanes; step *= 2, ++stages)
+    bit_set[stages] = FloatV([step](int lane) { return float(lane & step); }) > 0.0f;
+  const int tiled_q = width_ / kLanes * kLanes, tiled_k = num_d / kLanes * kLanes;
+  std::array<FloatV, 2 * kLanes - 1> v;
+  for (int k0 = 0; k0 < tiled_k; k0 += kLanes)
+    for (int q0 = 0; q0 < tiled_q; q0 += kLanes) {
+      for (int r = 0; r < 2 * kLanes - 1; ++r) {
+        const int x = q0 + min_disparity_ + k0 + r;
+        v[r] = x < width_ ? FloatV(in + std::size_t(x) * num_d + k0, stdx::element_aligned)
+                          : FloatV(outside_cost);
+      }
+      for (int s = 0, step = 1; s < stages; ++s, step *= 2)
+        for (int r = 0; r + step < 2 * kLanes - 1; ++r) stdx::where(bit_set[s], v[r]) = v[r + step];
+      for (int i = 0; i < kLanes; ++i)
+        v[i].copy_to(out + std::size_t(q0 + i) * num_d + k0, stdx::element_aligned);
+    }
+  // The cells outside the tiles, one by one.
+  for (int q = 0; q < width_; ++q)
+    for (int k = q < tiled_q ? tiled_k : 0; k < num_d; ++k) {
+      const int x = q + min_disparity_ + k;
+      out[std::size_t(q) * num_d + k] = x < width_ ? in[std::size_t(x) * num_d + k] : outside_cost;
+    }
 }
 
 }  // namespace rayset::stereo
