@@ -126,8 +126,12 @@ BinocularRelaxation::BinocularRelaxation(CostVolume disparity_space, float occlu
     view->reliability = ImageF(space_.width(), space_.height(), 1);
     view->changed = Image<std::uint8_t>(space_.width(), space_.height(), 1, 1);
   }
-  ParallelFor(0, space_.height(), [&](std::int64_t y) {
-    space_.SkewedRow(int(y), occlusion_cost_, right_space_.row(int(y)));
+  // In blocks of rows: threads writing neighbouring rows would fault in the same huge pages
+  // and wait for each other's page clearing.
+  const int height = space_.height(), blocks = 4 * NumThreads();
+  ParallelFor(0, blocks, [&](std::int64_t b) {
+    for (int y = int(b * height / blocks); y < int((b + 1) * height / blocks); ++y)
+      space_.SkewedRow(y, occlusion_cost_, right_space_.row(y));
   });
 }
 
