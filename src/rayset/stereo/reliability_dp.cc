@@ -1,6 +1,7 @@
 #include "rayset/stereo/reliability_dp.h"
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdlib>
 #include <experimental/simd>
@@ -103,6 +104,59 @@ int SecondSmallest(const float* s, int num_d, int best, int tolerance) {
                           : (hidden_begin > 0 ? 0 : hidden_end);
 }
 
+// m, m' and S[p, m] of one pixel in one pass, where the window hidden around m (2 · tolerance + 1
+// disparities) is no wider than the lanes: then it holds at most one disparity of each lane, and
+// a lane's smallest outside it is the lane's smallest or, where that is hidden, its second
+// smallest. Each lane keeps both (first occurrences first); the same results as Minimum,
+// FirstIndexOf and SecondSmallest, in a quarter of the passes.
+struct TwoSmallest {
+  float lowest;
+  int best, second;
+};
+TwoSmallest FindTwoSmallestInOnePass(const float* c, int num_d, int tolerance) {
+  FloatV m1(kInf), m2(kInf), i1(kNoIndex), i2(kNoIndex), index = kLane;
+  const auto add = [&](const FloatV& value) {
+    const auto first = value < m1;
+    const auto second = !first && value < m2;
+    stdx::where(second, m2) = value;
+    stdx::where(second, i2) = index;
+    stdx::where(first, m2) = m1;
+    stdx::where(first, i2) = i1;
+    stdx::where(first, m1) = value;
+    stdx::where(first, i1) = index;
+  };
+  int d = 0;
+  for (; d + kLanes <= num_d; d += kLanes, index += float(kLanes))
+    add(FloatV(c + d, stdx::element_aligned));
+  if (d < num_d) {
+    std::array<float, kLanes> tail;
+    tail.fill(kInf);
+    std::copy(c + d, c + num_d, tail.begin());
+    add(FloatV(tail.data(), stdx::element_aligned));
+  }
+  TwoSmallest result{stdx::hmin(m1), -1, -1};
+  if (!(result.lowest < kInf)) return result;
+  FloatV at(kNoIndex);
+  stdx::where(m1 == result.lowest, at) = i1;
+  result.best = int(stdx::hmin(at));
+  const int hidden_begin = std::max(result.best - tolerance, 0);
+  const int hidden_end = std::min(result.best + tolerance + 1, num_d);
+  if (hidden_end - hidden_begin == num_d) return result;
+  const auto hidden = InRange(i1, hidden_begin, hidden_end);
+  FloatV outside = m1, outside_index = i1;
+  stdx::where(hidden, outside) = m2;
+  stdx::where(hidden, outside_index) = i2;
+  const float runner_up = stdx::hmin(outside);
+  if (runner_up < kInf) {
+    at = FloatV(kNoIndex);
+    stdx::where(outside == runner_up, at) = outside_index;
+    result.second = int(stdx::hmin(at));
+  } else {
+    result.second = hidden_begin > 0 ? 0 : hidden_end;
+  }
+  return result;
+}
+
 // λ = 0: a jump costs nothing, so the best path is every pixel's cheapest match and the
 // alternate path merges with it at every pixel, which makes R' the margin of the best match more
 // than `tolerance` away (Fig. 5-4 with one-pixel segments). No pixel waits for the one before,
@@ -110,6 +164,7 @@ int SecondSmallest(const float* s, int num_d, int best, int tolerance) {
 float SolveWithoutDiscontinuityCost(const float* costs, int length, int num_d,
                                     const DisparityIndex* ground_control, DisparityIndex* path,
                                     float* reliability, int tolerance) {
+  const bool one_pass = 2 * tolerance + 1 <= kLanes;
   float total = 0;
   for (int p = 0; p < length; ++p) {
     const float* c = costs + std::size_t(p) * num_d;
@@ -120,14 +175,19 @@ float SolveWithoutDiscontinuityCost(const float* costs, int length, int num_d,
       total += c[g] < kInf ? c[g] : 0.0f;
       continue;
     }
-    const float lowest = Minimum(c, num_d);
+    TwoSmallest two{kInf, -1, -1};
+    if (one_pass) {
+      two = FindTwoSmallestInOnePass(c, num_d, tolerance);
+    } else if (two.lowest = Minimum(c, num_d); two.lowest < kInf) {
+      two.best = FirstIndexOf(c, num_d, two.lowest);
+      two.second = SecondSmallest(c, num_d, two.best, tolerance);
+    }
+    const auto [lowest, best, second] = two;
     if (!(lowest < kInf)) {
       path[p] = 0;
       reliability[p] = -kInf;
       continue;
     }
-    const int best = FirstIndexOf(c, num_d, lowest);
-    const int second = SecondSmallest(c, num_d, best, tolerance);
     path[p] = DisparityIndex(best);
     reliability[p] = second >= 0 ? c[second] - lowest : kInf;
     total += lowest;
