@@ -32,9 +32,9 @@ class BinocularRelaxation {
   // the image; `reliability_tolerance` is that of ReliabilityDp::Solve.
   BinocularRelaxation(CostVolume disparity_space, float occlusion_cost, int reliability_tolerance);
 
-  // One iteration; returns the number of matches confirmed by it. Scanlines on which nothing
-  // changed since the last iteration with the same parameters are skipped (their suggestions
-  // would be the same).
+  // One iteration; returns the number of matches confirmed by it. Scanlines, and ranges between
+  // ground control points, in which nothing changed since the last iteration with the same
+  // parameters are not solved again (their suggestions would be the same).
   std::int64_t Iterate(float discontinuity_cost, float reliability_threshold);
 
   // A full solution of the left view: on every scanline the minimum-cost path of the current
@@ -53,7 +53,7 @@ class BinocularRelaxation {
   // Steps 1–3 on scanline y; returns the number of new matches.
   int IterateRow(int y, float discontinuity_cost, float reliability_threshold);
 
-  CostVolume space_;
+  CostVolume space_;  // the original costs, never written (see above)
   // The same costs in the right view's layout (CostVolume::SkewedRow): gathering the diagonals
   // for every scanline of every iteration took as long as both DPs.
   CostVolume right_space_;
