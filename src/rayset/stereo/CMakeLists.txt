@@ -20,6 +20,7 @@ rayset_library(stereo
     cost_volume_test.cc
     matching_cost_test.cc
     metrics_test.cc
+    middlebury_aloe_test.cc
     multiview_matching_test.cc
     reliability_dp_test.cc
     slant_gaps_test.cc
