@@ -1,5 +1,6 @@
 #include "rayset/stereo/reliability_dp.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -133,28 +134,36 @@ TEST(ReliabilityDpTest, WithoutDiscontinuityCostReliabilityIsTheCostMargin) {
 // best cost more than t disparities away; the path does not depend on t.
 TEST(ReliabilityDpTest, ToleranceCountsOnlyAlternativesFartherThanIt) {
   std::mt19937 rng(4);
-  const int length = 40, num_d = 9;
-  const std::vector<float> costs = RandomCosts(length, num_d, rng);
-  const DpResult exact = RunDp(costs, length, num_d, 0.0f);
-  for (const int tolerance : {1, 2, 4}) {
-    const DpResult dp = RunDp(costs, length, num_d, 0.0f, nullptr, tolerance);
-    EXPECT_EQ(dp.path, exact.path);
-    for (int p = 0; p < length; ++p) {
-      const float* c = costs.data() + p * num_d;
-      const int m = dp.path[p];
-      float margin = kInf;
-      for (int d = 0; d < num_d; ++d)
-        if (std::abs(d - m) > tolerance) margin = std::min(margin, c[d] - c[m]);
-      if (margin == kInf) {
-        EXPECT_EQ(dp.reliability[p], kInf) << "tolerance " << tolerance << " p " << p;
-      } else {
-        EXPECT_NEAR(dp.reliability[p], margin, 1e-3) << "tolerance " << tolerance << " p " << p;
+  // Whole-numbered costs make ties, which must go to the first index; some are forbidden. Both a
+  // range narrower than a vector and a wide one, and every tolerance up to the largest.
+  for (const int num_d : {9, 40}) {
+    const int length = 60;
+    std::vector<float> costs(std::size_t(length) * num_d);
+    for (float& c : costs) c = rng() % 13 == 0 ? kInf : float(rng() % 6);
+    const DpResult exact = RunDp(costs, length, num_d, 0.0f);
+    for (const int tolerance : {0, 1, 2, 4, 7, 8}) {
+      const DpResult dp = RunDp(costs, length, num_d, 0.0f, nullptr, tolerance);
+      EXPECT_EQ(dp.path, exact.path);
+      for (int p = 0; p < length; ++p) {
+        const float* c = costs.data() + p * num_d;
+        const int first_min = int(std::min_element(c, c + num_d) - c);
+        if (!(c[first_min] < kInf)) {
+          EXPECT_EQ(dp.reliability[p], -kInf);
+          continue;
+        }
+        EXPECT_EQ(dp.path[p], first_min) << "num_d " << num_d << " p " << p;
+        float margin = kInf;
+        for (int d = 0; d < num_d; ++d)
+          if (std::abs(d - first_min) > tolerance) margin = std::min(margin, c[d] - c[first_min]);
+        EXPECT_EQ(dp.reliability[p], margin)
+            << "num_d " << num_d << " tolerance " << tolerance << " p " << p;
       }
     }
   }
-  EXPECT_THROW(RunDp(costs, length, num_d, 0.0f, nullptr, -1), InputError);
-  EXPECT_THROW(RunDp(costs, length, num_d, 0.0f, nullptr, ReliabilityDp::kMaxTolerance + 1),
-               InputError);
+  const std::vector<float> costs = RandomCosts(40, 9, rng);
+  EXPECT_THROW(RunDp(costs, 40, 9, 0.0f, nullptr, -1), InputError);
+  EXPECT_THROW(RunDp(costs, 40, 9, 0.0f, nullptr, ReliabilityDp::kMaxTolerance + 1), InputError);
+  EXPECT_THROW(RunDp(costs, 40, 9, -1.0f), InputError);
   // No disparity lies farther than the tolerance: nothing contests the path.
   const DpResult narrow = RunDp(RandomCosts(10, 3, rng), 10, 3, 1.0f, nullptr, 2);
   for (const float r : narrow.reliability) EXPECT_EQ(r, kInf);
