@@ -92,9 +92,18 @@ void SolveChangedRanges(RowWorkspace& ws, const float* costs, int width, int num
     while (b < width && ground_control[b] == kNoDisparity) ++b;
     const int end = std::min(b + 1, width);
     if (std::find(changed + a, changed + end, 1) != changed + end) {
-      ws.costs.resize(std::size_t(end - a) * num_d);
-      UpdatedCosts(costs, a, end, num_d, partners, occlusion_cost, ground_control, ws.costs.data());
-      ws.dp.Solve(ws.costs.data(), end - a, num_d, discontinuity_cost, ground_control + a, path + a,
+      // Where no partner of the range has a match, the original costs are the updated ones.
+      const DisparityIndex* first = partners.matches + partners.base + partners.step * a;
+      const DisparityIndex* window = partners.step > 0 ? first : first - (end - a - 1);
+      const float* range_costs = costs + std::size_t(a) * num_d;
+      if (std::any_of(window, window + (end - a) + num_d,
+                      [](DisparityIndex k) { return k != kNoDisparity; })) {
+        ws.costs.resize(std::size_t(end - a) * num_d);
+        UpdatedCosts(costs, a, end, num_d, partners, occlusion_cost, ground_control,
+                     ws.costs.data());
+        range_costs = ws.costs.data();
+      }
+      ws.dp.Solve(range_costs, end - a, num_d, discontinuity_cost, ground_control + a, path + a,
                   reliability + a, tolerance);
     }
     if (b >= width - 1) break;
