@@ -14,22 +14,22 @@ namespace rayset::stereo {
 
 namespace {
 namespace stdx = std::experimental;
-using FloatV = stdx::native_simd<float>;
-constexpr int kLanes = int(FloatV::size());
 
 // Transparent huge pages for the volume: a 4 KiB page fault per 1024 cells costs about as much
 // as computing the cells (Aloe at half size: 34 M cells, a third of the unambiguous run's time).
-float* AllocateHugePageBacked(std::size_t count) {
+void* AllocateHugePageBacked(std::size_t bytes) {
   constexpr std::size_t kHugePage = std::size_t(2) << 20;
-  const std::size_t bytes = (count * sizeof(float) + kHugePage - 1) / kHugePage * kHugePage;
+  bytes = (bytes + kHugePage - 1) / kHugePage * kHugePage;
   void* p = std::aligned_alloc(kHugePage, bytes);
   if (p == nullptr) throw std::bad_alloc();
   madvise(p, bytes, MADV_HUGEPAGE);  // advice only: without it the volume still works
-  return static_cast<float*>(p);
+  return p;
 }
 }  // namespace
 
-CostVolume::CostVolume(int width, int height, int min_disparity, int num_disparities)
+template <typename Cost>
+BasicCostVolume<Cost>::BasicCostVolume(int width, int height, int min_disparity,
+                                       int num_disparities)
     : width_(width),
       height_(height),
       min_disparity_(min_disparity),
@@ -38,29 +38,33 @@ CostVolume::CostVolume(int width, int height, int min_disparity, int num_dispari
   CheckInput(num_disparities > 0 && num_disparities <= std::numeric_limits<DisparityIndex>::max(),
              "number of disparities {} must lie in [1, {}]", num_disparities,
              std::numeric_limits<DisparityIndex>::max());
-  data_.reset(AllocateHugePageBacked(std::size_t(width) * height * num_disparities));
+  data_.reset(static_cast<Cost*>(
+      AllocateHugePageBacked(std::size_t(width) * height * num_disparities * sizeof(Cost))));
 }
 
-void CostVolume::SkewedRow(int y, float outside_cost, float* out) const {
+template <typename Cost>
+void BasicCostVolume<Cost>::SkewedRow(int y, Cost outside_cost, Cost* out) const {
+  using Vector = stdx::native_simd<Cost>;
+  constexpr int kLanes = int(Vector::size());
   const int num_d = num_disparities_;
-  const float* in = row(y);
+  const Cost* in = row(y);
   // out[q · D + k] = in[(q + d_min + k) · D + k]: along k, the cells come from consecutive left
   // pixels. A tile of kLanes right pixels × kLanes disparities takes its cells from 2 kLanes − 1
   // contiguous vectors, row r of them being left pixel q0 + d_min + k0 + r; output row i wants
   // lane k of row i + k, which log2(kLanes) stages of "lanes with bit s take row r + 2^s" build
   // (a barrel shifter). Hardware gathers of the diagonals took three times as long.
-  std::array<FloatV::mask_type, 8> bit_set;
+  std::array<typename Vector::mask_type, 8> bit_set;
   int stages = 0;
   for (int step = 1; step < kLanes; step *= 2, ++stages)
-    bit_set[stages] = FloatV([step](int lane) { return float(lane & step); }) > 0.0f;
+    bit_set[stages] = Vector([step](int lane) { return Cost(lane & step); }) > Cost(0);
   const int tiled_q = width_ / kLanes * kLanes, tiled_k = num_d / kLanes * kLanes;
-  std::array<FloatV, 2 * kLanes - 1> v;
+  std::array<Vector, 2 * kLanes - 1> v;
   for (int k0 = 0; k0 < tiled_k; k0 += kLanes)
     for (int q0 = 0; q0 < tiled_q; q0 += kLanes) {
       for (int r = 0; r < 2 * kLanes - 1; ++r) {
         const int x = q0 + min_disparity_ + k0 + r;
-        v[r] = x < width_ ? FloatV(in + std::size_t(x) * num_d + k0, stdx::element_aligned)
-                          : FloatV(outside_cost);
+        v[r] = x < width_ ? Vector(in + std::size_t(x) * num_d + k0, stdx::element_aligned)
+                          : Vector(outside_cost);
       }
       for (int s = 0, step = 1; s < stages; ++s, step *= 2)
         for (int r = 0; r + step < 2 * kLanes - 1; ++r) stdx::where(bit_set[s], v[r]) = v[r + step];
@@ -74,5 +78,8 @@ void CostVolume::SkewedRow(int y, float outside_cost, float* out) const {
       out[std::size_t(q) * num_d + k] = x < width_ ? in[std::size_t(x) * num_d + k] : outside_cost;
     }
 }
+
+template class BasicCostVolume<float>;
+template class BasicCostVolume<std::uint16_t>;
 
 }  // namespace rayset::stereo

@@ -14,14 +14,16 @@ inline constexpr DisparityIndex kNoDisparity = -1;
 
 // The disparity space of a rectified pair (§5.3): one cost per match <x, d> of the left image,
 // the match of left pixel x with right pixel x − d, d = min_disparity + k. Row y holds
-// width × D floats, pixel x's D costs contiguous at [x · D]. The right view reads the same cells
-// skewed: right pixel q at disparity index k is cell (q + d, k). +inf marks a forbidden match.
-class CostVolume {
+// width × D costs, pixel x's D costs contiguous at [x · D]. The right view reads the same cells
+// skewed: right pixel q at disparity index k is cell (q + d, k). Costs are floats (+inf marks a
+// forbidden match), or 16-bit codes (QuantizedCostVolume in matching_cost.h).
+template <typename Cost>
+class BasicCostVolume {
  public:
-  CostVolume() = default;
+  BasicCostVolume() = default;
   // The cells are left uninitialised: the volume is large (Aloe at full size: 1282 × 1110 × 240
   // floats, 1.4 GB) and whoever creates it writes every cell anyway.
-  CostVolume(int width, int height, int min_disparity, int num_disparities);
+  BasicCostVolume(int width, int height, int min_disparity, int num_disparities);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -29,18 +31,18 @@ class CostVolume {
   int num_disparities() const { return num_disparities_; }
   int max_disparity() const { return min_disparity_ + num_disparities_ - 1; }
 
-  float* row(int y) { return data_.get() + std::size_t(y) * row_size(); }
-  const float* row(int y) const { return data_.get() + std::size_t(y) * row_size(); }
-  float* cell(int x, int y) { return row(y) + std::size_t(x) * num_disparities_; }
-  const float* cell(int x, int y) const { return row(y) + std::size_t(x) * num_disparities_; }
-  float& at(int x, int y, int k) { return cell(x, y)[k]; }
-  float at(int x, int y, int k) const { return cell(x, y)[k]; }
+  Cost* row(int y) { return data_.get() + std::size_t(y) * row_size(); }
+  const Cost* row(int y) const { return data_.get() + std::size_t(y) * row_size(); }
+  Cost* cell(int x, int y) { return row(y) + std::size_t(x) * num_disparities_; }
+  const Cost* cell(int x, int y) const { return row(y) + std::size_t(x) * num_disparities_; }
+  Cost& at(int x, int y, int k) { return cell(x, y)[k]; }
+  Cost at(int x, int y, int k) const { return cell(x, y)[k]; }
   std::size_t row_size() const { return std::size_t(width_) * num_disparities_; }
 
   // Row y as the right view reads it, in the layout of row(): right pixel q's D costs contiguous
   // at [q · D], cell (q + min_disparity + k, k) at [q · D + k], `outside_cost` where that cell
   // lies beyond the row.
-  void SkewedRow(int y, float outside_cost, float* out) const;
+  void SkewedRow(int y, Cost outside_cost, Cost* out) const;
 
  private:
   int width_ = 0;
@@ -48,9 +50,14 @@ class CostVolume {
   int min_disparity_ = 0;
   int num_disparities_ = 0;
   struct Free {
-    void operator()(float* p) const { std::free(p); }
+    void operator()(Cost* p) const { std::free(p); }
   };
-  std::unique_ptr<float[], Free> data_;
+  std::unique_ptr<Cost[], Free> data_;
 };
+
+using CostVolume = BasicCostVolume<float>;
+using CostVolume16 = BasicCostVolume<std::uint16_t>;
+extern template class BasicCostVolume<float>;
+extern template class BasicCostVolume<std::uint16_t>;
 
 }  // namespace rayset::stereo

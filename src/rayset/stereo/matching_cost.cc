@@ -232,8 +232,9 @@ void MatchingCostOptions::Check(int image_width) const {
              2 * census_radius_x + 1, 2 * census_radius_y + 1);
 }
 
-CostVolume ComputeMatchingCost(const ImageU8& left, const ImageU8& right,
-                               const MatchingCostOptions& options) {
+namespace {
+
+void CheckPair(const ImageU8& left, const ImageU8& right, const MatchingCostOptions& options) {
   CheckInput(!left.empty() && !right.empty(), "stereo images must not be empty");
   CheckInput(left.width() == right.width() && left.height() == right.height(),
              "left image is {}x{} but right image is {}x{}", left.width(), left.height(),
@@ -242,17 +243,22 @@ CostVolume ComputeMatchingCost(const ImageU8& left, const ImageU8& right,
              "stereo images must both have 1 or 3 channels (got {} and {})", left.channels(),
              right.channels());
   options.Check(left.width());
+}
 
+// The costs of a checked pair, row by row: write_row(y, sum_into) receives a function that
+// writes row y's costs (width × D floats) to the address it is given.
+template <typename WriteRow>
+void ComputeCosts(const ImageU8& left, const ImageU8& right, const MatchingCostOptions& options,
+                  const WriteRow& write_row) {
   const int width = left.width(), height = left.height(), num_d = options.num_disparities();
   const int r = options.window_radius;
-  CostVolume volume(width, height, options.min_disparity, num_d);
   const bool census = options.census_weight > 0;
   CensusImage left_census, right_census;
   if (census) {
     left_census = CensusTransform(left, options.census_radius_x, options.census_radius_y);
     right_census = CensusTransform(right, options.census_radius_x, options.census_radius_y);
   }
-  const std::size_t row_size = volume.row_size(), padded_row_size = row_size + kLanes;
+  const std::size_t row_size = std::size_t(width) * num_d, padded_row_size = row_size + kLanes;
 
   // Each chunk of output rows keeps the horizontal sums of the rows its vertical window still
   // needs in a ring, so that the volume is written once. A chunk recomputes the 2 r rows it
@@ -271,8 +277,35 @@ CostVolume ComputeMatchingCost(const ImageU8& left, const ImageU8& right,
     for (int y = begin, next = std::max(0, begin - r); y < end; ++y) {
       for (; next <= std::min(height - 1, y + r); ++next) sums.SumRow(next, ring_row(next));
       for (int j = -r; j <= r; ++j) window[j + r] = ring_row(std::clamp(y + j, 0, height - 1));
-      SumRows(window.data(), ring_rows, scale, row_size, volume.row(y));
+      write_row(y, [&](float* out) { SumRows(window.data(), ring_rows, scale, row_size, out); });
     }
+  });
+}
+
+}  // namespace
+
+CostVolume ComputeMatchingCost(const ImageU8& left, const ImageU8& right,
+                               const MatchingCostOptions& options) {
+  CheckPair(left, right, options);
+  CostVolume volume(left.width(), left.height(), options.min_disparity, options.num_disparities());
+  ComputeCosts(left, right, options, [&](int y, const auto& sum_into) { sum_into(volume.row(y)); });
+  return volume;
+}
+
+QuantizedCostVolume ComputeQuantizedMatchingCost(const ImageU8& left, const ImageU8& right,
+                                                 const MatchingCostOptions& options) {
+  CheckPair(left, right, options);
+  QuantizedCostVolume volume{
+      CostVolume16(left.width(), left.height(), options.min_disparity, options.num_disparities()),
+      options.max_pixel_cost() / 65535.0f};
+  const float codes_per_cost = 65535.0f / options.max_pixel_cost();
+  ComputeCosts(left, right, options, [&](int y, const auto& sum_into) {
+    thread_local std::vector<float> costs;
+    costs.resize(volume.codes.row_size());
+    sum_into(costs.data());
+    std::uint16_t* out = volume.codes.row(y);
+    for (std::size_t i = 0; i < costs.size(); ++i)
+      out[i] = std::uint16_t(std::min(costs[i] * codes_per_cost + 0.5f, 65535.0f));
   });
   return volume;
 }

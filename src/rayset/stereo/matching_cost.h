@@ -51,4 +51,15 @@ struct MatchingCostOptions {
 CostVolume ComputeMatchingCost(const ImageU8& left, const ImageU8& right,
                                const MatchingCostOptions& options);
 
+// The same costs as 16-bit codes, cost = code · cost_per_code, rounded to the nearest code, with
+// 65535 codes up to max_pixel_cost(): half the memory and the reads of the floats (for the
+// defaults a code is 1/4255, far below any cost difference the relaxation compares; on Aloe the
+// maps move by a few ties, docs/stereo.md).
+struct QuantizedCostVolume {
+  CostVolume16 codes;
+  float cost_per_code = 1;
+};
+QuantizedCostVolume ComputeQuantizedMatchingCost(const ImageU8& left, const ImageU8& right,
+                                                 const MatchingCostOptions& options);
+
 }  // namespace rayset::stereo

@@ -1,5 +1,6 @@
 #include "rayset/stereo/matching_cost.h"
 
+#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -154,6 +155,32 @@ TEST(MatchingCostTest, CostsAreTruncatedAndOutsideMatchesCostTheTruncation) {
   options.census_weight = 0.25f;
   const CostVolume combined = ComputeMatchingCost(same, same, options);
   EXPECT_EQ(combined.at(1, 0, 2), 0.5f * 30 + 0.25f * 62);
+}
+
+// The 16-bit codes are the floats rounded to the nearest code (up to the float rounding of codes
+// near 65535), the largest pixel cost (that of matches whose right pixel lies outside) being the
+// last code.
+TEST(MatchingCostTest, QuantizedCostsAreTheFloatsToTheNearestCode) {
+  ImageU8 left, right;
+  ShiftedPair(53, 9, 3, 4, left, right);
+  for (const float truncation : {10.0f, 40.0f}) {
+    MatchingCostOptions options;
+    options.min_disparity = 1;
+    options.max_disparity = 20;
+    options.truncation = truncation;
+    const CostVolume floats = ComputeMatchingCost(left, right, options);
+    const QuantizedCostVolume codes = ComputeQuantizedMatchingCost(left, right, options);
+    EXPECT_FLOAT_EQ(codes.cost_per_code, options.max_pixel_cost() / 65535);
+    ASSERT_EQ(codes.codes.row_size(), floats.row_size());
+    for (int y = 0; y < 9; ++y)
+      for (std::size_t i = 0; i < floats.row_size(); ++i)
+        ASSERT_LE(std::abs(float(codes.codes.row(y)[i]) * codes.cost_per_code - floats.row(y)[i]),
+                  0.51f * codes.cost_per_code)
+            << "y " << y << " i " << i;
+    EXPECT_EQ(codes.codes.at(0, 0, 19), 65535);  // right pixel 0 − 20 lies outside
+  }
+  EXPECT_THROW(ComputeQuantizedMatchingCost(left, ImageU8(52, 9, 3), MatchingCostOptions()),
+               InputError);
 }
 
 TEST(MatchingCostTest, RejectsBadInput) {

@@ -25,7 +25,10 @@ struct RowWorkspace {
 // One view's matches on a scanline, laid out so that the partners of pixel p of the other view,
 // at disparity indices j = 0 .. D − 1, sit at [base + step · p + j]: left pixel q + d_min + j for
 // right pixel q (as they are, step +1), right pixel x − d_min − j for left pixel x (reversed,
-// step −1). Padded with kNoDisparity for partners beyond the row.
+// step −1). Partners beyond the row are kOutside (a left pixel past the right border: the match
+// costs the occlusion cost) or kNoDisparity (a right pixel before the left border: the cost
+// volume gives such matches the largest pixel cost).
+constexpr DisparityIndex kOutside = -2;
 struct PartnerMatches {
   const DisparityIndex* matches;
   int base, step;
@@ -33,7 +36,7 @@ struct PartnerMatches {
 
 PartnerMatches LayOutPartners(const DisparityIndex* matches, int width, int min_disparity,
                               int num_d, bool reversed, std::vector<DisparityIndex>& storage) {
-  storage.assign(std::size_t(width + min_disparity + num_d), kNoDisparity);
+  storage.assign(std::size_t(width + min_disparity + num_d), reversed ? kNoDisparity : kOutside);
   if (reversed) {
     std::reverse_copy(matches, matches + width, storage.begin());
     return {storage.data(), width - 1 + min_disparity, -1};
@@ -42,68 +45,67 @@ PartnerMatches LayOutPartners(const DisparityIndex* matches, int width, int min_
   return {storage.data(), min_disparity, 1};
 }
 
-// The disparity space as step 3 has updated it, for pixels [begin, end) of a scanline: where
-// cell <p, j>'s partner has a match k, the cell lies in its occlusion zone (j < k: the occlusion
-// cost, unless forbidden) or its inhibition zone (j > k: forbidden). Of a ground control point
-// only the cell of its match is written, the only one the DP reads.
-void UpdatedCosts(const float* costs, int begin, int end, int num_d, PartnerMatches partners,
-                  float occlusion_cost, const DisparityIndex* ground_control, float* out) {
-  const FloatV occlusion(occlusion_cost), inf(kInf);
+// The disparity space as step 3 has updated it, for pixels [begin, end) of a scanline, decoded
+// to floats: where cell <p, j>'s partner has a match k, the cell lies in its occlusion zone
+// (j < k: the occlusion cost) or its inhibition zone (j > k: forbidden). Of a ground control
+// point only the cell of its match is written, the only one the DP reads.
+// (GCC 12 warns about the widening loads below with AVX-512: a false positive inside its own
+// intrinsics' headers.)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+void UpdatedCosts(const std::uint16_t* codes, float cost_per_code, int begin, int end, int num_d,
+                  PartnerMatches partners, float occlusion_cost,
+                  const DisparityIndex* ground_control, float* out) {
+  const FloatV occlusion(occlusion_cost), inf(kInf), per_code(cost_per_code);
   const FloatV lane([](int i) { return float(i); });
   for (int p = begin; p < end; ++p) {
-    const float* c = costs + std::size_t(p) * num_d;
+    const std::uint16_t* c = codes + std::size_t(p) * num_d;
     // Ranges are short once matches split the scanlines, too short for the hardware to see a
     // stream: ask for the costs four pixels ahead.
-    for (int i = 0; i < num_d; i += 16) __builtin_prefetch(c + 4 * num_d + i);
+    for (int i = 0; i < num_d; i += 32) __builtin_prefetch(c + 4 * num_d + i);
     float* o = out + std::size_t(p - begin) * num_d;
     if (const DisparityIndex g = ground_control[p]; g != kNoDisparity) {
-      o[g] = c[g];
+      o[g] = float(c[g]) * cost_per_code;
       continue;
     }
     const DisparityIndex* k = partners.matches + partners.base + partners.step * p;
     int j = 0;
     FloatV index = lane;  // j as floats, stepped rather than converted (a false dependency)
     for (; j + kLanes <= num_d; j += kLanes, index += float(kLanes)) {
-      FloatV cost(c + j, stdx::element_aligned);
-      const FloatV match(k + j, stdx::element_aligned);  // −1: none
+      FloatV cost = FloatV(c + j, stdx::element_aligned) * per_code;
+      const FloatV match(k + j, stdx::element_aligned);
       const auto matched = match >= 0.0f;
-      stdx::where(matched && index < match && cost < inf, cost) = occlusion;
+      stdx::where((matched && index < match) || match == float(kOutside), cost) = occlusion;
       stdx::where(matched && index > match, cost) = inf;
       cost.copy_to(o + j, stdx::element_aligned);
     }
     for (; j < num_d; ++j) {
-      const bool matched = k[j] != kNoDisparity;
-      o[j] = matched && j > k[j]                  ? kInf
-             : matched && j < k[j] && c[j] < kInf ? occlusion_cost
-                                                  : c[j];
+      const bool matched = k[j] >= 0;
+      o[j] = matched && j > k[j]                         ? kInf
+             : (matched && j < k[j]) || k[j] == kOutside ? occlusion_cost
+                                                         : float(c[j]) * cost_per_code;
     }
   }
 }
+#pragma GCC diagnostic pop
 
 // Step 1 on one view's scanline: re-solves each range between neighbouring ground control points
 // (or the ends) that holds a changed pixel; the others keep their path and R', which the DP
 // would give again (ReliabilityDp::Solve). Clears `changed`.
-void SolveChangedRanges(RowWorkspace& ws, const float* costs, int width, int num_d,
-                        PartnerMatches partners, float occlusion_cost, float discontinuity_cost,
-                        const DisparityIndex* ground_control, int tolerance, std::uint8_t* changed,
-                        DisparityIndex* path, float* reliability) {
+void SolveChangedRanges(RowWorkspace& ws, const std::uint16_t* codes, float cost_per_code,
+                        int width, int num_d, PartnerMatches partners, float occlusion_cost,
+                        float discontinuity_cost, const DisparityIndex* ground_control,
+                        int tolerance, std::uint8_t* changed, DisparityIndex* path,
+                        float* reliability) {
   for (int a = 0;;) {
     int b = a + 1;  // the next ground control point, or width
     while (b < width && ground_control[b] == kNoDisparity) ++b;
     const int end = std::min(b + 1, width);
     if (std::find(changed + a, changed + end, 1) != changed + end) {
-      // Where no partner of the range has a match, the original costs are the updated ones.
-      const DisparityIndex* first = partners.matches + partners.base + partners.step * a;
-      const DisparityIndex* window = partners.step > 0 ? first : first - (end - a - 1);
-      const float* range_costs = costs + std::size_t(a) * num_d;
-      if (std::any_of(window, window + (end - a) + num_d,
-                      [](DisparityIndex k) { return k != kNoDisparity; })) {
-        ws.costs.resize(std::size_t(end - a) * num_d);
-        UpdatedCosts(costs, a, end, num_d, partners, occlusion_cost, ground_control,
-                     ws.costs.data());
-        range_costs = ws.costs.data();
-      }
-      ws.dp.Solve(range_costs, end - a, num_d, discontinuity_cost, ground_control + a, path + a,
+      ws.costs.resize(std::size_t(end - a) * num_d);
+      UpdatedCosts(codes, cost_per_code, a, end, num_d, partners, occlusion_cost, ground_control,
+                   ws.costs.data());
+      ws.dp.Solve(ws.costs.data(), end - a, num_d, discontinuity_cost, ground_control + a, path + a,
                   reliability + a, tolerance);
     }
     if (b >= width - 1) break;
@@ -118,11 +120,12 @@ void MarkChanged(std::uint8_t* changed, int width, int begin, int end) {
 }
 }  // namespace
 
-BinocularRelaxation::BinocularRelaxation(CostVolume disparity_space, float occlusion_cost,
+BinocularRelaxation::BinocularRelaxation(QuantizedCostVolume disparity_space, float occlusion_cost,
                                          int reliability_tolerance)
-    : space_(std::move(disparity_space)),
+    : space_(std::move(disparity_space.codes)),
       right_space_(space_.width(), space_.height(), space_.min_disparity(),
                    space_.num_disparities()),
+      cost_per_code_(disparity_space.cost_per_code),
       occlusion_cost_(occlusion_cost),
       tolerance_(reliability_tolerance),
       left_(space_.width(), space_.height(), 1, kNoDisparity),
@@ -140,7 +143,7 @@ BinocularRelaxation::BinocularRelaxation(CostVolume disparity_space, float occlu
   const int height = space_.height(), blocks = 4 * NumThreads();
   ParallelFor(0, blocks, [&](std::int64_t b) {
     for (int y = int(b * height / blocks); y < int((b + 1) * height / blocks); ++y)
-      space_.SkewedRow(y, occlusion_cost_, right_space_.row(y));
+      space_.SkewedRow(y, 0, right_space_.row(y));  // beyond the row: see PartnerMatches
   });
 }
 
@@ -174,8 +177,8 @@ DisparityIndexImage BinocularRelaxation::CompleteLeft(float discontinuity_cost,
     const PartnerMatches partners = LayOutPartners(
         right_.row(int(y)), width, space_.min_disparity(), num_d, true, ws.right_rev);
     ws.costs.resize(space_.row_size());
-    UpdatedCosts(space_.row(int(y)), 0, width, num_d, partners, occlusion_cost_, left_.row(int(y)),
-                 ws.costs.data());
+    UpdatedCosts(space_.row(int(y)), cost_per_code_, 0, width, num_d, partners, occlusion_cost_,
+                 left_.row(int(y)), ws.costs.data());
     ws.dp.Solve(ws.costs.data(), width, num_d, discontinuity_cost, left_.row(int(y)),
                 full.row(int(y)), reliability.row(int(y)), tolerance_);
   });
@@ -197,11 +200,11 @@ int BinocularRelaxation::IterateRow(int y, float discontinuity_cost, float relia
   float* right_rel = right_suggestions_.reliability.row(y);
   std::uint8_t* left_changed = left_suggestions_.changed.row(y);
   std::uint8_t* right_changed = right_suggestions_.changed.row(y);
-  SolveChangedRanges(ws, space_.row(y), width, num_d,
+  SolveChangedRanges(ws, space_.row(y), cost_per_code_, width, num_d,
                      LayOutPartners(right, width, d_min, num_d, true, ws.right_rev),
                      occlusion_cost_, discontinuity_cost, left, tolerance_, left_changed, left_path,
                      left_rel);
-  SolveChangedRanges(ws, right_space_.row(y), width, num_d,
+  SolveChangedRanges(ws, right_space_.row(y), cost_per_code_, width, num_d,
                      LayOutPartners(left, width, d_min, num_d, false, ws.left_ext), occlusion_cost_,
                      discontinuity_cost, right, tolerance_, right_changed, right_path, right_rel);
 

@@ -5,6 +5,7 @@
 
 #include "rayset/core/image.h"
 #include "rayset/stereo/cost_volume.h"
+#include "rayset/stereo/matching_cost.h"
 
 namespace rayset::stereo {
 
@@ -28,9 +29,11 @@ using DisparityIndexImage = Image<DisparityIndex>;
 // a scanline follows from the original costs and the other view's matches when it is needed.
 class BinocularRelaxation {
  public:
-  // `occlusion_cost` is also the cost of a right pixel's matches whose left pixel lies outside
-  // the image; `reliability_tolerance` is that of ReliabilityDp::Solve.
-  BinocularRelaxation(CostVolume disparity_space, float occlusion_cost, int reliability_tolerance);
+  // The 16-bit costs (ComputeQuantizedMatchingCost) halve the memory and the reads of the two
+  // volumes it holds. `occlusion_cost` is also the cost of a right pixel's matches whose left
+  // pixel lies outside the image; `reliability_tolerance` is that of ReliabilityDp::Solve.
+  BinocularRelaxation(QuantizedCostVolume disparity_space, float occlusion_cost,
+                      int reliability_tolerance);
 
   // One iteration; returns the number of matches confirmed by it. Scanlines, and ranges between
   // ground control points, in which nothing changed since the last iteration with the same
@@ -53,10 +56,11 @@ class BinocularRelaxation {
   // Steps 1–3 on scanline y; returns the number of new matches.
   int IterateRow(int y, float discontinuity_cost, float reliability_threshold);
 
-  CostVolume space_;  // the original costs, never written (see above)
-  // The same costs in the right view's layout (CostVolume::SkewedRow): gathering the diagonals
-  // for every scanline of every iteration took as long as both DPs.
-  CostVolume right_space_;
+  CostVolume16 space_;  // the original costs, never written (see above)
+  // The same costs in the right view's layout (SkewedRow): gathering the diagonals for every
+  // scanline of every iteration took as long as both DPs.
+  CostVolume16 right_space_;
+  float cost_per_code_;
   float occlusion_cost_;
   int tolerance_;
   DisparityIndexImage left_, right_;

@@ -48,7 +48,7 @@ std::vector<StageReport> RunStages(BinocularRelaxation& relaxation,
 StereoResult MatchUnambiguous(const ImageU8& left, const ImageU8& right,
                               const UnambiguousMatchingOptions& options) {
   options.Check(left.width());
-  BinocularRelaxation relaxation(ComputeMatchingCost(left, right, options.cost),
+  BinocularRelaxation relaxation(ComputeQuantizedMatchingCost(left, right, options.cost),
                                  options.schedule.occlusion_cost,
                                  options.schedule.reliability_tolerance);
   StereoResult result;
@@ -76,7 +76,7 @@ StereoResult MatchDense(const ImageU8& left, const ImageU8& right,
                         const DenseMatchingOptions& options) {
   options.Check(left.width());
   const UnambiguousMatchingOptions& u = options.unambiguous;
-  BinocularRelaxation relaxation(ComputeMatchingCost(left, right, u.cost),
+  BinocularRelaxation relaxation(ComputeQuantizedMatchingCost(left, right, u.cost),
                                  u.schedule.occlusion_cost, u.schedule.reliability_tolerance);
   StereoResult result;
   result.stages = RunStages(relaxation, u.schedule);
