@@ -91,26 +91,42 @@ void UpdatedCosts(const std::uint16_t* codes, float cost_per_code, int begin, in
 
 // Step 1 on one view's scanline: re-solves each range between neighbouring ground control points
 // (or the ends) that holds a changed pixel; the others keep their path and R', which the DP
-// would give again (ReliabilityDp::Solve). Clears `changed`.
+// would give again (ReliabilityDp::Solve). Clears `changed`. Changed ranges less than
+// kMergeGap pixels apart are solved in one call, the unchanged ones between them again: the
+// results are the same, and once matches have split the scanline most ranges are a few pixels
+// long, too short to pay for a call each.
+constexpr int kMergeGap = 16;
 void SolveChangedRanges(RowWorkspace& ws, const std::uint16_t* codes, float cost_per_code,
                         int width, int num_d, PartnerMatches partners, float occlusion_cost,
                         float discontinuity_cost, const DisparityIndex* ground_control,
                         int tolerance, std::uint8_t* changed, DisparityIndex* path,
                         float* reliability) {
+  int span_begin = -1, span_end = -1;  // the changed ranges [span_begin, span_end) not solved yet
+  const auto solve_span = [&] {
+    if (span_begin < 0) return;
+    const int length = span_end - span_begin;
+    ws.costs.resize(std::size_t(length) * num_d);
+    UpdatedCosts(codes, cost_per_code, span_begin, span_end, num_d, partners, occlusion_cost,
+                 ground_control, ws.costs.data());
+    ws.dp.Solve(ws.costs.data(), length, num_d, discontinuity_cost, ground_control + span_begin,
+                path + span_begin, reliability + span_begin, tolerance);
+    span_begin = -1;
+  };
   for (int a = 0;;) {
     int b = a + 1;  // the next ground control point, or width
     while (b < width && ground_control[b] == kNoDisparity) ++b;
     const int end = std::min(b + 1, width);
     if (std::find(changed + a, changed + end, 1) != changed + end) {
-      ws.costs.resize(std::size_t(end - a) * num_d);
-      UpdatedCosts(codes, cost_per_code, a, end, num_d, partners, occlusion_cost, ground_control,
-                   ws.costs.data());
-      ws.dp.Solve(ws.costs.data(), end - a, num_d, discontinuity_cost, ground_control + a, path + a,
-                  reliability + a, tolerance);
+      if (span_begin < 0 || a - span_end >= kMergeGap) {
+        solve_span();
+        span_begin = a;
+      }
+      span_end = end;
     }
     if (b >= width - 1) break;
     a = b;
   }
+  solve_span();
   std::fill(changed, changed + width, 0);
 }
 
