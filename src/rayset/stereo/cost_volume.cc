@@ -15,8 +15,9 @@ namespace rayset::stereo {
 namespace {
 namespace stdx = std::experimental;
 
-// Transparent huge pages for the volume: a 4 KiB page fault per 1024 cells costs about as much
-// as computing the cells (Aloe at half size: 34 M cells, a third of the unambiguous run's time).
+// Transparent huge pages for the volume: a 4 KiB page fault per 1024 float cells costs about as
+// much as computing the cells (Aloe at half size: 34 M cells, a third of the unambiguous run's
+// time).
 void* AllocateHugePageBacked(std::size_t bytes) {
   constexpr std::size_t kHugePage = std::size_t(2) << 20;
   bytes = (bytes + kHugePage - 1) / kHugePage * kHugePage;

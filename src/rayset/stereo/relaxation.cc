@@ -166,9 +166,8 @@ BinocularRelaxation::BinocularRelaxation(QuantizedCostVolume disparity_space, fl
 std::int64_t BinocularRelaxation::Iterate(float discontinuity_cost, float reliability_threshold) {
   if (discontinuity_cost != last_discontinuity_cost_ || reliability_threshold != last_threshold_) {
     std::fill(row_changed_.begin(), row_changed_.end(), 1);
-    for (Suggestions* view : {&left_suggestions_, &right_suggestions_})
-      for (int y = 0; y < view->changed.height(); ++y)
-        std::fill(view->changed.row(y), view->changed.row(y) + view->changed.width(), 1);
+    left_suggestions_.changed.Fill(1);
+    right_suggestions_.changed.Fill(1);
   }
   last_discontinuity_cost_ = discontinuity_cost;
   last_threshold_ = reliability_threshold;

@@ -54,7 +54,7 @@ float Relax(const float* s_prev, int m_prev, float s_m_prev, float lambda, const
 const FloatV kLane([](int i) { return float(i); });
 constexpr float kNoIndex = 1e9f;
 
-// Lanes of the disparities d .. d + kLanes − 1 that lie in [begin, end).
+// The lanes whose index lies in [begin, end).
 FloatV::mask_type InRange(const FloatV& index, int begin, int end) {
   return index >= float(begin) && index < float(end);
 }
@@ -104,15 +104,24 @@ int SecondSmallest(const float* s, int num_d, int best, int tolerance) {
                           : (hidden_begin > 0 ? 0 : hidden_end);
 }
 
-// m, m' and S[p, m] of one pixel in one pass, where the window hidden around m (2 · tolerance + 1
-// disparities) is no wider than the lanes: then it holds at most one disparity of each lane, and
-// a lane's smallest outside it is the lane's smallest or, where that is hidden, its second
-// smallest. Each lane keeps both (first occurrences first); the same results as Minimum,
-// FirstIndexOf and SecondSmallest, in a quarter of the passes.
+// m, m' and S[p, m] of one pixel (m = −1 where every match is forbidden).
 struct TwoSmallest {
   float lowest;
   int best, second;
 };
+TwoSmallest FindTwoSmallest(const float* c, int num_d, int tolerance) {
+  TwoSmallest result{Minimum(c, num_d), -1, -1};
+  if (!(result.lowest < kInf)) return result;
+  result.best = FirstIndexOf(c, num_d, result.lowest);
+  result.second = SecondSmallest(c, num_d, result.best, tolerance);
+  return result;
+}
+
+// FindTwoSmallest in one pass, where the window hidden around m (2 · tolerance + 1
+// disparities) is no wider than the lanes: then it holds at most one disparity of each lane, and
+// a lane's smallest outside it is the lane's smallest or, where that is hidden, its second
+// smallest. Each lane keeps both (first occurrences first): the same results in a quarter of
+// the passes.
 TwoSmallest FindTwoSmallestInOnePass(const float* c, int num_d, int tolerance) {
   FloatV m1(kInf), m2(kInf), i1(kNoIndex), i2(kNoIndex), index = kLane;
   const auto add = [&](const FloatV& value) {
@@ -175,14 +184,8 @@ float SolveWithoutDiscontinuityCost(const float* costs, int length, int num_d,
       total += c[g] < kInf ? c[g] : 0.0f;
       continue;
     }
-    TwoSmallest two{kInf, -1, -1};
-    if (one_pass) {
-      two = FindTwoSmallestInOnePass(c, num_d, tolerance);
-    } else if (two.lowest = Minimum(c, num_d); two.lowest < kInf) {
-      two.best = FirstIndexOf(c, num_d, two.lowest);
-      two.second = SecondSmallest(c, num_d, two.best, tolerance);
-    }
-    const auto [lowest, best, second] = two;
+    const auto [lowest, best, second] = one_pass ? FindTwoSmallestInOnePass(c, num_d, tolerance)
+                                                 : FindTwoSmallest(c, num_d, tolerance);
     if (!(lowest < kInf)) {
       path[p] = 0;
       reliability[p] = -kInf;
