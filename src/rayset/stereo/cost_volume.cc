@@ -45,10 +45,15 @@ BasicCostVolume<Cost>::BasicCostVolume(int width, int height, int min_disparity,
 
 template <typename Cost>
 void BasicCostVolume<Cost>::SkewedRow(int y, Cost outside_cost, Cost* out) const {
+  SkewRow(row(y), width_, min_disparity_, num_disparities_, outside_cost, out);
+}
+
+template <typename Cost>
+void SkewRow(const Cost* in, int width, int min_disparity, int num_disparities, Cost outside_cost,
+             Cost* out) {
   using Vector = stdx::native_simd<Cost>;
   constexpr int kLanes = int(Vector::size());
-  const int num_d = num_disparities_;
-  const Cost* in = row(y);
+  const int num_d = num_disparities;
   // out[q · D + k] = in[(q + d_min + k) · D + k]: along k, the cells come from consecutive left
   // pixels. A tile of kLanes right pixels × kLanes disparities takes its cells from 2 kLanes − 1
   // contiguous vectors, row r of them being left pixel q0 + d_min + k0 + r; output row i wants
@@ -58,14 +63,14 @@ void BasicCostVolume<Cost>::SkewedRow(int y, Cost outside_cost, Cost* out) const
   int stages = 0;
   for (int step = 1; step < kLanes; step *= 2, ++stages)
     bit_set[stages] = Vector([step](int lane) { return Cost(lane & step); }) > Cost(0);
-  const int tiled_q = width_ / kLanes * kLanes, tiled_k = num_d / kLanes * kLanes;
+  const int tiled_q = width / kLanes * kLanes, tiled_k = num_d / kLanes * kLanes;
   std::array<Vector, 2 * kLanes - 1> v;
   for (int k0 = 0; k0 < tiled_k; k0 += kLanes)
     for (int q0 = 0; q0 < tiled_q; q0 += kLanes) {
       for (int r = 0; r < 2 * kLanes - 1; ++r) {
-        const int x = q0 + min_disparity_ + k0 + r;
-        v[r] = x < width_ ? Vector(in + std::size_t(x) * num_d + k0, stdx::element_aligned)
-                          : Vector(outside_cost);
+        const int x = q0 + min_disparity + k0 + r;
+        v[r] = x < width ? Vector(in + std::size_t(x) * num_d + k0, stdx::element_aligned)
+                         : Vector(outside_cost);
       }
       for (int s = 0, step = 1; s < stages; ++s, step *= 2)
         for (int r = 0; r + step < 2 * kLanes - 1; ++r) stdx::where(bit_set[s], v[r]) = v[r + step];
@@ -73,14 +78,15 @@ void BasicCostVolume<Cost>::SkewedRow(int y, Cost outside_cost, Cost* out) const
         v[i].copy_to(out + std::size_t(q0 + i) * num_d + k0, stdx::element_aligned);
     }
   // The cells outside the tiles, one by one.
-  for (int q = 0; q < width_; ++q)
+  for (int q = 0; q < width; ++q)
     for (int k = q < tiled_q ? tiled_k : 0; k < num_d; ++k) {
-      const int x = q + min_disparity_ + k;
-      out[std::size_t(q) * num_d + k] = x < width_ ? in[std::size_t(x) * num_d + k] : outside_cost;
+      const int x = q + min_disparity + k;
+      out[std::size_t(q) * num_d + k] = x < width ? in[std::size_t(x) * num_d + k] : outside_cost;
     }
 }
 
 template class BasicCostVolume<float>;
-template class BasicCostVolume<std::uint16_t>;
+template void SkewRow(const float*, int, int, int, float, float*);
+template void SkewRow(const std::uint16_t*, int, int, int, std::uint16_t, std::uint16_t*);
 
 }  // namespace rayset::stereo

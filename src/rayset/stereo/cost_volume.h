@@ -16,7 +16,7 @@ inline constexpr DisparityIndex kNoDisparity = -1;
 // the match of left pixel x with right pixel x − d, d = min_disparity + k. Row y holds
 // width × D costs, pixel x's D costs contiguous at [x · D]. The right view reads the same cells
 // skewed: right pixel q at disparity index k is cell (q + d, k). Costs are floats (+inf marks a
-// forbidden match), or 16-bit codes (QuantizedCostVolume in matching_cost.h).
+// forbidden match); 16-bit codes are streamed a row at a time (ForEachQuantizedCostRow).
 template <typename Cost>
 class BasicCostVolume {
  public:
@@ -39,9 +39,7 @@ class BasicCostVolume {
   Cost at(int x, int y, int k) const { return cell(x, y)[k]; }
   std::size_t row_size() const { return std::size_t(width_) * num_disparities_; }
 
-  // Row y as the right view reads it, in the layout of row(): right pixel q's D costs contiguous
-  // at [q · D], cell (q + min_disparity + k, k) at [q · D + k], `outside_cost` where that cell
-  // lies beyond the row.
+  // Row y as the right view reads it (SkewRow).
   void SkewedRow(int y, Cost outside_cost, Cost* out) const;
 
  private:
@@ -56,8 +54,14 @@ class BasicCostVolume {
 };
 
 using CostVolume = BasicCostVolume<float>;
-using CostVolume16 = BasicCostVolume<std::uint16_t>;
 extern template class BasicCostVolume<float>;
-extern template class BasicCostVolume<std::uint16_t>;
+
+// A row of a disparity space (`width` pixels × `num_disparities` costs, as BasicCostVolume::row)
+// as the right view reads it, in the same layout: right pixel q's costs contiguous at [q · D],
+// cell (q + min_disparity + k, k) at [q · D + k], `outside_cost` where that cell lies beyond the
+// row. For floats and 16-bit codes.
+template <typename Cost>
+void SkewRow(const Cost* row, int width, int min_disparity, int num_disparities, Cost outside_cost,
+             Cost* out);
 
 }  // namespace rayset::stereo

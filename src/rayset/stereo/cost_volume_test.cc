@@ -1,41 +1,52 @@
 #include "rayset/stereo/cost_volume.h"
 
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 namespace rayset::stereo {
 namespace {
 
-// SkewedRow against its definition, for floats and 16-bit codes, on sizes that fill no vector
+// SkewRow against its definition, for floats and 16-bit codes, on sizes that fill no vector
 // tile exactly and on ones that fill them all.
 template <typename Cost>
-void ExpectSkewedRowIsTheRightViewsLayout() {
+void ExpectSkewRowIsTheRightViewsLayout() {
   struct Size {
     int width, min_disparity, num_disparities;
   };
   std::mt19937 rng(2);
   for (const Size size : {Size{37, 0, 5}, Size{70, 3, 21}, Size{64, 16, 32}, Size{130, 7, 48},
                           Size{9, 2, 7}, Size{96, 5, 64}}) {
-    BasicCostVolume<Cost> volume(size.width, 2, size.min_disparity, size.num_disparities);
-    for (int y = 0; y < 2; ++y)
-      for (std::size_t i = 0; i < volume.row_size(); ++i) volume.row(y)[i] = Cost(rng() % 60000);
-    std::vector<Cost> skewed(volume.row_size());
+    const int num_d = size.num_disparities;
+    std::vector<Cost> row(std::size_t(size.width) * num_d);
+    for (Cost& cost : row) cost = Cost(rng() % 60000);
+    std::vector<Cost> skewed(row.size());
     const Cost outside = Cost(65535);
-    volume.SkewedRow(1, outside, skewed.data());
+    SkewRow(row.data(), size.width, size.min_disparity, num_d, outside, skewed.data());
     for (int q = 0; q < size.width; ++q)
-      for (int k = 0; k < size.num_disparities; ++k) {
+      for (int k = 0; k < num_d; ++k) {
         const int x = q + size.min_disparity + k;
-        const Cost expected = x < size.width ? volume.at(x, 1, k) : outside;
+        const Cost expected = x < size.width ? row[std::size_t(x) * num_d + k] : outside;
         ASSERT_EQ(skewed[std::size_t(q) * size.num_disparities + k], expected)
             << "width " << size.width << " q " << q << " k " << k;
       }
   }
 }
 
-TEST(CostVolumeTest, SkewedRowIsTheRightViewsLayout) {
-  ExpectSkewedRowIsTheRightViewsLayout<float>();
-  ExpectSkewedRowIsTheRightViewsLayout<std::uint16_t>();
+TEST(CostVolumeTest, SkewRowIsTheRightViewsLayout) {
+  ExpectSkewRowIsTheRightViewsLayout<float>();
+  ExpectSkewRowIsTheRightViewsLayout<std::uint16_t>();
+}
+
+TEST(CostVolumeTest, SkewedRowIsItsRowSkewed) {
+  CostVolume volume(40, 2, 3, 18);
+  for (int y = 0; y < 2; ++y)
+    for (std::size_t i = 0; i < volume.row_size(); ++i) volume.row(y)[i] = float(y * 1000 + i);
+  std::vector<float> expected(volume.row_size()), skewed(volume.row_size());
+  SkewRow(volume.row(1), 40, 3, 18, -1.0f, expected.data());
+  volume.SkewedRow(1, -1.0f, skewed.data());
+  EXPECT_EQ(skewed, expected);
 }
 
 }  // namespace

@@ -292,22 +292,26 @@ CostVolume ComputeMatchingCost(const ImageU8& left, const ImageU8& right,
   return volume;
 }
 
-QuantizedCostVolume ComputeQuantizedMatchingCost(const ImageU8& left, const ImageU8& right,
-                                                 const MatchingCostOptions& options) {
+float QuantizedCostPerCode(const MatchingCostOptions& options) {
+  return options.max_pixel_cost() / 65535.0f;
+}
+
+void ForEachQuantizedCostRow(
+    const ImageU8& left, const ImageU8& right, const MatchingCostOptions& options,
+    const std::function<void(int y, const std::uint16_t* codes)>& consume) {
   CheckPair(left, right, options);
-  QuantizedCostVolume volume{
-      CostVolume16(left.width(), left.height(), options.min_disparity, options.num_disparities()),
-      options.max_pixel_cost() / 65535.0f};
   const float codes_per_cost = 65535.0f / options.max_pixel_cost();
+  const std::size_t row_size = std::size_t(left.width()) * options.num_disparities();
   ComputeCosts(left, right, options, [&](int y, const auto& sum_into) {
     thread_local std::vector<float> costs;
-    costs.resize(volume.codes.row_size());
+    thread_local std::vector<std::uint16_t> codes;
+    costs.resize(row_size);
+    codes.resize(row_size);
     sum_into(costs.data());
-    std::uint16_t* out = volume.codes.row(y);
-    for (std::size_t i = 0; i < costs.size(); ++i)
-      out[i] = std::uint16_t(std::min(costs[i] * codes_per_cost + 0.5f, 65535.0f));
+    for (std::size_t i = 0; i < row_size; ++i)
+      codes[i] = std::uint16_t(std::min(costs[i] * codes_per_cost + 0.5f, 65535.0f));
+    consume(y, codes.data());
   });
-  return volume;
 }
 
 }  // namespace rayset::stereo

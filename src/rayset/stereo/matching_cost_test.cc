@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -169,17 +170,20 @@ TEST(MatchingCostTest, QuantizedCostsAreTheFloatsToTheNearestCode) {
     options.max_disparity = 20;
     options.truncation = truncation;
     const CostVolume floats = ComputeMatchingCost(left, right, options);
-    const QuantizedCostVolume codes = ComputeQuantizedMatchingCost(left, right, options);
-    EXPECT_FLOAT_EQ(codes.cost_per_code, options.max_pixel_cost() / 65535);
-    ASSERT_EQ(codes.codes.row_size(), floats.row_size());
-    for (int y = 0; y < 9; ++y)
+    const float per_code = QuantizedCostPerCode(options);
+    EXPECT_FLOAT_EQ(per_code, options.max_pixel_cost() / 65535);
+    std::vector<int> rows(9, 0);
+    ForEachQuantizedCostRow(left, right, options, [&](int y, const std::uint16_t* codes) {
+      ++rows[y];
       for (std::size_t i = 0; i < floats.row_size(); ++i)
-        ASSERT_LE(std::abs(float(codes.codes.row(y)[i]) * codes.cost_per_code - floats.row(y)[i]),
-                  0.51f * codes.cost_per_code)
+        ASSERT_LE(std::abs(float(codes[i]) * per_code - floats.row(y)[i]), 0.51f * per_code)
             << "y " << y << " i " << i;
-    EXPECT_EQ(codes.codes.at(0, 0, 19), 65535);  // right pixel 0 − 20 lies outside
+      EXPECT_EQ(codes[19], 65535);  // pixel 0: right pixel 0 − 20 lies outside
+    });
+    EXPECT_EQ(rows, std::vector<int>(9, 1));  // every row once
   }
-  EXPECT_THROW(ComputeQuantizedMatchingCost(left, ImageU8(52, 9, 3), MatchingCostOptions()),
+  EXPECT_THROW(ForEachQuantizedCostRow(left, ImageU8(52, 9, 3), MatchingCostOptions(),
+                                       [](int, const std::uint16_t*) {}),
                InputError);
 }
 

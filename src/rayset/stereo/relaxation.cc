@@ -4,7 +4,6 @@
 #include <experimental/simd>
 #include <limits>
 
-#include "rayset/core/parallel.h"
 #include "rayset/stereo/reliability_dp.h"
 
 namespace rayset::stereo {
@@ -14,13 +13,6 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 namespace stdx = std::experimental;
 using FloatV = stdx::native_simd<float>;
 constexpr int kLanes = int(FloatV::size());
-
-struct RowWorkspace {
-  ReliabilityDp dp;
-  std::vector<float> costs;                         // a range's updated disparity space
-  std::vector<DisparityIndex> left_ext, right_rev;  // partner matches, see PartnerMatches
-  std::vector<int> new_matches;                     // left pixels
-};
 
 // One view's matches on a scanline, laid out so that the partners of pixel p of the other view,
 // at disparity indices j = 0 .. D − 1, sit at [base + step · p + j]: left pixel q + d_min + j for
@@ -96,20 +88,20 @@ void UpdatedCosts(const std::uint16_t* codes, float cost_per_code, int begin, in
 // results are the same, and once matches have split the scanline most ranges are a few pixels
 // long, too short to pay for a call each.
 constexpr int kMergeGap = 16;
-void SolveChangedRanges(RowWorkspace& ws, const std::uint16_t* codes, float cost_per_code,
-                        int width, int num_d, PartnerMatches partners, float occlusion_cost,
-                        float discontinuity_cost, const DisparityIndex* ground_control,
-                        int tolerance, std::uint8_t* changed, DisparityIndex* path,
-                        float* reliability) {
+void SolveChangedRanges(ReliabilityDp& dp, std::vector<float>& costs, const std::uint16_t* codes,
+                        float cost_per_code, int width, int num_d, PartnerMatches partners,
+                        float occlusion_cost, float discontinuity_cost,
+                        const DisparityIndex* ground_control, int tolerance, std::uint8_t* changed,
+                        DisparityIndex* path, float* reliability) {
   int span_begin = -1, span_end = -1;  // the changed ranges [span_begin, span_end) not solved yet
   const auto solve_span = [&] {
     if (span_begin < 0) return;
     const int length = span_end - span_begin;
-    ws.costs.resize(std::size_t(length) * num_d);
+    costs.resize(std::size_t(length) * num_d);
     UpdatedCosts(codes, cost_per_code, span_begin, span_end, num_d, partners, occlusion_cost,
-                 ground_control, ws.costs.data());
-    ws.dp.Solve(ws.costs.data(), length, num_d, discontinuity_cost, ground_control + span_begin,
-                path + span_begin, reliability + span_begin, tolerance);
+                 ground_control, costs.data());
+    dp.Solve(costs.data(), length, num_d, discontinuity_cost, ground_control + span_begin,
+             path + span_begin, reliability + span_begin, tolerance);
     span_begin = -1;
   };
   for (int a = 0;;) {
@@ -136,117 +128,85 @@ void MarkChanged(std::uint8_t* changed, int width, int begin, int end) {
 }
 }  // namespace
 
-BinocularRelaxation::BinocularRelaxation(QuantizedCostVolume disparity_space, float occlusion_cost,
-                                         int reliability_tolerance)
-    : space_(std::move(disparity_space.codes)),
-      right_space_(space_.width(), space_.height(), space_.min_disparity(),
-                   space_.num_disparities()),
-      cost_per_code_(disparity_space.cost_per_code),
-      occlusion_cost_(occlusion_cost),
-      tolerance_(reliability_tolerance),
-      left_(space_.width(), space_.height(), 1, kNoDisparity),
-      right_(space_.width(), space_.height(), 1, kNoDisparity),
-      left_reliability_(space_.width(), space_.height(), 1, kInf),
-      right_reliability_(space_.width(), space_.height(), 1, kInf),
-      row_changed_(space_.height(), 1) {
-  for (Suggestions* view : {&left_suggestions_, &right_suggestions_}) {
-    view->path = DisparityIndexImage(space_.width(), space_.height(), 1);
-    view->reliability = ImageF(space_.width(), space_.height(), 1);
-    view->changed = Image<std::uint8_t>(space_.width(), space_.height(), 1, 1);
+void ScanlineRelaxation::Reset(const Parameters& parameters, const std::uint16_t* codes) {
+  parameters_ = parameters;
+  codes_ = codes;
+  const int width = parameters.width, num_d = parameters.num_disparities;
+  right_codes_.resize(std::size_t(width) * num_d);
+  SkewRow(codes, width, parameters.min_disparity, num_d, std::uint16_t(0),
+          right_codes_.data());  // beyond the row: see PartnerMatches
+  for (View* view : {&left_, &right_}) {
+    view->matches.assign(width, kNoDisparity);
+    view->reliability.assign(width, kInf);
+    view->path.resize(width);
+    view->path_reliability.resize(width);
+    view->changed.assign(width, 1);
   }
-  // In blocks of rows: threads writing neighbouring rows would fault in the same huge pages
-  // and wait for each other's page clearing.
-  const int height = space_.height(), blocks = 4 * NumThreads();
-  ParallelFor(0, blocks, [&](std::int64_t b) {
-    for (int y = int(b * height / blocks); y < int((b + 1) * height / blocks); ++y)
-      space_.SkewedRow(y, 0, right_space_.row(y));  // beyond the row: see PartnerMatches
-  });
+  last_discontinuity_cost_ = last_threshold_ = -1;
 }
 
-std::int64_t BinocularRelaxation::Iterate(float discontinuity_cost, float reliability_threshold) {
+void ScanlineRelaxation::Suggest(const std::uint16_t* codes, View& view, const View& other,
+                                 bool reversed, float discontinuity_cost) {
+  const Parameters& p = parameters_;
+  SolveChangedRanges(dp_, costs_, codes, p.cost_per_code, p.width, p.num_disparities,
+                     LayOutPartners(other.matches.data(), p.width, p.min_disparity,
+                                    p.num_disparities, reversed, partners_),
+                     p.occlusion_cost, discontinuity_cost, view.matches.data(),
+                     p.reliability_tolerance, view.changed.data(), view.path.data(),
+                     view.path_reliability.data());
+}
+
+int ScanlineRelaxation::Iterate(float discontinuity_cost, float reliability_threshold) {
   if (discontinuity_cost != last_discontinuity_cost_ || reliability_threshold != last_threshold_) {
-    std::fill(row_changed_.begin(), row_changed_.end(), 1);
-    left_suggestions_.changed.Fill(1);
-    right_suggestions_.changed.Fill(1);
+    std::fill(left_.changed.begin(), left_.changed.end(), 1);
+    std::fill(right_.changed.begin(), right_.changed.end(), 1);
   }
   last_discontinuity_cost_ = discontinuity_cost;
   last_threshold_ = reliability_threshold;
-  std::vector<int> added(space_.height(), 0);
-  ParallelFor(0, space_.height(), [&](std::int64_t y) {
-    if (!row_changed_[y]) return;
-    added[y] = IterateRow(int(y), discontinuity_cost, reliability_threshold);
-    row_changed_[y] = added[y] > 0;
-  });
-  std::int64_t total = 0;
-  for (const int n : added) total += n;
-  return total;
-}
-
-DisparityIndexImage BinocularRelaxation::CompleteLeft(float discontinuity_cost,
-                                                      ImageF& reliability) const {
-  const int width = space_.width(), num_d = space_.num_disparities();
-  DisparityIndexImage full(width, space_.height(), 1, kNoDisparity);
-  reliability = ImageF(width, space_.height(), 1);
-  ParallelFor(0, space_.height(), [&](std::int64_t y) {
-    thread_local RowWorkspace ws;
-    const PartnerMatches partners = LayOutPartners(
-        right_.row(int(y)), width, space_.min_disparity(), num_d, true, ws.right_rev);
-    ws.costs.resize(space_.row_size());
-    UpdatedCosts(space_.row(int(y)), cost_per_code_, 0, width, num_d, partners, occlusion_cost_,
-                 left_.row(int(y)), ws.costs.data());
-    ws.dp.Solve(ws.costs.data(), width, num_d, discontinuity_cost, left_.row(int(y)),
-                full.row(int(y)), reliability.row(int(y)), tolerance_);
-  });
-  return full;
-}
-
-int BinocularRelaxation::IterateRow(int y, float discontinuity_cost, float reliability_threshold) {
-  thread_local RowWorkspace ws;
-  const int width = space_.width(), num_d = space_.num_disparities();
-  const int d_min = space_.min_disparity();
-  DisparityIndex* left = left_.row(y);
-  DisparityIndex* right = right_.row(y);
+  const int width = parameters_.width, num_d = parameters_.num_disparities;
+  const int d_min = parameters_.min_disparity;
 
   // Step 1: suggestions in the left view, then in the right view, whose pixel q at index k is
   // left pixel q + d_k.
-  DisparityIndex* left_path = left_suggestions_.path.row(y);
-  DisparityIndex* right_path = right_suggestions_.path.row(y);
-  float* left_rel = left_suggestions_.reliability.row(y);
-  float* right_rel = right_suggestions_.reliability.row(y);
-  std::uint8_t* left_changed = left_suggestions_.changed.row(y);
-  std::uint8_t* right_changed = right_suggestions_.changed.row(y);
-  SolveChangedRanges(ws, space_.row(y), cost_per_code_, width, num_d,
-                     LayOutPartners(right, width, d_min, num_d, true, ws.right_rev),
-                     occlusion_cost_, discontinuity_cost, left, tolerance_, left_changed, left_path,
-                     left_rel);
-  SolveChangedRanges(ws, right_space_.row(y), cost_per_code_, width, num_d,
-                     LayOutPartners(left, width, d_min, num_d, false, ws.left_ext), occlusion_cost_,
-                     discontinuity_cost, right, tolerance_, right_changed, right_path, right_rel);
+  Suggest(codes_, left_, right_, true, discontinuity_cost);
+  Suggest(right_codes_.data(), right_, left_, false, discontinuity_cost);
 
   // Step 2: strong consistency. A new left match <x, k> is confirmed when the right pixel
   // q = x − d_k suggests the same match; confirmed pixels are ground control points already.
-  ws.new_matches.clear();
+  new_matches_.clear();
   for (int x = 0; x < width; ++x) {
-    if (left[x] != kNoDisparity || left_rel[x] < reliability_threshold) continue;
-    const int k = left_path[x];
-    const int q = x - d_min - k;
-    if (q < 0 || right[q] != kNoDisparity || right_rel[q] < reliability_threshold ||
-        right_path[q] != k)
+    if (left_.matches[x] != kNoDisparity || left_.path_reliability[x] < reliability_threshold)
       continue;
-    ws.new_matches.push_back(x);
+    const int k = left_.path[x];
+    const int q = x - d_min - k;
+    if (q < 0 || right_.matches[q] != kNoDisparity ||
+        right_.path_reliability[q] < reliability_threshold || right_.path[q] != k)
+      continue;
+    new_matches_.push_back(x);
   }
-  for (const int x : ws.new_matches) {
-    const int k = left_path[x], q = x - d_min - k;
-    left[x] = DisparityIndex(k);
-    right[q] = DisparityIndex(k);
-    left_reliability_.row(y)[x] = left_rel[x];
-    right_reliability_.row(y)[q] = right_rel[q];
+  for (const int x : new_matches_) {
+    const int k = left_.path[x], q = x - d_min - k;
+    left_.matches[x] = right_.matches[q] = DisparityIndex(k);
+    left_.reliability[x] = left_.path_reliability[x];
+    right_.reliability[q] = right_.path_reliability[q];
     // Step 3: the cells whose partner is q (left pixels x − k .. x − k + D − 1) or x (right
     // pixels q + k − D + 1 .. q + k) change; UpdatedCosts gives them.
-    MarkChanged(left_changed, width, x - k, x - k + num_d);
-    MarkChanged(right_changed, width, q + k - num_d + 1, q + k + 1);
+    MarkChanged(left_.changed.data(), width, x - k, x - k + num_d);
+    MarkChanged(right_.changed.data(), width, q + k - num_d + 1, q + k + 1);
   }
-  return int(ws.new_matches.size());
+  return int(new_matches_.size());
+}
+
+void ScanlineRelaxation::CompleteLeft(float discontinuity_cost, DisparityIndex* full,
+                                      float* reliability) {
+  const Parameters& p = parameters_;
+  const PartnerMatches partners = LayOutPartners(right_.matches.data(), p.width, p.min_disparity,
+                                                 p.num_disparities, true, partners_);
+  costs_.resize(std::size_t(p.width) * p.num_disparities);
+  UpdatedCosts(codes_, p.cost_per_code, 0, p.width, p.num_disparities, partners, p.occlusion_cost,
+               left_.matches.data(), costs_.data());
+  dp_.Solve(costs_.data(), p.width, p.num_disparities, discontinuity_cost, left_.matches.data(),
+            full, reliability, p.reliability_tolerance);
 }
 
 }  // namespace rayset::stereo

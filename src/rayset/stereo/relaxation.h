@@ -5,15 +5,17 @@
 
 #include "rayset/core/image.h"
 #include "rayset/stereo/cost_volume.h"
-#include "rayset/stereo/matching_cost.h"
+#include "rayset/stereo/reliability_dp.h"
 
 namespace rayset::stereo {
 
 using DisparityIndexImage = Image<DisparityIndex>;
 
-// Enforcing consistency through relaxation (§5.3) for a rectified pair, whose two views share an
-// image plane with the warping function w^{L,R}(x, d) = x − d. Each iteration has three steps:
-//  1. match suggestion: the reliability thresholding process (§5.2) on every scanline of both
+// Enforcing consistency through relaxation (§5.3) on one scanline of a rectified pair, whose two
+// views share an image plane with the warping function w^{L,R}(x, d) = x − d. A match pairs two
+// pixels of the same scanline, so the scanlines are independent problems, each solved while its
+// costs are in the cache (MatchUnambiguous). Each iteration has three steps:
+//  1. match suggestion: the reliability thresholding process (§5.2) on the scanline of both
 //     views, the confirmed matches serving as ground control points;
 //  2. match validation by the strong consistency constraint (Eq. 5-1): a match suggested in one
 //     view is confirmed when the other view suggests the same match;
@@ -25,57 +27,68 @@ using DisparityIndexImage = Image<DisparityIndex>;
 //
 // Step 3 writes nothing: a cell <p, j> of one view pairs p with one pixel of the other view, and
 // only that pixel's match (its occlusion or inhibition zone) or p's own changes it. A matched p
-// is a ground control point, whose costs the DP does not read, so the updated disparity space of
-// a scanline follows from the original costs and the other view's matches when it is needed.
-class BinocularRelaxation {
+// is a ground control point, whose costs the DP does not read, so the updated disparity space
+// follows from the original costs and the other view's matches when it is needed.
+//
+// One object per thread: it keeps its work arrays from scanline to scanline.
+class ScanlineRelaxation {
  public:
-  // The 16-bit costs (ComputeQuantizedMatchingCost) halve the memory and the reads of the two
-  // volumes it holds. `occlusion_cost` is also the cost of a right pixel's matches whose left
-  // pixel lies outside the image; `reliability_tolerance` is that of ReliabilityDp::Solve.
-  BinocularRelaxation(QuantizedCostVolume disparity_space, float occlusion_cost,
-                      int reliability_tolerance);
+  struct Parameters {
+    int width = 0, min_disparity = 0, num_disparities = 0;
+    float cost_per_code = 1;  // of the 16-bit codes (ForEachQuantizedCostRow)
+    // Also the cost of a right pixel's matches whose left pixel lies outside the image.
+    float occlusion_cost = 0;
+    int reliability_tolerance = 0;  // of ReliabilityDp::Solve
+  };
 
-  // One iteration; returns the number of matches confirmed by it. Scanlines, and ranges between
-  // ground control points, in which nothing changed since the last iteration with the same
-  // parameters are not solved again (their suggestions would be the same).
-  std::int64_t Iterate(float discontinuity_cost, float reliability_threshold);
+  // Starts on a scanline without matches: `codes` holds its width × D costs as 16-bit codes in
+  // the layout of CostVolume::row, and must stay valid while the scanline is relaxed.
+  void Reset(const Parameters& parameters, const std::uint16_t* codes);
 
-  // A full solution of the left view: on every scanline the minimum-cost path of the current
-  // disparity space, the confirmed matches serving as ground control points; `reliability`
-  // receives R' of each value.
-  DisparityIndexImage CompleteLeft(float discontinuity_cost, ImageF& reliability) const;
+  // One iteration; returns the number of matches confirmed by it. Ranges between ground control
+  // points in which nothing changed since the last iteration with the same parameters are not
+  // solved again (their suggestions would be the same).
+  int Iterate(float discontinuity_cost, float reliability_threshold);
+
+  // A full solution of the left view: the minimum-cost path of the current disparity space, the
+  // confirmed matches serving as ground control points; `reliability` receives R' of each value.
+  void CompleteLeft(float discontinuity_cost, DisparityIndex* full, float* reliability);
 
   // Confirmed matches (G_L, G_R) as disparity indices, kNoDisparity elsewhere, and the
   // approximate reliability R' each had when it was confirmed.
-  const DisparityIndexImage& left() const { return left_; }
-  const DisparityIndexImage& right() const { return right_; }
-  const ImageF& left_reliability() const { return left_reliability_; }
-  const ImageF& right_reliability() const { return right_reliability_; }
+  const std::vector<DisparityIndex>& left() const { return left_.matches; }
+  const std::vector<DisparityIndex>& right() const { return right_.matches; }
+  const std::vector<float>& left_reliability() const { return left_.reliability; }
+  const std::vector<float>& right_reliability() const { return right_.reliability; }
 
  private:
-  // Steps 1–3 on scanline y; returns the number of new matches.
-  int IterateRow(int y, float discontinuity_cost, float reliability_threshold);
-
-  CostVolume16 space_;  // the original costs, never written (see above)
-  // The same costs in the right view's layout (SkewedRow): gathering the diagonals for every
-  // scanline of every iteration took as long as both DPs.
-  CostVolume16 right_space_;
-  float cost_per_code_;
-  float occlusion_cost_;
-  int tolerance_;
-  DisparityIndexImage left_, right_;
-  ImageF left_reliability_, right_reliability_;
-  // Step 1's output per view for the current parameters: on every scanline the best path and
-  // R', and which pixels' costs or ground control changed since their range was last solved.
-  struct Suggestions {
-    DisparityIndexImage path;
-    ImageF reliability;
-    Image<std::uint8_t> changed;
+  // One view's state on the scanline.
+  struct View {
+    std::vector<DisparityIndex> matches;
+    std::vector<float> reliability;  // R' of each match when it was confirmed
+    // Step 1's output for the current parameters: the best path and R', and which pixels'
+    // costs or ground control changed since their range was last solved.
+    std::vector<DisparityIndex> path;
+    std::vector<float> path_reliability;
+    std::vector<std::uint8_t> changed;
   };
-  Suggestions left_suggestions_, right_suggestions_;
-  std::vector<std::uint8_t> row_changed_;
+  // Step 1 on one view: re-solves the changed ranges.
+  void Suggest(const std::uint16_t* codes, View& view, const View& other, bool reversed,
+               float discontinuity_cost);
+
+  Parameters parameters_;
+  const std::uint16_t* codes_ = nullptr;
+  // The same costs in the right view's layout (SkewRow), skewed once per scanline: gathering
+  // the diagonals on every iteration took as long as both DPs.
+  std::vector<std::uint16_t> right_codes_;
+  View left_, right_;
   float last_discontinuity_cost_ = -1;
   float last_threshold_ = -1;
+  // Work arrays.
+  ReliabilityDp dp_;
+  std::vector<float> costs_;              // a range's updated disparity space
+  std::vector<DisparityIndex> partners_;  // the other view's matches, see PartnerMatches
+  std::vector<int> new_matches_;          // left pixels
 };
 
 }  // namespace rayset::stereo

@@ -18,6 +18,17 @@ void RelaxationSchedule::Check() const {
              "converged fraction {} must lie in [0, 1]", converged_fraction);
 }
 
+int RunRelaxationStage(const RelaxationSchedule& schedule, std::int64_t pixels,
+                       const std::function<std::int64_t()>& iterate) {
+  int iterations = 0;
+  while (iterations < schedule.max_iterations_per_stage) {
+    ++iterations;
+    const std::int64_t confirmed = iterate();
+    if (confirmed == 0 || double(confirmed) < schedule.converged_fraction * double(pixels)) break;
+  }
+  return iterations;
+}
+
 std::vector<StageReport> RunRelaxationStages(const RelaxationSchedule& schedule,
                                              std::int64_t pixels, const char* label,
                                              const std::function<std::int64_t(float)>& iterate,
@@ -27,12 +38,10 @@ std::vector<StageReport> RunRelaxationStages(const RelaxationSchedule& schedule,
   Progress progress(label, std::int64_t(schedule.discontinuity_costs.size()) * max_iterations);
   for (const float lambda : schedule.discontinuity_costs) {
     StageReport stage{lambda, 0, 0};
-    while (stage.iterations < max_iterations) {
-      ++stage.iterations;
+    stage.iterations = RunRelaxationStage(schedule, pixels, [&] {
       progress.Advance();
-      const std::int64_t confirmed = iterate(lambda);
-      if (confirmed == 0 || double(confirmed) < schedule.converged_fraction * double(pixels)) break;
-    }
+      return iterate(lambda);
+    });
     progress.Advance(max_iterations - stage.iterations);
     stage.matches = count_matches();
     stages.push_back(stage);

@@ -23,7 +23,9 @@ struct RelaxationSchedule {
   int max_iterations_per_stage = 8;
   // A stage also ends when an iteration confirms no match, or fewer than this share of the
   // pixels: after three to five iterations each further one adds a tail of a few hundred matches
-  // along occlusion edges that hardly changes density or error (Aloe, docs/stereo.md).
+  // along occlusion edges that hardly changes density or error (Aloe, docs/stereo.md). Two-view
+  // matching relaxes each scanline on its own and counts its pixels, so that there the default
+  // ends a scanline's stage when an iteration confirms no match.
   float converged_fraction = 0.001f;
   // Cost given to the matches in a confirmed match's occlusion zone (§5.3, disparity-space
   // update); the thesis gives no value. Somewhat below the cost of a poor match: an occluded
@@ -37,9 +39,15 @@ struct RelaxationSchedule {
 
 struct StageReport {
   float discontinuity_cost = 0;
-  int iterations = 0;
+  int iterations = 0;        // two-view matching: the most that any scanline took
   std::int64_t matches = 0;  // confirmed matches after the stage
 };
+
+// One stage over `pixels` pixels: `iterate()` performs one iteration and returns the matches it
+// confirmed, until an iteration confirms none, fewer than the converged fraction of the pixels,
+// or the stage has had its iterations. Returns the iterations.
+int RunRelaxationStage(const RelaxationSchedule& schedule, std::int64_t pixels,
+                       const std::function<std::int64_t()>& iterate);
 
 // Runs the stages over `pixels` pixels: `iterate(λ)` performs one iteration and returns the
 // matches it confirmed, `count_matches()` the matches held. Reports progress under `label`.

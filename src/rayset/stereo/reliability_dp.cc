@@ -246,7 +246,7 @@ float ReliabilityDp::Solve(const float* costs, int length, int num_disparities,
       }
       // Every path passes <p, g>: what follows is the same problem whatever S[p, g] is, so it
       // restarts from 0. A range between two ground control points is then solved exactly
-      // alike within the scanline and on its own (BinocularRelaxation re-solves only those).
+      // alike within the scanline and on its own (ScanlineRelaxation re-solves only those).
       total += s_g;
       best_[p] = g;
       best_cost_[p] = 0;

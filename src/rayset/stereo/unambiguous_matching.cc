@@ -1,10 +1,13 @@
 #include "rayset/stereo/unambiguous_matching.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <limits>
+#include <vector>
 
 #include "rayset/core/error.h"
+#include "rayset/core/progress.h"
 #include "rayset/stereo/relaxation.h"
-#include "rayset/stereo/reliability_dp.h"
 #include "rayset/stereo/slant_gaps.h"
 
 namespace rayset::stereo {
@@ -18,11 +21,75 @@ ImageF ToDisparityPx(const DisparityIndexImage& index, int min_disparity) {
   return out;
 }
 
-std::int64_t CountMatches(const DisparityIndexImage& index) {
-  std::int64_t n = 0;
-  for (int y = 0; y < index.height(); ++y)
-    for (int x = 0; x < index.width(); ++x) n += index.at(x, y) != kNoDisparity;
-  return n;
+// The relaxation of every scanline (ScanlineRelaxation), and the full left view where asked.
+struct RelaxedScanlines {
+  DisparityIndexImage left, right, full;
+  ImageF left_reliability, right_reliability, full_reliability;
+  std::vector<StageReport> stages;  // iterations: the most that any scanline took
+};
+
+// Relaxes each scanline as soon as its costs are computed (ForEachQuantizedCostRow), while they
+// are in the cache: the disparity space is never held. Stage by stage over the whole image, the
+// iterations of Aloe at half size read 1 GB of costs from memory. A scanline's stage ends as the
+// schedule says, counting the scanline's pixels. `fill_discontinuity_cost` (≥ 0) also completes
+// the left view (MatchDense).
+RelaxedScanlines RelaxScanlines(const ImageU8& left, const ImageU8& right,
+                                const UnambiguousMatchingOptions& options,
+                                float fill_discontinuity_cost = -1) {
+  const int width = left.width(), height = left.height();
+  const RelaxationSchedule& schedule = options.schedule;
+  const ScanlineRelaxation::Parameters parameters{width,
+                                                  options.cost.min_disparity,
+                                                  options.cost.num_disparities(),
+                                                  QuantizedCostPerCode(options.cost),
+                                                  schedule.occlusion_cost,
+                                                  schedule.reliability_tolerance};
+  const bool fill = fill_discontinuity_cost >= 0;
+  RelaxedScanlines out{DisparityIndexImage(width, height, 1),
+                       DisparityIndexImage(width, height, 1),
+                       fill ? DisparityIndexImage(width, height, 1) : DisparityIndexImage(),
+                       ImageF(width, height, 1),
+                       ImageF(width, height, 1),
+                       fill ? ImageF(width, height, 1) : ImageF(),
+                       {}};
+  const std::size_t stages = schedule.discontinuity_costs.size();
+  // Per stage and scanline: iterations, and matches after the stage.
+  std::vector<int> iterations(stages * height);
+  std::vector<std::int64_t> matches(stages * height);
+  Progress progress("stereo matching", height);
+  ForEachQuantizedCostRow(left, right, options.cost, [&](int y, const std::uint16_t* codes) {
+    thread_local ScanlineRelaxation relaxation;
+    relaxation.Reset(parameters, codes);
+    std::int64_t matched = 0;
+    for (std::size_t s = 0; s < stages; ++s) {
+      const float lambda = schedule.discontinuity_costs[s];
+      iterations[s * height + y] = RunRelaxationStage(schedule, width, [&] {
+        const int confirmed = relaxation.Iterate(lambda, schedule.reliability_threshold);
+        matched += confirmed;
+        return confirmed;
+      });
+      matches[s * height + y] = matched;
+    }
+    std::copy(relaxation.left().begin(), relaxation.left().end(), out.left.row(y));
+    std::copy(relaxation.right().begin(), relaxation.right().end(), out.right.row(y));
+    std::copy(relaxation.left_reliability().begin(), relaxation.left_reliability().end(),
+              out.left_reliability.row(y));
+    std::copy(relaxation.right_reliability().begin(), relaxation.right_reliability().end(),
+              out.right_reliability.row(y));
+    if (fill)
+      relaxation.CompleteLeft(fill_discontinuity_cost, out.full.row(y),
+                              out.full_reliability.row(y));
+    progress.Advance();
+  });
+  for (std::size_t s = 0; s < stages; ++s) {
+    StageReport& stage = out.stages.emplace_back();
+    stage.discontinuity_cost = schedule.discontinuity_costs[s];
+    for (int y = 0; y < height; ++y) {
+      stage.iterations = std::max(stage.iterations, iterations[s * height + y]);
+      stage.matches += matches[s * height + y];
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -32,37 +99,18 @@ void UnambiguousMatchingOptions::Check(int image_width) const {
   schedule.Check();
 }
 
-namespace {
-
-std::vector<StageReport> RunStages(BinocularRelaxation& relaxation,
-                                   const RelaxationSchedule& schedule) {
-  const DisparityIndexImage& left = relaxation.left();
-  return RunRelaxationStages(
-      schedule, std::int64_t(left.width()) * left.height(), "stereo matching",
-      [&](float lambda) { return relaxation.Iterate(lambda, schedule.reliability_threshold); },
-      [&] { return CountMatches(left); });
-}
-
-}  // namespace
-
 StereoResult MatchUnambiguous(const ImageU8& left, const ImageU8& right,
                               const UnambiguousMatchingOptions& options) {
   options.Check(left.width());
-  BinocularRelaxation relaxation(ComputeQuantizedMatchingCost(left, right, options.cost),
-                                 options.schedule.occlusion_cost,
-                                 options.schedule.reliability_tolerance);
+  RelaxedScanlines relaxed = RelaxScanlines(left, right, options);
   StereoResult result;
-  result.stages = RunStages(relaxation, options.schedule);
-  DisparityIndexImage left_index = relaxation.left().Clone();
-  DisparityIndexImage right_index = relaxation.right().Clone();
-  result.left_reliability = relaxation.left_reliability().Clone();
-  if (options.close_slant_gaps) {
-    ImageF right_reliability = relaxation.right_reliability().Clone();
-    result.closed_slant_gaps =
-        CloseSlantGaps(left_index, result.left_reliability, right_index, right_reliability);
-  }
-  result.left_disparity_px = ToDisparityPx(left_index, options.cost.min_disparity);
-  result.right_disparity_px = ToDisparityPx(right_index, options.cost.min_disparity);
+  result.stages = std::move(relaxed.stages);
+  result.left_reliability = std::move(relaxed.left_reliability);
+  if (options.close_slant_gaps)
+    result.closed_slant_gaps = CloseSlantGaps(relaxed.left, result.left_reliability, relaxed.right,
+                                              relaxed.right_reliability);
+  result.left_disparity_px = ToDisparityPx(relaxed.left, options.cost.min_disparity);
+  result.right_disparity_px = ToDisparityPx(relaxed.right, options.cost.min_disparity);
   return result;
 }
 
@@ -75,15 +123,13 @@ void DenseMatchingOptions::Check(int image_width) const {
 StereoResult MatchDense(const ImageU8& left, const ImageU8& right,
                         const DenseMatchingOptions& options) {
   options.Check(left.width());
-  const UnambiguousMatchingOptions& u = options.unambiguous;
-  BinocularRelaxation relaxation(ComputeQuantizedMatchingCost(left, right, u.cost),
-                                 u.schedule.occlusion_cost, u.schedule.reliability_tolerance);
+  RelaxedScanlines relaxed =
+      RelaxScanlines(left, right, options.unambiguous, options.fill_discontinuity_cost);
   StereoResult result;
-  result.stages = RunStages(relaxation, u.schedule);
-  const DisparityIndexImage full =
-      relaxation.CompleteLeft(options.fill_discontinuity_cost, result.left_reliability);
-  result.left_disparity_px = ToDisparityPx(full, u.cost.min_disparity);
-  result.right_disparity_px = ToDisparityPx(relaxation.right(), u.cost.min_disparity);
+  result.stages = std::move(relaxed.stages);
+  result.left_reliability = std::move(relaxed.full_reliability);
+  result.left_disparity_px = ToDisparityPx(relaxed.full, options.unambiguous.cost.min_disparity);
+  result.right_disparity_px = ToDisparityPx(relaxed.right, options.unambiguous.cost.min_disparity);
   return result;
 }
 
