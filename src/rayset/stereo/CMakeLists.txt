@@ -22,6 +22,7 @@ rayset_library(stereo
     metrics_test.cc
     middlebury_aloe_test.cc
     multiview_matching_test.cc
+    relaxation_test.cc
     reliability_dp_test.cc
     slant_gaps_test.cc
     unambiguous_matching_test.cc

@@ -58,6 +58,21 @@ void SumRows(const float* const* in, int count, float scale, std::size_t n, floa
     return s * scale;
   };
   std::size_t i = 0;
+  // Four vectors at a time: four independent chains of adds hide their latency.
+  for (; i + 4 * kLanes <= n; i += 4 * kLanes) {
+    FloatV s0 = 0.0f, s1 = 0.0f, s2 = 0.0f, s3 = 0.0f;
+    for (int j = 0; j < count; ++j) {
+      const float* row = in[j] + i;
+      s0 += Load(row);
+      s1 += Load(row + kLanes);
+      s2 += Load(row + 2 * kLanes);
+      s3 += Load(row + 3 * kLanes);
+    }
+    (s0 * scale).copy_to(out + i, stdx::element_aligned);
+    (s1 * scale).copy_to(out + i + kLanes, stdx::element_aligned);
+    (s2 * scale).copy_to(out + i + 2 * kLanes, stdx::element_aligned);
+    (s3 * scale).copy_to(out + i + 3 * kLanes, stdx::element_aligned);
+  }
   for (; i + kLanes <= n; i += kLanes) sum(i).copy_to(out + i, stdx::element_aligned);
   if (i == n) return;
   const FloatV lane([](int l) { return float(l); });

@@ -4,6 +4,7 @@
 #include <experimental/simd>
 #include <limits>
 
+#include "rayset/stereo/best_two_matches.h"
 #include "rayset/stereo/reliability_dp.h"
 
 namespace rayset::stereo {
@@ -37,19 +38,42 @@ PartnerMatches LayOutPartners(const DisparityIndex* matches, int width, int min_
   return {storage.data(), min_disparity, 1};
 }
 
-// The disparity space as step 3 has updated it, for pixels [begin, end) of a scanline, decoded
-// to floats: where cell <p, j>'s partner has a match k, the cell lies in its occlusion zone
-// (j < k: the occlusion cost) or its inhibition zone (j > k: forbidden). Of a ground control
-// point only the cell of its match is written, the only one the DP reads.
+// The disparity space as step 3 has updated it, decoded to floats: where cell <p, j>'s partner
+// has a match k, the cell lies in its occlusion zone (j < k: the occlusion cost) or its
+// inhibition zone (j > k: forbidden).
 // (GCC 12 warns about the widening loads below with AVX-512: a false positive inside its own
 // intrinsics' headers.)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-void UpdatedCosts(const std::uint16_t* codes, float cost_per_code, int begin, int end, int num_d,
-                  PartnerMatches partners, float occlusion_cost,
-                  const DisparityIndex* ground_control, float* out) {
-  const FloatV occlusion(occlusion_cost), inf(kInf), per_code(cost_per_code);
-  const FloatV lane([](int i) { return float(i); });
+struct CostUpdate {
+  float cost_per_code, occlusion_cost;
+
+  // Cells j .. j + kLanes − 1 of a pixel, given its codes `c` and its partners' matches `k`
+  // from j, and j as floats in `index`.
+  [[gnu::always_inline]] FloatV Lanes(const std::uint16_t* c, const DisparityIndex* k,
+                                      const FloatV& index) const {
+    FloatV cost = FloatV(c, stdx::element_aligned) * cost_per_code;
+    const FloatV match(k, stdx::element_aligned);
+    const auto matched = match >= 0.0f;
+    stdx::where((matched && index < match) || match == float(kOutside), cost) = occlusion_cost;
+    stdx::where(matched && index > match, cost) = kInf;
+    return cost;
+  }
+  float Cell(std::uint16_t c, DisparityIndex k, int j) const {
+    const bool matched = k >= 0;
+    return matched && j > k                      ? kInf
+           : (matched && j < k) || k == kOutside ? occlusion_cost
+                                                 : float(c) * cost_per_code;
+  }
+};
+
+const FloatV kLane([](int i) { return float(i); });
+
+// The updated costs of pixels [begin, end) of a scanline. Of a ground control point only the
+// cell of its match is written, the only one the DP reads.
+void UpdatedCosts(const std::uint16_t* codes, const CostUpdate& update, int begin, int end,
+                  int num_d, PartnerMatches partners, const DisparityIndex* ground_control,
+                  float* out) {
   for (int p = begin; p < end; ++p) {
     const std::uint16_t* c = codes + std::size_t(p) * num_d;
     // Ranges are short once matches split the scanlines, too short for the hardware to see a
@@ -57,27 +81,33 @@ void UpdatedCosts(const std::uint16_t* codes, float cost_per_code, int begin, in
     for (int i = 0; i < num_d; i += 32) __builtin_prefetch(c + 4 * num_d + i);
     float* o = out + std::size_t(p - begin) * num_d;
     if (const DisparityIndex g = ground_control[p]; g != kNoDisparity) {
-      o[g] = float(c[g]) * cost_per_code;
+      o[g] = float(c[g]) * update.cost_per_code;
       continue;
     }
     const DisparityIndex* k = partners.matches + partners.base + partners.step * p;
     int j = 0;
-    FloatV index = lane;  // j as floats, stepped rather than converted (a false dependency)
-    for (; j + kLanes <= num_d; j += kLanes, index += float(kLanes)) {
-      FloatV cost = FloatV(c + j, stdx::element_aligned) * per_code;
-      const FloatV match(k + j, stdx::element_aligned);
-      const auto matched = match >= 0.0f;
-      stdx::where((matched && index < match) || match == float(kOutside), cost) = occlusion;
-      stdx::where(matched && index > match, cost) = inf;
-      cost.copy_to(o + j, stdx::element_aligned);
-    }
-    for (; j < num_d; ++j) {
-      const bool matched = k[j] >= 0;
-      o[j] = matched && j > k[j]                         ? kInf
-             : (matched && j < k[j]) || k[j] == kOutside ? occlusion_cost
-                                                         : float(c[j]) * cost_per_code;
-    }
+    FloatV index = kLane;  // j as floats, stepped rather than converted (a false dependency)
+    for (; j + kLanes <= num_d; j += kLanes, index += float(kLanes))
+      update.Lanes(c + j, k + j, index).copy_to(o + j, stdx::element_aligned);
+    for (; j < num_d; ++j) o[j] = update.Cell(c[j], k[j], j);
   }
+}
+
+// BestTwoMatches of pixel p's updated costs, computed as they are read (FindBestTwoMatches
+// InOnePass).
+BestTwoMatches UpdatedBestTwoMatches(const std::uint16_t* codes, const CostUpdate& update, int p,
+                                     int num_d, PartnerMatches partners, int tolerance) {
+  const std::uint16_t* c = codes + std::size_t(p) * num_d;
+  const DisparityIndex* k = partners.matches + partners.base + partners.step * p;
+  return FindBestTwoMatchesInOnePass(
+      [&](int j) __attribute__((always_inline)) {
+        const FloatV index = kLane + float(j);
+        if (j + kLanes <= num_d) return update.Lanes(c + j, k + j, index);
+        FloatV cost(kInf);
+        for (int i = 0; j + i < num_d; ++i) cost[i] = update.Cell(c[j + i], k[j + i], j + i);
+        return cost;
+      },
+      num_d, tolerance);
 }
 #pragma GCC diagnostic pop
 
@@ -89,17 +119,17 @@ void UpdatedCosts(const std::uint16_t* codes, float cost_per_code, int begin, in
 // long, too short to pay for a call each.
 constexpr int kMergeGap = 16;
 void SolveChangedRanges(ReliabilityDp& dp, std::vector<float>& costs, const std::uint16_t* codes,
-                        float cost_per_code, int width, int num_d, PartnerMatches partners,
-                        float occlusion_cost, float discontinuity_cost,
-                        const DisparityIndex* ground_control, int tolerance, std::uint8_t* changed,
-                        DisparityIndex* path, float* reliability) {
+                        const CostUpdate& update, int width, int num_d, PartnerMatches partners,
+                        float discontinuity_cost, const DisparityIndex* ground_control,
+                        int tolerance, std::uint8_t* changed, DisparityIndex* path,
+                        float* reliability) {
   int span_begin = -1, span_end = -1;  // the changed ranges [span_begin, span_end) not solved yet
   const auto solve_span = [&] {
     if (span_begin < 0) return;
     const int length = span_end - span_begin;
     costs.resize(std::size_t(length) * num_d);
-    UpdatedCosts(codes, cost_per_code, span_begin, span_end, num_d, partners, occlusion_cost,
-                 ground_control, costs.data());
+    UpdatedCosts(codes, update, span_begin, span_end, num_d, partners, ground_control,
+                 costs.data());
     dp.Solve(costs.data(), length, num_d, discontinuity_cost, ground_control + span_begin,
              path + span_begin, reliability + span_begin, tolerance);
     span_begin = -1;
@@ -140,20 +170,70 @@ void ScanlineRelaxation::Reset(const Parameters& parameters, const std::uint16_t
     view->reliability.assign(width, kInf);
     view->path.resize(width);
     view->path_reliability.resize(width);
+    view->lowest.resize(width);
+    view->runner_up.resize(width);
     view->changed.assign(width, 1);
   }
   last_discontinuity_cost_ = last_threshold_ = -1;
 }
 
+bool ScanlineRelaxation::PixelByPixel(float discontinuity_cost) const {
+  return discontinuity_cost == 0 && 2 * parameters_.reliability_tolerance + 1 <= kLanes;
+}
+
 void ScanlineRelaxation::Suggest(const std::uint16_t* codes, View& view, const View& other,
                                  bool reversed, float discontinuity_cost) {
   const Parameters& p = parameters_;
-  SolveChangedRanges(dp_, costs_, codes, p.cost_per_code, p.width, p.num_disparities,
-                     LayOutPartners(other.matches.data(), p.width, p.min_disparity,
-                                    p.num_disparities, reversed, partners_),
-                     p.occlusion_cost, discontinuity_cost, view.matches.data(),
-                     p.reliability_tolerance, view.changed.data(), view.path.data(),
-                     view.path_reliability.data());
+  const CostUpdate update{p.cost_per_code, p.occlusion_cost};
+  const PartnerMatches partners = LayOutPartners(other.matches.data(), p.width, p.min_disparity,
+                                                 p.num_disparities, reversed, partners_);
+  if (!PixelByPixel(discontinuity_cost)) {
+    SolveChangedRanges(dp_, costs_, codes, update, p.width, p.num_disparities, partners,
+                       discontinuity_cost, view.matches.data(), p.reliability_tolerance,
+                       view.changed.data(), view.path.data(), view.path_reliability.data());
+    return;
+  }
+  // λ = 0 (ReliabilityDp::Solve): each pixel's suggestion is its own best match and margin.
+  for (int x = 0; x < p.width; ++x) {
+    if (!view.changed[x]) continue;
+    view.changed[x] = 0;
+    if (view.matches[x] != kNoDisparity) continue;
+    const BestTwoMatches two = UpdatedBestTwoMatches(codes, update, x, p.num_disparities, partners,
+                                                     p.reliability_tolerance);
+    view.path[x] = DisparityIndex(std::max(two.best, 0));
+    view.path_reliability[x] = two.margin();
+    view.lowest[x] = two.lowest;
+    view.runner_up[x] = two.runner_up;
+  }
+}
+
+void ScanlineRelaxation::MarkAffected(View& view, const std::uint16_t* codes, int first, int step,
+                                      int k) const {
+  const Parameters& p = parameters_;
+  const int num_d = p.num_disparities;
+  // The j whose pixel lies in the row. Marks on matched pixels, the new one included, are
+  // harmless (Suggest skips them), and the loop has no branch to mispredict.
+  const int j_begin = std::max(0, step > 0 ? -first : first - p.width + 1);
+  const int j_end = std::min(num_d, step > 0 ? p.width - first : first + 1);
+  // Locals, so that the byte stores do not make the compiler reload the arrays.
+  const DisparityIndex* path = view.path.data();
+  const float* lowest = view.lowest.data();
+  const float* runner_up = view.runner_up.data();
+  std::uint8_t* changed = view.changed.data();
+  const float per_code = p.cost_per_code, occlusion = p.occlusion_cost;
+  const int tolerance = p.reliability_tolerance;
+  for (int j = j_begin; j < j_end; ++j) {
+    const int x = first + step * j;
+    const float before = float(codes[std::size_t(x) * num_d + j]) * per_code;
+    const float after = j > k ? kInf : occlusion;
+    const int best = path[x];
+    // A lower cost matters where it reaches the runner-up; a higher one where the cell was the
+    // best match or could have been the runner-up. Ties count as changes.
+    const bool lower = after < before;
+    const bool affected = !(lowest[x] < kInf) | (j == best) | (lower & (after <= runner_up[x])) |
+                          (!lower & (before <= runner_up[x]) & (std::abs(j - best) > tolerance));
+    changed[x] |= std::uint8_t(affected);
+  }
 }
 
 int ScanlineRelaxation::Iterate(float discontinuity_cost, float reliability_threshold) {
@@ -184,15 +264,25 @@ int ScanlineRelaxation::Iterate(float discontinuity_cost, float reliability_thre
       continue;
     new_matches_.push_back(x);
   }
+  // Checking a match's 2 D cells one by one costs about as much as solving 2 D / 16 pixels
+  // again: only where matches are few is it worth it.
+  const bool mark_affected =
+      PixelByPixel(discontinuity_cost) && 16 * new_matches_.size() <= std::size_t(width);
   for (const int x : new_matches_) {
     const int k = left_.path[x], q = x - d_min - k;
     left_.matches[x] = right_.matches[q] = DisparityIndex(k);
     left_.reliability[x] = left_.path_reliability[x];
     right_.reliability[q] = right_.path_reliability[q];
-    // Step 3: the cells whose partner is q (left pixels x − k .. x − k + D − 1) or x (right
-    // pixels q + k − D + 1 .. q + k) change; UpdatedCosts gives them.
-    MarkChanged(left_.changed.data(), width, x - k, x - k + num_d);
-    MarkChanged(right_.changed.data(), width, q + k - num_d + 1, q + k + 1);
+    // Step 3: the cells whose partner is q (left pixel x − k + j at index j) or x (right pixel
+    // q + k − j) change; UpdatedCosts gives them. Where each pixel solves alone, only the pixels
+    // whose suggestion they can change need solving again.
+    if (mark_affected) {
+      MarkAffected(left_, codes_, x - k, 1, k);
+      MarkAffected(right_, right_codes_.data(), q + k, -1, k);
+    } else {
+      MarkChanged(left_.changed.data(), width, x - k, x - k + num_d);
+      MarkChanged(right_.changed.data(), width, q + k - num_d + 1, q + k + 1);
+    }
   }
   return int(new_matches_.size());
 }
@@ -203,8 +293,8 @@ void ScanlineRelaxation::CompleteLeft(float discontinuity_cost, DisparityIndex* 
   const PartnerMatches partners = LayOutPartners(right_.matches.data(), p.width, p.min_disparity,
                                                  p.num_disparities, true, partners_);
   costs_.resize(std::size_t(p.width) * p.num_disparities);
-  UpdatedCosts(codes_, p.cost_per_code, 0, p.width, p.num_disparities, partners, p.occlusion_cost,
-               left_.matches.data(), costs_.data());
+  UpdatedCosts(codes_, CostUpdate{p.cost_per_code, p.occlusion_cost}, 0, p.width, p.num_disparities,
+               partners, left_.matches.data(), costs_.data());
   dp_.Solve(costs_.data(), p.width, p.num_disparities, discontinuity_cost, left_.matches.data(),
             full, reliability, p.reliability_tolerance);
 }

@@ -70,11 +70,20 @@ class ScanlineRelaxation {
     // costs or ground control changed since their range was last solved.
     std::vector<DisparityIndex> path;
     std::vector<float> path_reliability;
+    // Where each pixel is solved alone (PixelByPixel): the cost of its best match and of the
+    // runner-up (BestTwoMatches).
+    std::vector<float> lowest, runner_up;
     std::vector<std::uint8_t> changed;
   };
-  // Step 1 on one view: re-solves the changed ranges.
+  // λ = 0, with a tolerance that FindBestTwoMatchesInOnePass allows: each pixel's suggestion
+  // depends on its own costs only.
+  bool PixelByPixel(float discontinuity_cost) const;
+  // Step 1 on one view: re-solves the changed ranges, or pixels.
   void Suggest(const std::uint16_t* codes, View& view, const View& other, bool reversed,
                float discontinuity_cost);
+  // Step 3 pixel by pixel for a new match at index k: of the pixels first + step · j whose cell j
+  // (in `codes`, the view's layout) changed, marks those whose best match or margin can change.
+  void MarkAffected(View& view, const std::uint16_t* codes, int first, int step, int k) const;
 
   Parameters parameters_;
   const std::uint16_t* codes_ = nullptr;

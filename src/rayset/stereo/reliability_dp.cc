@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "rayset/core/error.h"
+#include "rayset/stereo/best_two_matches.h"
 
 namespace rayset::stereo {
 namespace {
@@ -104,65 +105,25 @@ int SecondSmallest(const float* s, int num_d, int best, int tolerance) {
                           : (hidden_begin > 0 ? 0 : hidden_end);
 }
 
-// m, m' and S[p, m] of one pixel (m = −1 where every match is forbidden).
-struct TwoSmallest {
-  float lowest;
-  int best, second;
-};
-TwoSmallest FindTwoSmallest(const float* c, int num_d, int tolerance) {
-  TwoSmallest result{Minimum(c, num_d), -1, -1};
+// BestTwoMatches of a pixel's costs in any case (FindBestTwoMatchesInOnePass needs a small
+// tolerance).
+BestTwoMatches FindBestTwoMatches(const float* c, int num_d, int tolerance) {
+  if (2 * tolerance + 1 <= kLanes) {
+    return FindBestTwoMatchesInOnePass(
+        [&](int d) {
+          if (d + kLanes <= num_d) return FloatV(c + d, stdx::element_aligned);
+          std::array<float, kLanes> tail;
+          tail.fill(kInf);
+          std::copy(c + d, c + num_d, tail.begin());
+          return FloatV(tail.data(), stdx::element_aligned);
+        },
+        num_d, tolerance);
+  }
+  BestTwoMatches result{Minimum(c, num_d), kInf, -1};
   if (!(result.lowest < kInf)) return result;
   result.best = FirstIndexOf(c, num_d, result.lowest);
-  result.second = SecondSmallest(c, num_d, result.best, tolerance);
-  return result;
-}
-
-// FindTwoSmallest in one pass, where the window hidden around m (2 · tolerance + 1
-// disparities) is no wider than the lanes: then it holds at most one disparity of each lane, and
-// a lane's smallest outside it is the lane's smallest or, where that is hidden, its second
-// smallest. Each lane keeps both (first occurrences first): the same results in a quarter of
-// the passes.
-TwoSmallest FindTwoSmallestInOnePass(const float* c, int num_d, int tolerance) {
-  FloatV m1(kInf), m2(kInf), i1(kNoIndex), i2(kNoIndex), index = kLane;
-  const auto add = [&](const FloatV& value) {
-    const auto first = value < m1;
-    const auto second = !first && value < m2;
-    stdx::where(second, m2) = value;
-    stdx::where(second, i2) = index;
-    stdx::where(first, m2) = m1;
-    stdx::where(first, i2) = i1;
-    stdx::where(first, m1) = value;
-    stdx::where(first, i1) = index;
-  };
-  int d = 0;
-  for (; d + kLanes <= num_d; d += kLanes, index += float(kLanes))
-    add(FloatV(c + d, stdx::element_aligned));
-  if (d < num_d) {
-    std::array<float, kLanes> tail;
-    tail.fill(kInf);
-    std::copy(c + d, c + num_d, tail.begin());
-    add(FloatV(tail.data(), stdx::element_aligned));
-  }
-  TwoSmallest result{stdx::hmin(m1), -1, -1};
-  if (!(result.lowest < kInf)) return result;
-  FloatV at(kNoIndex);
-  stdx::where(m1 == result.lowest, at) = i1;
-  result.best = int(stdx::hmin(at));
-  const int hidden_begin = std::max(result.best - tolerance, 0);
-  const int hidden_end = std::min(result.best + tolerance + 1, num_d);
-  if (hidden_end - hidden_begin == num_d) return result;
-  const auto hidden = InRange(i1, hidden_begin, hidden_end);
-  FloatV outside = m1, outside_index = i1;
-  stdx::where(hidden, outside) = m2;
-  stdx::where(hidden, outside_index) = i2;
-  const float runner_up = stdx::hmin(outside);
-  if (runner_up < kInf) {
-    at = FloatV(kNoIndex);
-    stdx::where(outside == runner_up, at) = outside_index;
-    result.second = int(stdx::hmin(at));
-  } else {
-    result.second = hidden_begin > 0 ? 0 : hidden_end;
-  }
+  const int second = SecondSmallest(c, num_d, result.best, tolerance);
+  if (second >= 0) result.runner_up = c[second];
   return result;
 }
 
@@ -173,7 +134,6 @@ TwoSmallest FindTwoSmallestInOnePass(const float* c, int num_d, int tolerance) {
 float SolveWithoutDiscontinuityCost(const float* costs, int length, int num_d,
                                     const DisparityIndex* ground_control, DisparityIndex* path,
                                     float* reliability, int tolerance) {
-  const bool one_pass = 2 * tolerance + 1 <= kLanes;
   float total = 0;
   for (int p = 0; p < length; ++p) {
     const float* c = costs + std::size_t(p) * num_d;
@@ -184,16 +144,10 @@ float SolveWithoutDiscontinuityCost(const float* costs, int length, int num_d,
       total += c[g] < kInf ? c[g] : 0.0f;
       continue;
     }
-    const auto [lowest, best, second] = one_pass ? FindTwoSmallestInOnePass(c, num_d, tolerance)
-                                                 : FindTwoSmallest(c, num_d, tolerance);
-    if (!(lowest < kInf)) {
-      path[p] = 0;
-      reliability[p] = -kInf;
-      continue;
-    }
-    path[p] = DisparityIndex(best);
-    reliability[p] = second >= 0 ? c[second] - lowest : kInf;
-    total += lowest;
+    const BestTwoMatches two = FindBestTwoMatches(c, num_d, tolerance);
+    path[p] = DisparityIndex(std::max(two.best, 0));
+    reliability[p] = two.margin();
+    total += two.best >= 0 ? two.lowest : 0.0f;
   }
   return total;
 }
