@@ -48,10 +48,38 @@ void FillRange(const std::uint8_t* row, int width, int channels, int channel,
   }
 }
 
-// out[i] = (((0 + in[0][i]) + in[1][i]) + …) · scale for i < n: the terms of every sum in a
-// fixed order, so that the result does not depend on how the volume is cut up. The inputs are
-// read a vector at a time, up to kLanes − 1 floats past n.
-void SumRows(const float* const* in, int count, float scale, std::size_t n, float* out) {
+// Where SumRows puts its sums: floats as they are, or 16-bit codes rounded to the nearest code
+// (ForEachQuantizedCostRow), written as they are summed rather than in a second pass.
+struct FloatSums {
+  float* out;
+  void Store(std::size_t i, const FloatV& sums) const {
+    sums.copy_to(out + i, stdx::element_aligned);
+  }
+  void Store(std::size_t i, const FloatV& sums, std::size_t count) const {
+    for (std::size_t l = 0; l < count; ++l) out[i + l] = sums[l];
+  }
+};
+struct CodeSums {
+  std::uint16_t* out;
+  float codes_per_cost;
+  stdx::rebind_simd_t<std::uint16_t, FloatV> Codes(const FloatV& sums) const {
+    return stdx::static_simd_cast<stdx::rebind_simd_t<std::uint16_t, FloatV>>(
+        stdx::min(sums * codes_per_cost + 0.5f, FloatV(65535.0f)));
+  }
+  void Store(std::size_t i, const FloatV& sums) const {
+    Codes(sums).copy_to(out + i, stdx::element_aligned);
+  }
+  void Store(std::size_t i, const FloatV& sums, std::size_t count) const {
+    const auto codes = Codes(sums);
+    for (std::size_t l = 0; l < count; ++l) out[i + l] = codes[l];
+  }
+};
+
+// Sums (((0 + in[0][i]) + in[1][i]) + …) · scale for i < n into `sums`: the terms of every sum
+// in a fixed order, so that the result does not depend on how the volume is cut up. The inputs
+// are read a vector at a time, up to kLanes − 1 floats past n.
+template <typename Sums>
+void SumRows(const float* const* in, int count, float scale, std::size_t n, const Sums& sums) {
   const auto sum = [&](std::size_t i) {
     FloatV s = 0.0f;
     for (int j = 0; j < count; ++j) s += Load(in[j] + i);
@@ -68,15 +96,13 @@ void SumRows(const float* const* in, int count, float scale, std::size_t n, floa
       s2 += Load(row + 2 * kLanes);
       s3 += Load(row + 3 * kLanes);
     }
-    (s0 * scale).copy_to(out + i, stdx::element_aligned);
-    (s1 * scale).copy_to(out + i + kLanes, stdx::element_aligned);
-    (s2 * scale).copy_to(out + i + 2 * kLanes, stdx::element_aligned);
-    (s3 * scale).copy_to(out + i + 3 * kLanes, stdx::element_aligned);
+    sums.Store(i, s0 * scale);
+    sums.Store(i + kLanes, s1 * scale);
+    sums.Store(i + 2 * kLanes, s2 * scale);
+    sums.Store(i + 3 * kLanes, s3 * scale);
   }
-  for (; i + kLanes <= n; i += kLanes) sum(i).copy_to(out + i, stdx::element_aligned);
-  if (i == n) return;
-  const FloatV lane([](int l) { return float(l); });
-  stdx::where(lane < float(n - i), sum(i)).copy_to(out + i, stdx::element_aligned);
+  for (; i + kLanes <= n; i += kLanes) sums.Store(i, sum(i));
+  if (i < n) sums.Store(i, sum(i), n - i);
 }
 
 // Pixel costs of scanlines, summed over the horizontal window (borders replicated): the
@@ -171,7 +197,8 @@ void WindowSums::SumRow(int y, float* out) {
       for (int j = -radius_; j <= radius_; ++j)
         window_[j + radius_] = cell(std::clamp(summed + j, 0, width_ - 1));
       // Whole vectors: the spill into the next cell is overwritten by its own sums.
-      SumRows(window_.data(), ring, 1.0f, cell_stride_, out + std::size_t(summed) * num_d_);
+      SumRows(window_.data(), ring, 1.0f, cell_stride_,
+              FloatSums{out + std::size_t(summed) * num_d_});
     }
   }
 }
@@ -261,7 +288,7 @@ void CheckPair(const ImageU8& left, const ImageU8& right, const MatchingCostOpti
 }
 
 // The costs of a checked pair, row by row: write_row(y, sum_into) receives a function that
-// writes row y's costs (width × D floats) to the address it is given.
+// writes row y's costs (width × D of them) to the FloatSums or CodeSums it is given.
 template <typename WriteRow>
 void ComputeCosts(const ImageU8& left, const ImageU8& right, const MatchingCostOptions& options,
                   const WriteRow& write_row) {
@@ -292,7 +319,8 @@ void ComputeCosts(const ImageU8& left, const ImageU8& right, const MatchingCostO
     for (int y = begin, next = std::max(0, begin - r); y < end; ++y) {
       for (; next <= std::min(height - 1, y + r); ++next) sums.SumRow(next, ring_row(next));
       for (int j = -r; j <= r; ++j) window[j + r] = ring_row(std::clamp(y + j, 0, height - 1));
-      write_row(y, [&](float* out) { SumRows(window.data(), ring_rows, scale, row_size, out); });
+      write_row(
+          y, [&](const auto& sums) { SumRows(window.data(), ring_rows, scale, row_size, sums); });
     }
   });
 }
@@ -303,7 +331,8 @@ CostVolume ComputeMatchingCost(const ImageU8& left, const ImageU8& right,
                                const MatchingCostOptions& options) {
   CheckPair(left, right, options);
   CostVolume volume(left.width(), left.height(), options.min_disparity, options.num_disparities());
-  ComputeCosts(left, right, options, [&](int y, const auto& sum_into) { sum_into(volume.row(y)); });
+  ComputeCosts(left, right, options,
+               [&](int y, const auto& sum_into) { sum_into(FloatSums{volume.row(y)}); });
   return volume;
 }
 
@@ -318,13 +347,9 @@ void ForEachQuantizedCostRow(
   const float codes_per_cost = 65535.0f / options.max_pixel_cost();
   const std::size_t row_size = std::size_t(left.width()) * options.num_disparities();
   ComputeCosts(left, right, options, [&](int y, const auto& sum_into) {
-    thread_local std::vector<float> costs;
     thread_local std::vector<std::uint16_t> codes;
-    costs.resize(row_size);
     codes.resize(row_size);
-    sum_into(costs.data());
-    for (std::size_t i = 0; i < row_size; ++i)
-      codes[i] = std::uint16_t(std::min(costs[i] * codes_per_cost + 0.5f, 65535.0f));
+    sum_into(CodeSums{codes.data(), codes_per_cost});
     consume(y, codes.data());
   });
 }

@@ -1,6 +1,7 @@
 #include "rayset/stereo/relaxation.h"
 
 #include <algorithm>
+#include <array>
 #include <experimental/simd>
 #include <limits>
 
@@ -93,18 +94,25 @@ void UpdatedCosts(const std::uint16_t* codes, const CostUpdate& update, int begi
   }
 }
 
-// BestTwoMatches of pixel p's updated costs, computed as they are read (FindBestTwoMatches
-// InOnePass).
-BestTwoMatches UpdatedBestTwoMatches(const std::uint16_t* codes, const CostUpdate& update, int p,
-                                     int num_d, PartnerMatches partners, int tolerance) {
-  const std::uint16_t* c = codes + std::size_t(p) * num_d;
-  const DisparityIndex* k = partners.matches + partners.base + partners.step * p;
-  return FindBestTwoMatchesInOnePass(
-      [&](int j) __attribute__((always_inline)) {
+// BestTwoMatches of the updated costs of `Pixels` pixels pixels[0 ..], computed as they are read
+// (FindBestTwoMatchesInOnePass).
+template <int Pixels>
+std::array<BestTwoMatches, Pixels> UpdatedBestTwoMatches(const std::uint16_t* codes,
+                                                         const CostUpdate& update,
+                                                         const int* pixels, int num_d,
+                                                         PartnerMatches partners, int tolerance) {
+  std::array<const std::uint16_t*, Pixels> c;
+  std::array<const DisparityIndex*, Pixels> k;
+  for (int n = 0; n < Pixels; ++n) {
+    c[n] = codes + std::size_t(pixels[n]) * num_d;
+    k[n] = partners.matches + partners.base + partners.step * pixels[n];
+  }
+  return FindBestTwoMatchesInOnePass<Pixels>(
+      [&](int n, int j) __attribute__((always_inline)) {
         const FloatV index = kLane + float(j);
-        if (j + kLanes <= num_d) return update.Lanes(c + j, k + j, index);
+        if (j + kLanes <= num_d) return update.Lanes(c[n] + j, k[n] + j, index);
         FloatV cost(kInf);
-        for (int i = 0; j + i < num_d; ++i) cost[i] = update.Cell(c[j + i], k[j + i], j + i);
+        for (int i = 0; j + i < num_d; ++i) cost[i] = update.Cell(c[n][j + i], k[n][j + i], j + i);
         return cost;
       },
       num_d, tolerance);
@@ -193,18 +201,27 @@ void ScanlineRelaxation::Suggest(const std::uint16_t* codes, View& view, const V
                        view.changed.data(), view.path.data(), view.path_reliability.data());
     return;
   }
-  // λ = 0 (ReliabilityDp::Solve): each pixel's suggestion is its own best match and margin.
+  // λ = 0 (ReliabilityDp::Solve): each pixel's suggestion is its own best match and margin,
+  // eight pixels at a time.
+  pending_.clear();
   for (int x = 0; x < p.width; ++x) {
-    if (!view.changed[x]) continue;
+    if (view.changed[x] && view.matches[x] == kNoDisparity) pending_.push_back(x);
     view.changed[x] = 0;
-    if (view.matches[x] != kNoDisparity) continue;
-    const BestTwoMatches two = UpdatedBestTwoMatches(codes, update, x, p.num_disparities, partners,
-                                                     p.reliability_tolerance);
-    view.path[x] = DisparityIndex(std::max(two.best, 0));
-    view.path_reliability[x] = two.margin();
-    view.lowest[x] = two.lowest;
-    view.runner_up[x] = two.runner_up;
   }
+  const auto suggest = [&]<int Pixels>(const int* pixels) {
+    const std::array<BestTwoMatches, Pixels> found = UpdatedBestTwoMatches<Pixels>(
+        codes, update, pixels, p.num_disparities, partners, p.reliability_tolerance);
+    for (int n = 0; n < Pixels; ++n) {
+      const int x = pixels[n];
+      view.path[x] = DisparityIndex(std::max(found[n].best, 0));
+      view.path_reliability[x] = found[n].margin();
+      view.lowest[x] = found[n].lowest;
+      view.runner_up[x] = found[n].runner_up;
+    }
+  };
+  std::size_t i = 0;
+  for (; i + 8 <= pending_.size(); i += 8) suggest.operator()<8>(pending_.data() + i);
+  for (; i < pending_.size(); ++i) suggest.operator()<1>(pending_.data() + i);
 }
 
 void ScanlineRelaxation::MarkAffected(View& view, const std::uint16_t* codes, int first, int step,

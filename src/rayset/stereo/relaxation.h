@@ -97,6 +97,7 @@ class ScanlineRelaxation {
   ReliabilityDp dp_;
   std::vector<float> costs_;              // a range's updated disparity space
   std::vector<DisparityIndex> partners_;  // the other view's matches, see PartnerMatches
+  std::vector<int> pending_;              // pixels to solve at λ = 0
   std::vector<int> new_matches_;          // left pixels
 };
 

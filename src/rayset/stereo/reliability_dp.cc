@@ -109,15 +109,15 @@ int SecondSmallest(const float* s, int num_d, int best, int tolerance) {
 // tolerance).
 BestTwoMatches FindBestTwoMatches(const float* c, int num_d, int tolerance) {
   if (2 * tolerance + 1 <= kLanes) {
-    return FindBestTwoMatchesInOnePass(
-        [&](int d) {
+    return FindBestTwoMatchesInOnePass<1>(
+        [&](int, int d) {
           if (d + kLanes <= num_d) return FloatV(c + d, stdx::element_aligned);
           std::array<float, kLanes> tail;
           tail.fill(kInf);
           std::copy(c + d, c + num_d, tail.begin());
           return FloatV(tail.data(), stdx::element_aligned);
         },
-        num_d, tolerance);
+        num_d, tolerance)[0];
   }
   BestTwoMatches result{Minimum(c, num_d), kInf, -1};
   if (!(result.lowest < kInf)) return result;
