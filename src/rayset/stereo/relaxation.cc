@@ -120,12 +120,13 @@ std::array<BestTwoMatches, Pixels> UpdatedBestTwoMatches(const std::uint16_t* co
 #pragma GCC diagnostic pop
 
 // Step 1 on one view's scanline: re-solves each range between neighbouring ground control points
-// (or the ends) that holds a changed pixel; the others keep their path and R', which the DP
-// would give again (ReliabilityDp::Solve). Clears `changed`. Changed ranges less than
-// kMergeGap pixels apart are solved in one call, the unchanged ones between them again: the
-// results are the same, and once matches have split the scanline most ranges are a few pixels
-// long, too short to pay for a call each.
-constexpr int kMergeGap = 16;
+// (or the ends) that holds a changed pixel and a pixel that is not one; the others keep their
+// path and R', which the DP would give again (ReliabilityDp::Solve), and ground control points
+// need none. Clears `changed`. Changed ranges less than kMergeGap pixels apart are solved in one
+// call, the unchanged ones between them again: the results are the same, and once matches have
+// split the scanline most ranges are a few pixels long, too short to pay for a call each; but a
+// run of ground control points between them costs more than a call (Aloe: 4 better than 2 or 16).
+constexpr int kMergeGap = 4;
 void SolveChangedRanges(ReliabilityDp& dp, std::vector<float>& costs, const std::uint16_t* codes,
                         const CostUpdate& update, int width, int num_d, PartnerMatches partners,
                         float discontinuity_cost, const DisparityIndex* ground_control,
@@ -146,7 +147,9 @@ void SolveChangedRanges(ReliabilityDp& dp, std::vector<float>& costs, const std:
     int b = a + 1;  // the next ground control point, or width
     while (b < width && ground_control[b] == kNoDisparity) ++b;
     const int end = std::min(b + 1, width);
-    if (std::find(changed + a, changed + end, 1) != changed + end) {
+    // A range of ground control points alone has no suggestion to give.
+    const bool inside = b > a + 1 || ground_control[a] == kNoDisparity;
+    if (inside && std::find(changed + a, changed + end, 1) != changed + end) {
       if (span_begin < 0 || a - span_end >= kMergeGap) {
         solve_span();
         span_begin = a;
