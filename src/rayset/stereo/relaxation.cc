@@ -95,24 +95,35 @@ void UpdatedCosts(const std::uint16_t* codes, const CostUpdate& update, int begi
 }
 
 // BestTwoMatches of the updated costs of `Pixels` pixels pixels[0 ..], computed as they are read
-// (FindBestTwoMatchesInOnePass).
+// (FindBestTwoMatchesInOnePass). `unmatched` says that the other view has no match yet: then the
+// costs are the codes, and the partners matter only where they lie past the right border
+// (kOutside), from index `outside` of pixel 0 on, moving by −step per pixel.
 template <int Pixels>
 std::array<BestTwoMatches, Pixels> UpdatedBestTwoMatches(const std::uint16_t* codes,
                                                          const CostUpdate& update,
                                                          const int* pixels, int num_d,
-                                                         PartnerMatches partners, int tolerance) {
+                                                         PartnerMatches partners, bool unmatched,
+                                                         int outside, int tolerance) {
   std::array<const std::uint16_t*, Pixels> c;
   std::array<const DisparityIndex*, Pixels> k;
+  std::array<FloatV, Pixels> outside_from;
   for (int n = 0; n < Pixels; ++n) {
     c[n] = codes + std::size_t(pixels[n]) * num_d;
     k[n] = partners.matches + partners.base + partners.step * pixels[n];
+    outside_from[n] = float(outside - partners.step * pixels[n]);
   }
   return FindBestTwoMatchesInOnePass<Pixels>(
       [&](int n, int j) __attribute__((always_inline)) {
         const FloatV index = kLane + float(j);
-        if (j + kLanes <= num_d) return update.Lanes(c[n] + j, k[n] + j, index);
-        FloatV cost(kInf);
-        for (int i = 0; j + i < num_d; ++i) cost[i] = update.Cell(c[n][j + i], k[n][j + i], j + i);
+        if (j + kLanes > num_d) {
+          FloatV cost(kInf);
+          for (int i = 0; j + i < num_d; ++i)
+            cost[i] = update.Cell(c[n][j + i], k[n][j + i], j + i);
+          return cost;
+        }
+        if (!unmatched) return update.Lanes(c[n] + j, k[n] + j, index);
+        FloatV cost = FloatV(c[n] + j, stdx::element_aligned) * update.cost_per_code;
+        stdx::where(index >= outside_from[n], cost) = update.occlusion_cost;
         return cost;
       },
       num_d, tolerance);
@@ -211,9 +222,14 @@ void ScanlineRelaxation::Suggest(const std::uint16_t* codes, View& view, const V
     if (view.changed[x] && view.matches[x] == kNoDisparity) pending_.push_back(x);
     view.changed[x] = 0;
   }
+  // Partners past the right border: left pixel q + d_min + j ≥ W of right pixel q.
+  const bool unmatched = std::all_of(other.matches.begin(), other.matches.end(),
+                                     [](DisparityIndex k) { return k == kNoDisparity; });
+  const int outside = reversed ? std::numeric_limits<int>::max() / 2 : p.width - p.min_disparity;
   const auto suggest = [&]<int Pixels>(const int* pixels) {
-    const std::array<BestTwoMatches, Pixels> found = UpdatedBestTwoMatches<Pixels>(
-        codes, update, pixels, p.num_disparities, partners, p.reliability_tolerance);
+    const std::array<BestTwoMatches, Pixels> found =
+        UpdatedBestTwoMatches<Pixels>(codes, update, pixels, p.num_disparities, partners, unmatched,
+                                      outside, p.reliability_tolerance);
     for (int n = 0; n < Pixels; ++n) {
       const int x = pixels[n];
       view.path[x] = DisparityIndex(std::max(found[n].best, 0));
