@@ -16,28 +16,21 @@ namespace stdx = std::experimental;
 using FloatV = stdx::native_simd<float>;
 constexpr int kLanes = int(FloatV::size());
 
-// One view's matches on a scanline, laid out so that the partners of pixel p of the other view,
-// at disparity indices j = 0 .. D − 1, sit at [base + step · p + j]: left pixel q + d_min + j for
-// right pixel q (as they are, step +1), right pixel x − d_min − j for left pixel x (reversed,
-// step −1). Partners beyond the row are kOutside (a left pixel past the right border: the match
-// costs the occlusion cost) or kNoDisparity (a right pixel before the left border: the cost
-// volume gives such matches the largest pixel cost).
+// One view's matches on a scanline (View::laid_out), laid out so that the partners of pixel p of
+// the other view, at disparity indices j = 0 .. D − 1, sit at [base + step · p + j]: left pixel
+// q + d_min + j for right pixel q (as they are, step +1), right pixel x − d_min − j for left
+// pixel x (reversed, step −1). Partners beyond the row are kOutside (a left pixel past the right
+// border: the match costs the occlusion cost) or kNoDisparity (a right pixel before the left
+// border: the cost volume gives such matches the largest pixel cost).
 constexpr DisparityIndex kOutside = -2;
+}  // namespace
+
 struct PartnerMatches {
   const DisparityIndex* matches;
   int base, step;
 };
 
-PartnerMatches LayOutPartners(const DisparityIndex* matches, int width, int min_disparity,
-                              int num_d, bool reversed, std::vector<DisparityIndex>& storage) {
-  storage.assign(std::size_t(width + min_disparity + num_d), reversed ? kNoDisparity : kOutside);
-  if (reversed) {
-    std::reverse_copy(matches, matches + width, storage.begin());
-    return {storage.data(), width - 1 + min_disparity, -1};
-  }
-  std::copy(matches, matches + width, storage.begin());
-  return {storage.data(), min_disparity, 1};
-}
+namespace {
 
 // The disparity space as step 3 has updated it, decoded to floats: where cell <p, j>'s partner
 // has a match k, the cell lies in its occlusion zone (j < k: the occlusion cost) or its
@@ -180,6 +173,12 @@ void MarkChanged(std::uint8_t* changed, int width, int begin, int end) {
 }
 }  // namespace
 
+PartnerMatches ScanlineRelaxation::Partners(const View& view, bool reversed) const {
+  const Parameters& p = parameters_;
+  return reversed ? PartnerMatches{view.laid_out.data(), p.width - 1 + p.min_disparity, -1}
+                  : PartnerMatches{view.laid_out.data(), p.min_disparity, 1};
+}
+
 void ScanlineRelaxation::Reset(const Parameters& parameters, const std::uint16_t* codes) {
   parameters_ = parameters;
   codes_ = codes;
@@ -187,7 +186,12 @@ void ScanlineRelaxation::Reset(const Parameters& parameters, const std::uint16_t
   right_codes_.resize(std::size_t(width) * num_d);
   SkewRow(codes, width, parameters.min_disparity, num_d, std::uint16_t(0),
           right_codes_.data());  // beyond the row: see PartnerMatches
+  const std::size_t laid_out = std::size_t(width + parameters.min_disparity + num_d);
+  right_.laid_out.assign(laid_out, kNoDisparity);
+  left_.laid_out.assign(laid_out, kOutside);
+  std::fill_n(left_.laid_out.begin(), width, kNoDisparity);
   for (View* view : {&left_, &right_}) {
+    view->matched = 0;
     view->matches.assign(width, kNoDisparity);
     view->reliability.assign(width, kInf);
     view->path.resize(width);
@@ -207,8 +211,7 @@ void ScanlineRelaxation::Suggest(const std::uint16_t* codes, View& view, const V
                                  bool reversed, float discontinuity_cost) {
   const Parameters& p = parameters_;
   const CostUpdate update{p.cost_per_code, p.occlusion_cost};
-  const PartnerMatches partners = LayOutPartners(other.matches.data(), p.width, p.min_disparity,
-                                                 p.num_disparities, reversed, partners_);
+  const PartnerMatches partners = Partners(other, reversed);
   if (!PixelByPixel(discontinuity_cost)) {
     SolveChangedRanges(dp_, costs_, codes, update, p.width, p.num_disparities, partners,
                        discontinuity_cost, view.matches.data(), p.reliability_tolerance,
@@ -223,8 +226,7 @@ void ScanlineRelaxation::Suggest(const std::uint16_t* codes, View& view, const V
     view.changed[x] = 0;
   }
   // Partners past the right border: left pixel q + d_min + j ≥ W of right pixel q.
-  const bool unmatched = std::all_of(other.matches.begin(), other.matches.end(),
-                                     [](DisparityIndex k) { return k == kNoDisparity; });
+  const bool unmatched = other.matched == 0;
   const int outside = reversed ? std::numeric_limits<int>::max() / 2 : p.width - p.min_disparity;
   const auto suggest = [&]<int Pixels>(const int* pixels) {
     const std::array<BestTwoMatches, Pixels> found =
@@ -307,6 +309,9 @@ int ScanlineRelaxation::Iterate(float discontinuity_cost, float reliability_thre
   for (const int x : new_matches_) {
     const int k = left_.path[x], q = x - d_min - k;
     left_.matches[x] = right_.matches[q] = DisparityIndex(k);
+    left_.laid_out[x] = right_.laid_out[width - 1 - q] = DisparityIndex(k);
+    ++left_.matched;
+    ++right_.matched;
     left_.reliability[x] = left_.path_reliability[x];
     right_.reliability[q] = right_.path_reliability[q];
     // Step 3: the cells whose partner is q (left pixel x − k + j at index j) or x (right pixel
@@ -326,8 +331,7 @@ int ScanlineRelaxation::Iterate(float discontinuity_cost, float reliability_thre
 void ScanlineRelaxation::CompleteLeft(float discontinuity_cost, DisparityIndex* full,
                                       float* reliability) {
   const Parameters& p = parameters_;
-  const PartnerMatches partners = LayOutPartners(right_.matches.data(), p.width, p.min_disparity,
-                                                 p.num_disparities, true, partners_);
+  const PartnerMatches partners = Partners(right_, true);
   costs_.resize(std::size_t(p.width) * p.num_disparities);
   UpdatedCosts(codes_, CostUpdate{p.cost_per_code, p.occlusion_cost}, 0, p.width, p.num_disparities,
                partners, left_.matches.data(), costs_.data());

@@ -9,6 +9,8 @@
 
 namespace rayset::stereo {
 
+struct PartnerMatches;
+
 using DisparityIndexImage = Image<DisparityIndex>;
 
 // Enforcing consistency through relaxation (§5.3) on one scanline of a rectified pair, whose two
@@ -65,6 +67,10 @@ class ScanlineRelaxation {
   // One view's state on the scanline.
   struct View {
     std::vector<DisparityIndex> matches;
+    int matched = 0;  // of the pixels
+    // The matches as partners of the other view's pixels (PartnerMatches in relaxation.cc),
+    // kept up to date as they are confirmed.
+    std::vector<DisparityIndex> laid_out;
     std::vector<float> reliability;  // R' of each match when it was confirmed
     // Step 1's output for the current parameters: the best path and R', and which pixels'
     // costs or ground control changed since their range was last solved.
@@ -78,6 +84,8 @@ class ScanlineRelaxation {
   // λ = 0, with a tolerance that FindBestTwoMatchesInOnePass allows: each pixel's suggestion
   // depends on its own costs only.
   bool PixelByPixel(float discontinuity_cost) const;
+  // `view`'s matches as the partners of the other view's pixels: the right view's reversed.
+  PartnerMatches Partners(const View& view, bool reversed) const;
   // Step 1 on one view: re-solves the changed ranges, or pixels.
   void Suggest(const std::uint16_t* codes, View& view, const View& other, bool reversed,
                float discontinuity_cost);
@@ -95,10 +103,9 @@ class ScanlineRelaxation {
   float last_threshold_ = -1;
   // Work arrays.
   ReliabilityDp dp_;
-  std::vector<float> costs_;              // a range's updated disparity space
-  std::vector<DisparityIndex> partners_;  // the other view's matches, see PartnerMatches
-  std::vector<int> pending_;              // pixels to solve at λ = 0
-  std::vector<int> new_matches_;          // left pixels
+  std::vector<float> costs_;      // a range's updated disparity space
+  std::vector<int> pending_;      // pixels to solve at λ = 0
+  std::vector<int> new_matches_;  // left pixels
 };
 
 }  // namespace rayset::stereo
