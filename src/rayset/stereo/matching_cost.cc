@@ -37,15 +37,20 @@ float AddCensus(float cost, float weight, int differing) {
 // they and the dissimilarities are integers; 16-bit lanes compute twice as many as floats.
 void FillRange(const std::uint8_t* row, int width, int channels, int channel,
                bool sampling_insensitive, std::int16_t* value, std::int16_t* lo, std::int16_t* hi) {
-  const auto at = [&](int x) { return int(row[std::clamp(x, 0, width - 1) * channels + channel]); };
-  for (int x = 0; x < width; ++x) {
-    const int v = at(x);
+  const auto fill = [&](int x, int v, int left, int right) {
     value[x] = std::int16_t(2 * v);
-    const int minus = sampling_insensitive ? v + at(x - 1) : 2 * v;
-    const int plus = sampling_insensitive ? v + at(x + 1) : 2 * v;
+    const int minus = sampling_insensitive ? v + left : 2 * v;
+    const int plus = sampling_insensitive ? v + right : 2 * v;
     lo[x] = std::int16_t(std::min({2 * v, minus, plus}));
     hi[x] = std::int16_t(std::max({2 * v, minus, plus}));
-  }
+  };
+  const std::uint8_t* in = row + channel;
+  const auto at = [&](int x) { return int(in[std::clamp(x, 0, width - 1) * channels]); };
+  fill(0, at(0), at(-1), at(1));
+  // Inside the row no neighbour needs clamping, and the loop vectorises.
+  for (int x = 1; x < width - 1; ++x)
+    fill(x, in[x * channels], in[(x - 1) * channels], in[(x + 1) * channels]);
+  if (width > 1) fill(width - 1, at(width - 1), at(width - 2), at(width));
 }
 
 // Where SumRows puts its sums: floats as they are, or 16-bit codes rounded to the nearest code
