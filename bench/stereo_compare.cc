@@ -1,7 +1,7 @@
 // Middlebury Aloe at half size (641×555, disparities 16–111): reliability-based matching against
 // OpenCV's StereoSGBM on the density–error curve, 2 threads each, measured in the same run.
-// Region: known-GT pixels with x ≥ 111. Prints a table (times: medians of 3 runs) and draws both
-// curves into PLOT.png.
+// Region: known-GT pixels with x ≥ 111. Prints a table (times: medians of 3 runs), then the times
+// of SGBM and of both default modes measured in turn, and draws both curves into PLOT.png.
 //   stereo_compare [DATA_DIR] [PLOT.png]
 #include <algorithm>
 #include <chrono>
@@ -165,6 +165,35 @@ int main(int argc, char** argv) {
   for (const Point& p : sgbm) row(p);
   for (const Point& p : ours) row(p);
   row(dense_point);
+
+  // The peer ratios: SGBM (uniqueness 10), the default unambiguous schedule and the dense mode
+  // in turn, 7 times, so that a change in the machine's speed during the run (a shared host)
+  // affects all three alike. Each is run once untimed first: the other's idle workers (OpenCV's
+  // TBB, our OpenMP) spin for a while after a parallel region and would take cores from it.
+  auto peer = cv::StereoSGBM::create(kMinD, kMaxD - kMinD + 1, 5, 8 * 3 * 25, 32 * 3 * 25, 0, 0, 10,
+                                     100, 32, cv::StereoSGBM::MODE_SGBM_3WAY);
+  options.schedule.discontinuity_costs = {0, 1, 2};
+  std::vector<double> sgbm_ms, unambiguous_ms, dense_runs_ms;
+  cv::Mat raw;
+  const auto second_run = [](auto&& f) {
+    f();
+    return MedianMs(1, f);
+  };
+  for (int i = 0; i < 7; ++i) {
+    sgbm_ms.push_back(second_run([&] { peer->compute(l, r, raw); }));
+    unambiguous_ms.push_back(second_run([&] { MatchUnambiguous(left, right, options); }));
+    dense_runs_ms.push_back(second_run([&] { MatchDense(left, right, dense); }));
+  }
+  const auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  const double peer_ms = median(sgbm_ms);
+  std::printf(
+      "\nalternated, medians of 7: SGBM (uniqueness 10) %.1f ms, unambiguous %.1f ms (%.2fx), "
+      "dense %.1f ms (%.2fx)\n",
+      peer_ms, median(unambiguous_ms), median(unambiguous_ms) / peer_ms, median(dense_runs_ms),
+      median(dense_runs_ms) / peer_ms);
   DrawPlot(ours, sgbm, plot_path);
   std::printf("plot: %s\n", plot_path.c_str());
   return 0;
