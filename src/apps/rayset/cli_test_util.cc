@@ -1,11 +1,14 @@
 #include "apps/rayset/cli_test_util.h"
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -25,10 +28,26 @@ CommandResult RunRayset(const std::string& args) {
   return result;
 }
 
+namespace {
+// The folders this process made, removed when it ends.
+struct TempDirs {
+  std::vector<std::filesystem::path> made;
+  ~TempDirs() {
+    std::error_code ignored;
+    for (const auto& dir : made) std::filesystem::remove_all(dir, ignored);
+  }
+};
+}  // namespace
+
 std::string FreshTempDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("rayset_cli_test_" + name);
+  // One folder per process: ctest -j runs the tests of one suite in parallel processes, each
+  // setting up the suite's folder.
+  static TempDirs dirs;
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("rayset_cli_test_" + name + "_" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  dirs.made.push_back(dir);
   return dir.string();
 }
 
