@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 #include <experimental/simd>
+#include <optional>
+#include <type_traits>
 #include <vector>
 
 #include "rayset/core/error.h"
@@ -17,10 +19,9 @@ namespace {
 namespace stdx = std::experimental;
 using FloatV = stdx::native_simd<float>;
 using Int16V = stdx::native_simd<std::int16_t>;
+using Uint16V = stdx::native_simd<std::uint16_t>;
 constexpr int kLanes = int(FloatV::size());
 constexpr int kInt16Lanes = int(Int16V::size());
-
-FloatV Load(const float* p) { return FloatV(p, stdx::element_aligned); }
 
 // cost + weight · differing bits, rounded as GCC has always compiled it: fused into one FMA
 // where the target has one, else two roundings. The stereo defaults were tuned on these values.
@@ -53,23 +54,28 @@ void FillRange(const std::uint8_t* row, int width, int channels, int channel,
   if (width > 1) fill(width - 1, at(width - 1), at(width - 2), at(width));
 }
 
-// Where SumRows puts its sums: floats as they are, or 16-bit codes rounded to the nearest code
-// (ForEachQuantizedCostRow), written as they are summed rather than in a second pass.
+// Where SumRows puts its sums: floats times a scale, 16-bit codes rounded to the nearest code,
+// or integer sums times a whole number of codes (ForEachQuantizedCostRow), written as they are
+// summed rather than in a second pass.
 struct FloatSums {
   float* out;
+  float scale = 1;
+  using Cell = float;
   void Store(std::size_t i, const FloatV& sums) const {
-    sums.copy_to(out + i, stdx::element_aligned);
+    (sums * scale).copy_to(out + i, stdx::element_aligned);
   }
   void Store(std::size_t i, const FloatV& sums, std::size_t count) const {
-    for (std::size_t l = 0; l < count; ++l) out[i + l] = sums[l];
+    const FloatV scaled = sums * scale;
+    for (std::size_t l = 0; l < count; ++l) out[i + l] = scaled[l];
   }
 };
 struct CodeSums {
   std::uint16_t* out;
-  float codes_per_cost;
+  float scale, codes_per_cost;
+  using Cell = float;
   stdx::rebind_simd_t<std::uint16_t, FloatV> Codes(const FloatV& sums) const {
     return stdx::static_simd_cast<stdx::rebind_simd_t<std::uint16_t, FloatV>>(
-        stdx::min(sums * codes_per_cost + 0.5f, FloatV(65535.0f)));
+        stdx::min((sums * scale) * codes_per_cost + 0.5f, FloatV(65535.0f)));
   }
   void Store(std::size_t i, const FloatV& sums) const {
     Codes(sums).copy_to(out + i, stdx::element_aligned);
@@ -79,35 +85,83 @@ struct CodeSums {
     for (std::size_t l = 0; l < count; ++l) out[i + l] = codes[l];
   }
 };
+struct IntegerSums {
+  std::uint16_t* out;
+  std::uint16_t codes_per_unit;
+  using Cell = std::uint16_t;
+  void Store(std::size_t i, const Uint16V& sums) const {
+    (sums * codes_per_unit).copy_to(out + i, stdx::element_aligned);
+  }
+  void Store(std::size_t i, const Uint16V& sums, std::size_t count) const {
+    for (std::size_t l = 0; l < count; ++l) out[i + l] = std::uint16_t(sums[l] * codes_per_unit);
+  }
+};
 
-// Sums (((0 + in[0][i]) + in[1][i]) + …) · scale for i < n into `sums`: the terms of every sum
-// in a fixed order, so that the result does not depend on how the volume is cut up. The inputs
-// are read a vector at a time, up to kLanes − 1 floats past n.
+// Sums ((0 + in[0][i]) + in[1][i]) + … for i < n into `sums`: the terms of every sum in a fixed
+// order, so that float results do not depend on how the volume is cut up. The inputs are read a
+// vector at a time, up to a vector's lanes − 1 cells past n.
 template <typename Sums>
-void SumRows(const float* const* in, int count, float scale, std::size_t n, const Sums& sums) {
+void SumRows(const typename Sums::Cell* const* in, int count, std::size_t n, const Sums& sums) {
+  using V = stdx::native_simd<typename Sums::Cell>;
+  constexpr std::size_t lanes = V::size();
+  const auto load = [](const auto* p) { return V(p, stdx::element_aligned); };
   const auto sum = [&](std::size_t i) {
-    FloatV s = 0.0f;
-    for (int j = 0; j < count; ++j) s += Load(in[j] + i);
-    return s * scale;
+    V s = 0;
+    for (int j = 0; j < count; ++j) s += load(in[j] + i);
+    return s;
   };
   std::size_t i = 0;
   // Four vectors at a time: four independent chains of adds hide their latency.
-  for (; i + 4 * kLanes <= n; i += 4 * kLanes) {
-    FloatV s0 = 0.0f, s1 = 0.0f, s2 = 0.0f, s3 = 0.0f;
+  for (; i + 4 * lanes <= n; i += 4 * lanes) {
+    V s0 = 0, s1 = 0, s2 = 0, s3 = 0;
     for (int j = 0; j < count; ++j) {
-      const float* row = in[j] + i;
-      s0 += Load(row);
-      s1 += Load(row + kLanes);
-      s2 += Load(row + 2 * kLanes);
-      s3 += Load(row + 3 * kLanes);
+      const auto* row = in[j] + i;
+      s0 += load(row);
+      s1 += load(row + lanes);
+      s2 += load(row + 2 * lanes);
+      s3 += load(row + 3 * lanes);
     }
-    sums.Store(i, s0 * scale);
-    sums.Store(i + kLanes, s1 * scale);
-    sums.Store(i + 2 * kLanes, s2 * scale);
-    sums.Store(i + 3 * kLanes, s3 * scale);
+    sums.Store(i, s0);
+    sums.Store(i + lanes, s1);
+    sums.Store(i + 2 * lanes, s2);
+    sums.Store(i + 3 * lanes, s3);
   }
-  for (; i + kLanes <= n; i += kLanes) sums.Store(i, sum(i));
+  for (; i + lanes <= n; i += lanes) sums.Store(i, sum(i));
   if (i < n) sums.Store(i, sum(i), n - i);
+}
+
+// Pixel costs as integers, cost = unit · (colour · min(S, truncation) + census · bits) with S the
+// doubled dissimilarity summed over the channels: where the two weights are small whole
+// multiples of one unit (the defaults: 0.05, 1 and 4) and the box sum of the largest pixel cost
+// fits 16 bits. Integer sums are exact in any order and take half the bytes and lanes of floats.
+struct IntegerCosts {
+  float unit = 0;
+  int colour = 0, census = 0, truncation = 0;
+  int largest = 0;  // of a pixel
+};
+std::optional<IntegerCosts> FindIntegerCosts(const MatchingCostOptions& options, int channels) {
+  // Per unit of S: colour_weight / channels / 2; truncation in units of S: 2 · truncation ·
+  // channels.
+  const double colour = options.colour_weight / channels / 2.0, census = options.census_weight;
+  const double truncation = 2.0 * options.truncation * channels;
+  const auto whole = [](double v) {
+    return std::abs(v - std::round(v)) <= 1e-6 * std::max(1.0, v);
+  };
+  if (!whole(truncation)) return std::nullopt;
+  const int bits =
+      options.census_weight > 0 ? CensusBits(options.census_radius_x, options.census_radius_y) : 0;
+  const int box = (2 * options.window_radius + 1) * (2 * options.window_radius + 1);
+  for (int colour_units = colour > 0 ? 1 : 0; colour_units <= 64; ++colour_units) {
+    const double unit = colour > 0 ? colour / colour_units : census;
+    const double census_units = census / unit;
+    if (!whole(census_units) || census_units > 64) continue;
+    IntegerCosts costs{float(unit), colour_units, int(std::round(census_units)),
+                       int(std::round(truncation)), 0};
+    costs.largest = costs.colour * costs.truncation + costs.census * bits;
+    if (costs.largest == 0 || double(costs.largest) * box > 65535) return std::nullopt;
+    return costs;
+  }
+  return std::nullopt;
 }
 
 // Pixel costs of scanlines, summed over the horizontal window (borders replicated): the
@@ -115,25 +169,31 @@ void SumRows(const float* const* in, int count, float scale, std::size_t n, cons
 // right scanline is kept reversed, so that the right pixels x − min_disparity − k of left pixel
 // x are contiguous in k and a pixel's costs are computed a vector of disparities at a time. The
 // pixel costs live in a ring of the window's 2 r + 1 cells, which stays in the L1 cache.
+template <typename Cell>
 class WindowSums {
  public:
+  // `integer`: the pixel costs as integers (Cell = std::uint16_t), else floats.
   WindowSums(const ImageU8& left, const ImageU8& right, const CensusImage* left_census,
-             const CensusImage* right_census, const MatchingCostOptions& options);
+             const CensusImage* right_census, const MatchingCostOptions& options,
+             const IntegerCosts* integer);
 
-  // Row y's sums into out: W cells of D floats, followed by kLanes floats of scratch.
-  void SumRow(int y, float* out);
+  // Row y's sums into out: W cells of D costs, followed by a vector of scratch.
+  void SumRow(int y, Cell* out);
 
  private:
+  static constexpr int kCellLanes = int(stdx::native_simd<Cell>::size());
   // Pixel x's costs into cell[0, D).
-  void PixelCosts(int x, float* cell);
+  void PixelCosts(int x, Cell* cell);
 
   const ImageU8& left_;
   const ImageU8& right_;
   const CensusImage* left_census_;
   const CensusImage* right_census_;
   const MatchingCostOptions& options_;
+  const IntegerCosts* integer_;
   const int width_, channels_, num_d_, radius_;
-  const float truncation_sum_, colour_scale_, outside_;
+  const float truncation_sum_, colour_scale_;
+  const Cell outside_;
   // Reversed index W − 1 − x_right of every right pixel a vector of left pixel x reads.
   const std::size_t padded_;
   const std::size_t cell_stride_;  // D rounded up to whole vectors
@@ -144,26 +204,29 @@ class WindowSums {
   std::vector<std::int16_t> colour_;           // dissimilarity summed over the channels, per k
   const std::uint64_t* left_codes_ = nullptr;  // of the row being summed
   std::vector<std::uint64_t> right_codes_;     // reversed
-  std::vector<float> cells_;                   // ring of pixel costs
-  std::vector<const float*> window_;
+  std::vector<Cell> cells_;                    // ring of pixel costs
+  std::vector<const Cell*> window_;
 };
 
-WindowSums::WindowSums(const ImageU8& left, const ImageU8& right, const CensusImage* left_census,
-                       const CensusImage* right_census, const MatchingCostOptions& options)
+template <typename Cell>
+WindowSums<Cell>::WindowSums(const ImageU8& left, const ImageU8& right,
+                             const CensusImage* left_census, const CensusImage* right_census,
+                             const MatchingCostOptions& options, const IntegerCosts* integer)
     : left_(left),
       right_(right),
       left_census_(left_census),
       right_census_(right_census),
       options_(options),
+      integer_(integer),
       width_(left.width()),
       channels_(left.channels()),
       num_d_(options.num_disparities()),
       radius_(options.window_radius),
       truncation_sum_(options.truncation * float(channels_)),
       colour_scale_(options.colour_weight / float(channels_)),
-      outside_(options.max_pixel_cost()),
+      outside_(integer != nullptr ? Cell(integer->largest) : Cell(options.max_pixel_cost())),
       padded_(std::size_t(width_ + options.min_disparity + num_d_ + kInt16Lanes)),
-      cell_stride_(std::size_t(num_d_ + kLanes - 1) / kLanes * kLanes),
+      cell_stride_(std::size_t(num_d_ + kCellLanes - 1) / kCellLanes * kCellLanes),
       left_ranges_(3 * channels_ * std::size_t(width_)),
       right_ranges_(3 * channels_ * padded_),
       colour_(num_d_ + kInt16Lanes),
@@ -177,7 +240,8 @@ WindowSums::WindowSums(const ImageU8& left, const ImageU8& right, const CensusIm
   right_codes_.resize(width_);
 }
 
-void WindowSums::SumRow(int y, float* out) {
+template <typename Cell>
+void WindowSums<Cell>::SumRow(int y, Cell* out) {
   const bool bt = options_.dissimilarity == Dissimilarity::kBirchfieldTomasi;
   const std::size_t w = std::size_t(width_);
   for (int c = 0; c < channels_; ++c) {
@@ -202,13 +266,17 @@ void WindowSums::SumRow(int y, float* out) {
       for (int j = -radius_; j <= radius_; ++j)
         window_[j + radius_] = cell(std::clamp(summed + j, 0, width_ - 1));
       // Whole vectors: the spill into the next cell is overwritten by its own sums.
-      SumRows(window_.data(), ring, 1.0f, cell_stride_,
-              FloatSums{out + std::size_t(summed) * num_d_});
+      Cell* sums = out + std::size_t(summed) * num_d_;
+      if constexpr (std::is_same_v<Cell, float>)
+        SumRows(window_.data(), ring, cell_stride_, FloatSums{sums});
+      else
+        SumRows(window_.data(), ring, cell_stride_, IntegerSums{sums, 1});
     }
   }
 }
 
-void WindowSums::PixelCosts(int x, float* cell) {
+template <typename Cell>
+void WindowSums<Cell>::PixelCosts(int x, Cell* cell) {
   const std::size_t w = std::size_t(width_);
   const int min_d = options_.min_disparity;
   // Right pixel x − min_d − k at reversed index base + k; k from k_end on has x_right < 0.
@@ -229,6 +297,25 @@ void WindowSums::PixelCosts(int x, float* cell) {
       sum += stdx::min(left_to_right, right_to_left);
     }
     sum.copy_to(colour + k, stdx::element_aligned);
+  }
+  if constexpr (std::is_same_v<Cell, std::uint16_t>) {
+    const int colour_units = integer_->colour, truncation = integer_->truncation;
+    const int census_units = integer_->census;
+    if (left_codes_ != nullptr) {
+      const std::uint64_t code = left_codes_[x], inside = inside_[x];
+      const std::uint64_t* right_codes = right_codes_.data() + base;
+      const std::uint64_t* right_inside = right_inside_.data() + base;
+      for (int k = 0; k < k_end; ++k) {
+        const std::uint64_t differ = (code ^ right_codes[k]) & inside & right_inside[k];
+        cell[k] = Cell(colour_units * std::min(int(colour[k]), truncation) +
+                       census_units * std::popcount(differ));
+      }
+    } else {
+      for (int k = 0; k < k_end; ++k)
+        cell[k] = Cell(colour_units * std::min(int(colour[k]), truncation));
+    }
+    std::fill(cell + k_end, cell + num_d_, outside_);
+    return;
   }
   // Halved back, a sum is exactly the float sum of the channels' dissimilarities it replaces.
   const auto colour_cost = [&](int k) {
@@ -292,11 +379,12 @@ void CheckPair(const ImageU8& left, const ImageU8& right, const MatchingCostOpti
   options.Check(left.width());
 }
 
-// The costs of a checked pair, row by row: write_row(y, sum_into) receives a function that
-// writes row y's costs (width × D of them) to the FloatSums or CodeSums it is given.
-template <typename WriteRow>
+// The costs of a checked pair, row by row, as floats or (given `integer`) integers:
+// write_row(y, sum_into) receives a function that writes row y's box sums (width × D of them) to
+// the FloatSums, CodeSums or IntegerSums it is given.
+template <typename Cell, typename WriteRow>
 void ComputeCosts(const ImageU8& left, const ImageU8& right, const MatchingCostOptions& options,
-                  const WriteRow& write_row) {
+                  const IntegerCosts* integer, const WriteRow& write_row) {
   const int width = left.width(), height = left.height(), num_d = options.num_disparities();
   const int r = options.window_radius;
   const bool census = options.census_weight > 0;
@@ -305,29 +393,34 @@ void ComputeCosts(const ImageU8& left, const ImageU8& right, const MatchingCostO
     left_census = CensusTransform(left, options.census_radius_x, options.census_radius_y);
     right_census = CensusTransform(right, options.census_radius_x, options.census_radius_y);
   }
-  const std::size_t row_size = std::size_t(width) * num_d, padded_row_size = row_size + kLanes;
+  const std::size_t row_size = std::size_t(width) * num_d;
+  const std::size_t padded_row_size = row_size + stdx::native_simd<Cell>::size();
 
   // Each chunk of output rows keeps the horizontal sums of the rows its vertical window still
   // needs in a ring, so that the volume is written once. A chunk recomputes the 2 r rows it
   // shares with its neighbours; four chunks per thread keep both that and the imbalance small.
   const int ring_rows = 2 * r + 1;
   const int chunk_rows = std::max(1, (height + 4 * NumThreads() - 1) / (4 * NumThreads()));
-  const float scale = 1.0f / float(ring_rows * ring_rows);
   ParallelFor(0, (height + chunk_rows - 1) / chunk_rows, [&](std::int64_t chunk) {
-    thread_local std::vector<float> ring;
+    thread_local std::vector<Cell> ring;
     ring.resize(ring_rows * padded_row_size);
-    std::vector<const float*> window(ring_rows);
-    WindowSums sums(left, right, census ? &left_census : nullptr, census ? &right_census : nullptr,
-                    options);
+    std::vector<const Cell*> window(ring_rows);
+    WindowSums<Cell> sums(left, right, census ? &left_census : nullptr,
+                          census ? &right_census : nullptr, options, integer);
     const auto ring_row = [&](int y) { return ring.data() + (y % ring_rows) * padded_row_size; };
     const int begin = int(chunk) * chunk_rows, end = std::min(height, begin + chunk_rows);
     for (int y = begin, next = std::max(0, begin - r); y < end; ++y) {
       for (; next <= std::min(height - 1, y + r); ++next) sums.SumRow(next, ring_row(next));
       for (int j = -r; j <= r; ++j) window[j + r] = ring_row(std::clamp(y + j, 0, height - 1));
-      write_row(
-          y, [&](const auto& sums) { SumRows(window.data(), ring_rows, scale, row_size, sums); });
+      write_row(y, [&](const auto& sums) { SumRows(window.data(), ring_rows, row_size, sums); });
     }
   });
+}
+
+// The box average's factor.
+float BoxScale(const MatchingCostOptions& options) {
+  const int side = 2 * options.window_radius + 1;
+  return 1.0f / float(side * side);
 }
 
 }  // namespace
@@ -336,12 +429,26 @@ CostVolume ComputeMatchingCost(const ImageU8& left, const ImageU8& right,
                                const MatchingCostOptions& options) {
   CheckPair(left, right, options);
   CostVolume volume(left.width(), left.height(), options.min_disparity, options.num_disparities());
-  ComputeCosts(left, right, options,
-               [&](int y, const auto& sum_into) { sum_into(FloatSums{volume.row(y)}); });
+  const float scale = BoxScale(options);
+  ComputeCosts<float>(left, right, options, nullptr, [&](int y, const auto& sum_into) {
+    sum_into(FloatSums{volume.row(y), scale});
+  });
   return volume;
 }
 
-float QuantizedCostPerCode(const MatchingCostOptions& options) {
+namespace {
+// Codes per unit of an integer box sum: as many as 16 bits allow.
+int CodesPerUnit(const MatchingCostOptions& options, const IntegerCosts& integer) {
+  const int side = 2 * options.window_radius + 1;
+  return 65535 / (integer.largest * side * side);
+}
+}  // namespace
+
+float QuantizedCostPerCode(const MatchingCostOptions& options, int channels) {
+  if (const auto integer = FindIntegerCosts(options, channels)) {
+    const int side = 2 * options.window_radius + 1;
+    return integer->unit / float(side * side * CodesPerUnit(options, *integer));
+  }
   return options.max_pixel_cost() / 65535.0f;
 }
 
@@ -349,13 +456,23 @@ void ForEachQuantizedCostRow(
     const ImageU8& left, const ImageU8& right, const MatchingCostOptions& options,
     const std::function<void(int y, const std::uint16_t* codes)>& consume) {
   CheckPair(left, right, options);
-  const float codes_per_cost = 65535.0f / options.max_pixel_cost();
   const std::size_t row_size = std::size_t(left.width()) * options.num_disparities();
-  ComputeCosts(left, right, options, [&](int y, const auto& sum_into) {
+  const auto consume_row = [&](int y, const auto& sums) {
     thread_local std::vector<std::uint16_t> codes;
     codes.resize(row_size);
-    sum_into(CodeSums{codes.data(), codes_per_cost});
+    sums(codes.data());
     consume(y, codes.data());
+  };
+  if (const auto integer = FindIntegerCosts(options, left.channels())) {
+    const auto codes_per_unit = std::uint16_t(CodesPerUnit(options, *integer));
+    ComputeCosts<std::uint16_t>(left, right, options, &*integer, [&](int y, const auto& sum_into) {
+      consume_row(y, [&](std::uint16_t* out) { sum_into(IntegerSums{out, codes_per_unit}); });
+    });
+    return;
+  }
+  const float scale = BoxScale(options), codes_per_cost = 65535.0f / options.max_pixel_cost();
+  ComputeCosts<float>(left, right, options, nullptr, [&](int y, const auto& sum_into) {
+    consume_row(y, [&](std::uint16_t* out) { sum_into(CodeSums{out, scale, codes_per_cost}); });
   });
 }
 

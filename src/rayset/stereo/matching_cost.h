@@ -54,14 +54,16 @@ struct MatchingCostOptions {
 CostVolume ComputeMatchingCost(const ImageU8& left, const ImageU8& right,
                                const MatchingCostOptions& options);
 
-// The same costs as 16-bit codes, cost = code · QuantizedCostPerCode(options), rounded to the
-// nearest code, with 65535 codes up to max_pixel_cost(): half the memory and the reads of the
-// floats (for the defaults a code is 1/4255, far below any cost difference the relaxation
-// compares; on Aloe the maps move by a few ties, docs/stereo.md). Streamed a row at a time, so
-// that a consumer of rows that are independent problems never holds the volume: consume(y,
-// codes) receives row y (width × D codes in the layout of CostVolume::row, valid during the call
-// only) on a worker thread, each thread's rows in increasing order.
-float QuantizedCostPerCode(const MatchingCostOptions& options);
+// The same costs as 16-bit codes, cost = code · QuantizedCostPerCode(options, channels): half
+// the memory and the reads of the floats. Where the weights are small whole multiples of one
+// unit (the defaults are), the codes are the costs exactly, computed in integers (a code is
+// 1/4000 of a cost unit for the defaults); else the floats rounded to the nearest of 65535 codes
+// up to max_pixel_cost(). Either way far below any cost difference the relaxation compares (on
+// Aloe the maps move by a few ties, docs/stereo.md). Streamed a row at a time, so that a
+// consumer of rows that are independent problems never holds the volume: consume(y, codes)
+// receives row y (width × D codes in the layout of CostVolume::row, valid during the call only)
+// on a worker thread, each thread's rows in increasing order.
+float QuantizedCostPerCode(const MatchingCostOptions& options, int channels);
 void ForEachQuantizedCostRow(const ImageU8& left, const ImageU8& right,
                              const MatchingCostOptions& options,
                              const std::function<void(int y, const std::uint16_t* codes)>& consume);

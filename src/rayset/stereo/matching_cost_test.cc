@@ -158,30 +158,46 @@ TEST(MatchingCostTest, CostsAreTruncatedAndOutsideMatchesCostTheTruncation) {
   EXPECT_EQ(combined.at(1, 0, 2), 0.5f * 30 + 0.25f * 62);
 }
 
-// The 16-bit codes are the floats rounded to the nearest code (up to the float rounding of codes
-// near 65535), the largest pixel cost (that of matches whose right pixel lies outside) being the
-// last code.
+// The 16-bit codes against the float volume: where the weights are whole multiples of one unit
+// (the defaults: 0.05 per unit of the doubled colour sum, 4 units per census bit) the codes are
+// the costs exactly, so the floats differ from them by their own rounding only, and every code
+// is a whole number of box units; otherwise they are the floats rounded to the nearest code.
+// The largest pixel cost (that of matches whose right pixel lies outside) is the largest code.
 TEST(MatchingCostTest, QuantizedCostsAreTheFloatsToTheNearestCode) {
   ImageU8 left, right;
-  ShiftedPair(53, 9, 3, 4, left, right);
-  for (const float truncation : {10.0f, 40.0f}) {
+  struct Case {
+    int channels;
+    float truncation, colour_weight;
+    bool exact;
+  };
+  for (const Case c : {Case{3, 10, 0.3f, true}, Case{3, 40, 0.3f, true}, Case{1, 10, 0.3f, true},
+                       Case{3, 10, 0.3137f, false}}) {
+    ShiftedPair(53, 9, c.channels, 4, left, right);
     MatchingCostOptions options;
     options.min_disparity = 1;
     options.max_disparity = 20;
-    options.truncation = truncation;
+    options.truncation = c.truncation;
+    options.colour_weight = c.colour_weight;
     const CostVolume floats = ComputeMatchingCost(left, right, options);
-    const float per_code = QuantizedCostPerCode(options);
-    EXPECT_FLOAT_EQ(per_code, options.max_pixel_cost() / 65535);
+    const float per_code = QuantizedCostPerCode(options, c.channels);
+    // Defaults: 0.05 per unit over a 5 × 5 box, 8 codes per unit of the sum (25 · 308 · 8 ≤ 65535;
+    // grey: 3 units per doubled level, truncated at 20, the same largest cost).
+    if (c.truncation == 10 && c.exact) EXPECT_FLOAT_EQ(per_code, 0.05f / (25 * 8));
+    if (!c.exact) EXPECT_FLOAT_EQ(per_code, options.max_pixel_cost() / 65535);
     std::vector<int> rows(9, 0);
     ForEachQuantizedCostRow(left, right, options, [&](int y, const std::uint16_t* codes) {
       ++rows[y];
-      for (std::size_t i = 0; i < floats.row_size(); ++i)
-        ASSERT_LE(std::abs(float(codes[i]) * per_code - floats.row(y)[i]), 0.51f * per_code)
-            << "y " << y << " i " << i;
-      EXPECT_EQ(codes[19], 65535);  // pixel 0: right pixel 0 − 20 lies outside
+      for (std::size_t i = 0; i < floats.row_size(); ++i) {
+        const float error = std::abs(float(codes[i]) * per_code - floats.row(y)[i]);
+        ASSERT_LE(error, c.exact ? 1e-5f : 0.51f * per_code) << "y " << y << " i " << i;
+        if (c.exact && c.truncation == 10) ASSERT_EQ(codes[i] % 8, 0) << "y " << y << " i " << i;
+      }
+      // Pixel 0: right pixel 0 − 20 lies outside.
+      EXPECT_NEAR(float(codes[19]) * per_code, options.max_pixel_cost(), 1e-5f);
     });
     EXPECT_EQ(rows, std::vector<int>(9, 1));  // every row once
   }
+  ShiftedPair(53, 9, 3, 4, left, right);
   EXPECT_THROW(ForEachQuantizedCostRow(left, ImageU8(52, 9, 3), MatchingCostOptions(),
                                        [](int, const std::uint16_t*) {}),
                InputError);

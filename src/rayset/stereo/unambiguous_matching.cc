@@ -38,12 +38,13 @@ RelaxedScanlines RelaxScanlines(const ImageU8& left, const ImageU8& right,
                                 float fill_discontinuity_cost = -1) {
   const int width = left.width(), height = left.height();
   const RelaxationSchedule& schedule = options.schedule;
-  const ScanlineRelaxation::Parameters parameters{width,
-                                                  options.cost.min_disparity,
-                                                  options.cost.num_disparities(),
-                                                  QuantizedCostPerCode(options.cost),
-                                                  schedule.occlusion_cost,
-                                                  schedule.reliability_tolerance};
+  const ScanlineRelaxation::Parameters parameters{
+      width,
+      options.cost.min_disparity,
+      options.cost.num_disparities(),
+      QuantizedCostPerCode(options.cost, left.channels()),
+      schedule.occlusion_cost,
+      schedule.reliability_tolerance};
   const bool fill = fill_discontinuity_cost >= 0;
   RelaxedScanlines out{DisparityIndexImage(width, height, 1),
                        DisparityIndexImage(width, height, 1),
