@@ -298,39 +298,26 @@ void WindowSums<Cell>::PixelCosts(int x, Cell* cell) {
     }
     sum.copy_to(colour + k, stdx::element_aligned);
   }
-  if constexpr (std::is_same_v<Cell, std::uint16_t>) {
-    const int colour_units = integer_->colour, truncation = integer_->truncation;
-    const int census_units = integer_->census;
-    if (left_codes_ != nullptr) {
-      const std::uint64_t code = left_codes_[x], inside = inside_[x];
-      const std::uint64_t* right_codes = right_codes_.data() + base;
-      const std::uint64_t* right_inside = right_inside_.data() + base;
-      for (int k = 0; k < k_end; ++k) {
-        const std::uint64_t differ = (code ^ right_codes[k]) & inside & right_inside[k];
-        cell[k] = Cell(colour_units * std::min(int(colour[k]), truncation) +
-                       census_units * std::popcount(differ));
-      }
+  // A cell from the dissimilarity summed over the channels and the census bits that differ (0
+  // adds nothing in either form).
+  const auto combine = [&](int k, int differing) {
+    if constexpr (std::is_same_v<Cell, std::uint16_t>) {
+      return Cell(integer_->colour * std::min(int(colour[k]), integer_->truncation) +
+                  integer_->census * differing);
     } else {
-      for (int k = 0; k < k_end; ++k)
-        cell[k] = Cell(colour_units * std::min(int(colour[k]), truncation));
+      // Halved back, a sum is exactly the float sum of the channels' dissimilarities it replaces.
+      const float colour_cost = colour_scale_ * std::min(0.5f * float(colour[k]), truncation_sum_);
+      return AddCensus(colour_cost, options_.census_weight, differing);
     }
-    std::fill(cell + k_end, cell + num_d_, outside_);
-    return;
-  }
-  // Halved back, a sum is exactly the float sum of the channels' dissimilarities it replaces.
-  const auto colour_cost = [&](int k) {
-    return colour_scale_ * std::min(0.5f * float(colour[k]), truncation_sum_);
   };
   if (left_codes_ != nullptr) {
     const std::uint64_t code = left_codes_[x], inside = inside_[x];
     const std::uint64_t* right_codes = right_codes_.data() + base;
     const std::uint64_t* right_inside = right_inside_.data() + base;
-    for (int k = 0; k < k_end; ++k) {
-      const std::uint64_t differ = (code ^ right_codes[k]) & inside & right_inside[k];
-      cell[k] = AddCensus(colour_cost(k), options_.census_weight, std::popcount(differ));
-    }
+    for (int k = 0; k < k_end; ++k)
+      cell[k] = combine(k, std::popcount((code ^ right_codes[k]) & inside & right_inside[k]));
   } else {
-    for (int k = 0; k < k_end; ++k) cell[k] = colour_cost(k);
+    for (int k = 0; k < k_end; ++k) cell[k] = combine(k, 0);
   }
   std::fill(cell + k_end, cell + num_d_, outside_);
 }
