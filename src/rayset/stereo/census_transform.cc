@@ -29,19 +29,28 @@ std::uint64_t CensusInsideBits(int x, int width, int radius_x, int radius_y) {
   return bits;
 }
 
-CensusImage CensusTransform(const ImageU8& image, int radius_x, int radius_y) {
+namespace {
+void CheckRadii(int radius_x, int radius_y) {
   CheckInput(radius_x >= 0 && radius_y >= 0, "census radii {} x {} must be >= 0", radius_x,
              radius_y);
   CheckInput(CensusBits(radius_x, radius_y) <= 64, "a census window of {}x{} has more than 64 bits",
              2 * radius_x + 1, 2 * radius_y + 1);
+}
+}  // namespace
+
+void CensusTransformRows(const ImageU8& image, int radius_x, int radius_y, int y_begin, int y_end,
+                         std::uint64_t* codes) {
+  CheckRadii(radius_x, radius_y);
   const int width = image.width(), height = image.height(), channels = image.channels();
-  // Rows padded by radius_x replicated columns on either side, so that every neighbour of the
-  // row is one shifted load.
+  // The intensity of the rows the window reaches, padded by radius_x replicated columns on
+  // either side, so that every neighbour of a row is one shifted load.
   const int padded_width = width + 2 * radius_x;
-  std::vector<std::uint16_t> intensity(std::size_t(padded_width) * height);
-  for (int y = 0; y < height; ++y) {
+  const int first = std::max(0, y_begin - radius_y), last = std::min(height, y_end + radius_y);
+  thread_local std::vector<std::uint16_t> intensity;
+  intensity.resize(std::size_t(padded_width) * std::max(0, last - first));
+  for (int y = first; y < last; ++y) {
     const std::uint8_t* in = image.row(y);
-    std::uint16_t* out = intensity.data() + std::size_t(y) * padded_width;
+    std::uint16_t* out = intensity.data() + std::size_t(y - first) * padded_width;
     for (int x = -radius_x; x < width + radius_x; ++x) {
       const std::uint8_t* pixel = in + std::size_t(std::clamp(x, 0, width - 1)) * channels;
       int sum = 0;
@@ -50,20 +59,20 @@ CensusImage CensusTransform(const ImageU8& image, int radius_x, int radius_y) {
     }
   }
   const auto padded_row = [&](int y) {
-    return intensity.data() + std::size_t(std::clamp(y, 0, height - 1)) * padded_width + radius_x;
+    return intensity.data() + std::size_t(std::clamp(y, 0, height - 1) - first) * padded_width +
+           radius_x;
   };
   const int bits = CensusBits(radius_x, radius_y);
-  CensusImage census(width, height, 1);
-  ParallelFor(0, height, [&](std::int64_t y) {
-    // The code in 16-bit parts, part p holding bits [16 p, 16 p + 16), built for the whole row
-    // one neighbour at a time: 16-bit lanes compare twice as many pixels per instruction as
-    // 64-bit codes would.
-    thread_local std::vector<std::uint16_t> parts;
+  // The code in 16-bit parts, part p holding bits [16 p, 16 p + 16), built for the whole row one
+  // neighbour at a time: 16-bit lanes compare twice as many pixels per instruction as 64-bit
+  // codes would.
+  thread_local std::vector<std::uint16_t> parts;
+  for (int y = y_begin; y < y_end; ++y) {
     parts.assign(std::size_t(4) * width, 0);
-    const std::uint16_t* centre = padded_row(int(y));
+    const std::uint16_t* centre = padded_row(y);
     int bit = bits;
     for (int j = -radius_y; j <= radius_y; ++j) {
-      const std::uint16_t* row = padded_row(int(y) + j);
+      const std::uint16_t* row = padded_row(y + j);
       for (int i = -radius_x; i <= radius_x; ++i) {
         if (i == 0 && j == 0) continue;
         --bit;
@@ -73,13 +82,23 @@ CensusImage CensusTransform(const ImageU8& image, int radius_x, int radius_y) {
           part[x] = std::uint16_t(part[x] << 1 | int(neighbour[x] < centre[x]));
       }
     }
-    std::uint64_t* out = census.row(int(y));
+    std::uint64_t* out = codes + std::size_t(y - y_begin) * width;
     for (int x = 0; x < width; ++x) {
       std::uint64_t code = 0;
       for (int p = 0; p < 4; ++p)
         code |= std::uint64_t(parts[std::size_t(p) * width + x]) << 16 * p;
       out[x] = code;
     }
+  }
+}
+
+CensusImage CensusTransform(const ImageU8& image, int radius_x, int radius_y) {
+  CheckRadii(radius_x, radius_y);
+  CensusImage census(image.width(), image.height(), 1);
+  const int height = image.height(), blocks = std::min(height, 4 * NumThreads());
+  ParallelFor(0, blocks, [&](std::int64_t b) {
+    const int begin = int(b * height / blocks), end = int((b + 1) * height / blocks);
+    CensusTransformRows(image, radius_x, radius_y, begin, end, census.row(begin));
   });
   return census;
 }

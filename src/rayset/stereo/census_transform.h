@@ -15,6 +15,11 @@ using CensusImage = Image<std::uint64_t>;
 // differences between the cameras. Borders replicate. At most 64 neighbours.
 CensusImage CensusTransform(const ImageU8& image, int radius_x, int radius_y);
 
+// Rows [y_begin, y_end) of the transform into `codes` (width codes per row, one after another),
+// without allocating the image: for a consumer that works through the rows in chunks.
+void CensusTransformRows(const ImageU8& image, int radius_x, int radius_y, int y_begin, int y_end,
+                         std::uint64_t* codes);
+
 // Neighbours in the window, i.e. bits of a code.
 inline int CensusBits(int radius_x, int radius_y) {
   return (2 * radius_x + 1) * (2 * radius_y + 1) - 1;

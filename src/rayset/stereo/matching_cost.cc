@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <experimental/simd>
 #include <optional>
+#include <tuple>
 #include <type_traits>
 #include <vector>
 
@@ -164,6 +165,14 @@ std::optional<IntegerCosts> FindIntegerCosts(const MatchingCostOptions& options,
   return std::nullopt;
 }
 
+// A chunk's census codes (CensusTransformRows): rows first, first + 1, … of width codes each;
+// no codes: no census term.
+struct CensusRows {
+  const std::uint64_t* codes = nullptr;
+  int first = 0, width = 0;
+  const std::uint64_t* row(int y) const { return codes + std::size_t(y - first) * width; }
+};
+
 // Pixel costs of scanlines, summed over the horizontal window (borders replicated): the
 // truncated colour dissimilarity summed over the channels and the census term, weighted. The
 // right scanline is kept reversed, so that the right pixels x − min_disparity − k of left pixel
@@ -173,8 +182,8 @@ template <typename Cell>
 class WindowSums {
  public:
   // `integer`: the pixel costs as integers (Cell = std::uint16_t), else floats.
-  WindowSums(const ImageU8& left, const ImageU8& right, const CensusImage* left_census,
-             const CensusImage* right_census, const MatchingCostOptions& options,
+  WindowSums(const ImageU8& left, const ImageU8& right, CensusRows left_census,
+             CensusRows right_census, const MatchingCostOptions& options,
              const IntegerCosts* integer);
 
   // Row y's sums into out: W cells of D costs, followed by a vector of scratch.
@@ -187,8 +196,7 @@ class WindowSums {
 
   const ImageU8& left_;
   const ImageU8& right_;
-  const CensusImage* left_census_;
-  const CensusImage* right_census_;
+  const CensusRows left_census_, right_census_;
   const MatchingCostOptions& options_;
   const IntegerCosts* integer_;
   const int width_, channels_, num_d_, radius_;
@@ -209,9 +217,9 @@ class WindowSums {
 };
 
 template <typename Cell>
-WindowSums<Cell>::WindowSums(const ImageU8& left, const ImageU8& right,
-                             const CensusImage* left_census, const CensusImage* right_census,
-                             const MatchingCostOptions& options, const IntegerCosts* integer)
+WindowSums<Cell>::WindowSums(const ImageU8& left, const ImageU8& right, CensusRows left_census,
+                             CensusRows right_census, const MatchingCostOptions& options,
+                             const IntegerCosts* integer)
     : left_(left),
       right_(right),
       left_census_(left_census),
@@ -232,7 +240,7 @@ WindowSums<Cell>::WindowSums(const ImageU8& left, const ImageU8& right,
       colour_(num_d_ + kInt16Lanes),
       cells_((2 * radius_ + 1) * cell_stride_),
       window_(2 * radius_ + 1) {
-  if (left_census == nullptr) return;
+  if (left_census.codes == nullptr) return;
   inside_.resize(width_);
   for (int x = 0; x < width_; ++x)
     inside_[x] = CensusInsideBits(x, width_, options.census_radius_x, options.census_radius_y);
@@ -251,9 +259,9 @@ void WindowSums<Cell>::SumRow(int y, Cell* out) {
     FillRange(right_.row(y), width_, channels_, c, bt, r, r + padded_, r + 2 * padded_);
     for (int i = 0; i < 3; ++i) std::reverse(r + i * padded_, r + i * padded_ + w);
   }
-  if (left_census_ != nullptr) {
-    left_codes_ = left_census_->row(y);
-    std::reverse_copy(right_census_->row(y), right_census_->row(y) + w, right_codes_.begin());
+  if (left_census_.codes != nullptr) {
+    left_codes_ = left_census_.row(y);
+    std::reverse_copy(right_census_.row(y), right_census_.row(y) + w, right_codes_.begin());
   }
 
   const int ring = 2 * radius_ + 1;
@@ -375,11 +383,6 @@ void ComputeCosts(const ImageU8& left, const ImageU8& right, const MatchingCostO
   const int width = left.width(), height = left.height(), num_d = options.num_disparities();
   const int r = options.window_radius;
   const bool census = options.census_weight > 0;
-  CensusImage left_census, right_census;
-  if (census) {
-    left_census = CensusTransform(left, options.census_radius_x, options.census_radius_y);
-    right_census = CensusTransform(right, options.census_radius_x, options.census_radius_y);
-  }
   const std::size_t row_size = std::size_t(width) * num_d;
   const std::size_t padded_row_size = row_size + stdx::native_simd<Cell>::size();
 
@@ -392,10 +395,24 @@ void ComputeCosts(const ImageU8& left, const ImageU8& right, const MatchingCostO
     thread_local std::vector<Cell> ring;
     ring.resize(ring_rows * padded_row_size);
     std::vector<const Cell*> window(ring_rows);
-    WindowSums<Cell> sums(left, right, census ? &left_census : nullptr,
-                          census ? &right_census : nullptr, options, integer);
-    const auto ring_row = [&](int y) { return ring.data() + (y % ring_rows) * padded_row_size; };
     const int begin = int(chunk) * chunk_rows, end = std::min(height, begin + chunk_rows);
+    // The census codes of the rows the chunk's windows reach, computed here rather than for the
+    // whole image: a volume's worth of codes allocated and freed per pair made the allocator
+    // hand pages back to the kernel, and fresh pages cost more than the work.
+    thread_local std::vector<std::uint64_t> left_codes, right_codes;
+    CensusRows left_census, right_census;
+    if (census) {
+      const int first = std::max(0, begin - r), last = std::min(height, end + r);
+      for (auto [image, codes, rows] : {std::tuple(&left, &left_codes, &left_census),
+                                        std::tuple(&right, &right_codes, &right_census)}) {
+        codes->resize(std::size_t(width) * (last - first));
+        CensusTransformRows(*image, options.census_radius_x, options.census_radius_y, first, last,
+                            codes->data());
+        *rows = {codes->data(), first, width};
+      }
+    }
+    WindowSums<Cell> sums(left, right, left_census, right_census, options, integer);
+    const auto ring_row = [&](int y) { return ring.data() + (y % ring_rows) * padded_row_size; };
     for (int y = begin, next = std::max(0, begin - r); y < end; ++y) {
       for (; next <= std::min(height - 1, y + r); ++next) sums.SumRow(next, ring_row(next));
       for (int j = -r; j <= r; ++j) window[j + r] = ring_row(std::clamp(y + j, 0, height - 1));
