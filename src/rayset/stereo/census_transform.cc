@@ -4,12 +4,11 @@
 #include <vector>
 
 #include "rayset/core/error.h"
-#include "rayset/core/parallel.h"
 
 namespace rayset::stereo {
 
 namespace {
-// Bit of neighbour (i, j) of the window, in the order CensusTransform shifts them in: row-major
+// Bit of neighbour (i, j) of the window, in the order CensusTransformRows shifts them in: row-major
 // from (−radius_x, −radius_y), the centre left out, the first neighbour in the highest bit.
 int NeighbourBit(int i, int j, int radius_x, int radius_y) {
   const int width = 2 * radius_x + 1;
@@ -29,18 +28,12 @@ std::uint64_t CensusInsideBits(int x, int width, int radius_x, int radius_y) {
   return bits;
 }
 
-namespace {
-void CheckRadii(int radius_x, int radius_y) {
+void CensusTransformRows(const ImageU8& image, int radius_x, int radius_y, int y_begin, int y_end,
+                         std::uint64_t* codes) {
   CheckInput(radius_x >= 0 && radius_y >= 0, "census radii {} x {} must be >= 0", radius_x,
              radius_y);
   CheckInput(CensusBits(radius_x, radius_y) <= 64, "a census window of {}x{} has more than 64 bits",
              2 * radius_x + 1, 2 * radius_y + 1);
-}
-}  // namespace
-
-void CensusTransformRows(const ImageU8& image, int radius_x, int radius_y, int y_begin, int y_end,
-                         std::uint64_t* codes) {
-  CheckRadii(radius_x, radius_y);
   const int width = image.width(), height = image.height(), channels = image.channels();
   // The intensity of the rows the window reaches, padded by radius_x replicated columns on
   // either side, so that every neighbour of a row is one shifted load.
@@ -90,17 +83,6 @@ void CensusTransformRows(const ImageU8& image, int radius_x, int radius_y, int y
       out[x] = code;
     }
   }
-}
-
-CensusImage CensusTransform(const ImageU8& image, int radius_x, int radius_y) {
-  CheckRadii(radius_x, radius_y);
-  CensusImage census(image.width(), image.height(), 1);
-  const int height = image.height(), blocks = std::min(height, 4 * NumThreads());
-  ParallelFor(0, blocks, [&](std::int64_t b) {
-    const int begin = int(b * height / blocks), end = int((b + 1) * height / blocks);
-    CensusTransformRows(image, radius_x, radius_y, begin, end, census.row(begin));
-  });
-  return census;
 }
 
 }  // namespace rayset::stereo

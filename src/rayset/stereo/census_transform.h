@@ -6,17 +6,13 @@
 
 namespace rayset::stereo {
 
-using CensusImage = Image<std::uint64_t>;
-
 // Census transform (Zabih and Woodfill 1994) of the intensity (sum of channels): bit i of a
 // pixel's code says whether the i-th neighbour of its (2 · radius_x + 1) × (2 · radius_y + 1)
 // window, the centre left out, is darker than the centre. The Hamming distance of two codes is
 // a matching cost that depends only on the order of intensities, so it ignores gain and offset
-// differences between the cameras. Borders replicate. At most 64 neighbours.
-CensusImage CensusTransform(const ImageU8& image, int radius_x, int radius_y);
-
-// Rows [y_begin, y_end) of the transform into `codes` (width codes per row, one after another),
-// without allocating the image: for a consumer that works through the rows in chunks.
+// differences between the cameras. Borders replicate. At most 64 neighbours. Writes rows
+// [y_begin, y_end) into `codes`, width codes per row one after another: a consumer that works
+// through the rows in chunks holds only a chunk's codes.
 void CensusTransformRows(const ImageU8& image, int radius_x, int radius_y, int y_begin, int y_end,
                          std::uint64_t* codes);
 

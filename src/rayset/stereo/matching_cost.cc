@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <experimental/simd>
 #include <optional>
-#include <tuple>
 #include <type_traits>
 #include <vector>
 
@@ -403,13 +402,14 @@ void ComputeCosts(const ImageU8& left, const ImageU8& right, const MatchingCostO
     CensusRows left_census, right_census;
     if (census) {
       const int first = std::max(0, begin - r), last = std::min(height, end + r);
-      for (auto [image, codes, rows] : {std::tuple(&left, &left_codes, &left_census),
-                                        std::tuple(&right, &right_codes, &right_census)}) {
-        codes->resize(std::size_t(width) * (last - first));
-        CensusTransformRows(*image, options.census_radius_x, options.census_radius_y, first, last,
-                            codes->data());
-        *rows = {codes->data(), first, width};
-      }
+      const auto transform = [&](const ImageU8& image, std::vector<std::uint64_t>& codes) {
+        codes.resize(std::size_t(width) * (last - first));
+        CensusTransformRows(image, options.census_radius_x, options.census_radius_y, first, last,
+                            codes.data());
+        return CensusRows{codes.data(), first, width};
+      };
+      left_census = transform(left, left_codes);
+      right_census = transform(right, right_codes);
     }
     WindowSums<Cell> sums(left, right, left_census, right_census, options, integer);
     const auto ring_row = [&](int y) { return ring.data() + (y % ring_rows) * padded_row_size; };

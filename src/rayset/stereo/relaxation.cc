@@ -53,6 +53,14 @@ struct CostUpdate {
     stdx::where(matched && index > match, cost) = kInf;
     return cost;
   }
+  // The same where no partner has a match: the codes, occluded from index `outside_from` on
+  // (partners past the right border, kOutside).
+  [[gnu::always_inline]] FloatV UnmatchedLanes(const std::uint16_t* c, const FloatV& index,
+                                               const FloatV& outside_from) const {
+    FloatV cost = FloatV(c, stdx::element_aligned) * cost_per_code;
+    stdx::where(index >= outside_from, cost) = occlusion_cost;
+    return cost;
+  }
   float Cell(std::uint16_t c, DisparityIndex k, int j) const {
     const bool matched = k >= 0;
     return matched && j > k                      ? kInf
@@ -114,10 +122,8 @@ std::array<BestTwoMatches, Pixels> UpdatedBestTwoMatches(const std::uint16_t* co
             cost[i] = update.Cell(c[n][j + i], k[n][j + i], j + i);
           return cost;
         }
-        if (!unmatched) return update.Lanes(c[n] + j, k[n] + j, index);
-        FloatV cost = FloatV(c[n] + j, stdx::element_aligned) * update.cost_per_code;
-        stdx::where(index >= outside_from[n], cost) = update.occlusion_cost;
-        return cost;
+        return unmatched ? update.UnmatchedLanes(c[n] + j, index, outside_from[n])
+                         : update.Lanes(c[n] + j, k[n] + j, index);
       },
       num_d, tolerance);
 }
@@ -196,7 +202,6 @@ void ScanlineRelaxation::Reset(const Parameters& parameters, const std::uint16_t
     view->reliability.assign(width, kInf);
     view->path.resize(width);
     view->path_reliability.resize(width);
-    view->lowest.resize(width);
     view->runner_up.resize(width);
     view->changed.assign(width, 1);
   }
@@ -236,7 +241,6 @@ void ScanlineRelaxation::Suggest(const std::uint16_t* codes, View& view, const V
       const int x = pixels[n];
       view.path[x] = DisparityIndex(std::max(found[n].best, 0));
       view.path_reliability[x] = found[n].margin();
-      view.lowest[x] = found[n].lowest;
       view.runner_up[x] = found[n].runner_up;
     }
   };
@@ -255,7 +259,7 @@ void ScanlineRelaxation::MarkAffected(View& view, const std::uint16_t* codes, in
   const int j_end = std::min(num_d, step > 0 ? p.width - first : first + 1);
   // Locals, so that the byte stores do not make the compiler reload the arrays.
   const DisparityIndex* path = view.path.data();
-  const float* lowest = view.lowest.data();
+  const float* margin = view.path_reliability.data();  // −inf: every match forbidden
   const float* runner_up = view.runner_up.data();
   std::uint8_t* changed = view.changed.data();
   const float per_code = p.cost_per_code, occlusion = p.occlusion_cost;
@@ -268,7 +272,7 @@ void ScanlineRelaxation::MarkAffected(View& view, const std::uint16_t* codes, in
     // A lower cost matters where it reaches the runner-up; a higher one where the cell was the
     // best match or could have been the runner-up. Ties count as changes.
     const bool lower = after < before;
-    const bool affected = !(lowest[x] < kInf) | (j == best) | (lower & (after <= runner_up[x])) |
+    const bool affected = !(margin[x] > -kInf) | (j == best) | (lower & (after <= runner_up[x])) |
                           (!lower & (before <= runner_up[x]) & (std::abs(j - best) > tolerance));
     changed[x] |= std::uint8_t(affected);
   }

@@ -76,9 +76,9 @@ class ScanlineRelaxation {
     // costs or ground control changed since their range was last solved.
     std::vector<DisparityIndex> path;
     std::vector<float> path_reliability;
-    // Where each pixel is solved alone (PixelByPixel): the cost of its best match and of the
-    // runner-up (BestTwoMatches).
-    std::vector<float> lowest, runner_up;
+    // Where each pixel is solved alone (PixelByPixel): the cost of its runner-up
+    // (BestTwoMatches).
+    std::vector<float> runner_up;
     std::vector<std::uint8_t> changed;
   };
   // λ = 0, with a tolerance that FindBestTwoMatchesInOnePass allows: each pixel's suggestion

@@ -21,10 +21,12 @@ ImageF ToDisparityPx(const DisparityIndexImage& index, int min_disparity) {
   return out;
 }
 
-// The relaxation of every scanline (ScanlineRelaxation), and the full left view where asked.
+// The relaxation of every scanline (ScanlineRelaxation): both views' confirmed matches and their
+// R', or, with a fill, the left view completed (CompleteLeft) with its R' and the right view's
+// matches alone.
 struct RelaxedScanlines {
-  DisparityIndexImage left, right, full;
-  ImageF left_reliability, right_reliability, full_reliability;
+  DisparityIndexImage left, right;
+  ImageF left_reliability, right_reliability;
   std::vector<StageReport> stages;  // iterations: the most that any scanline took
 };
 
@@ -48,10 +50,8 @@ RelaxedScanlines RelaxScanlines(const ImageU8& left, const ImageU8& right,
   const bool fill = fill_discontinuity_cost >= 0;
   RelaxedScanlines out{DisparityIndexImage(width, height, 1),
                        DisparityIndexImage(width, height, 1),
-                       fill ? DisparityIndexImage(width, height, 1) : DisparityIndexImage(),
                        ImageF(width, height, 1),
-                       ImageF(width, height, 1),
-                       fill ? ImageF(width, height, 1) : ImageF(),
+                       fill ? ImageF() : ImageF(width, height, 1),
                        {}};
   const std::size_t stages = schedule.discontinuity_costs.size();
   // Per stage and scanline: iterations, and matches after the stage.
@@ -71,15 +71,17 @@ RelaxedScanlines RelaxScanlines(const ImageU8& left, const ImageU8& right,
       });
       matches[s * height + y] = matched;
     }
-    std::copy(relaxation.left().begin(), relaxation.left().end(), out.left.row(y));
     std::copy(relaxation.right().begin(), relaxation.right().end(), out.right.row(y));
-    std::copy(relaxation.left_reliability().begin(), relaxation.left_reliability().end(),
-              out.left_reliability.row(y));
-    std::copy(relaxation.right_reliability().begin(), relaxation.right_reliability().end(),
-              out.right_reliability.row(y));
-    if (fill)
-      relaxation.CompleteLeft(fill_discontinuity_cost, out.full.row(y),
-                              out.full_reliability.row(y));
+    if (fill) {
+      relaxation.CompleteLeft(fill_discontinuity_cost, out.left.row(y),
+                              out.left_reliability.row(y));
+    } else {
+      std::copy(relaxation.left().begin(), relaxation.left().end(), out.left.row(y));
+      std::copy(relaxation.left_reliability().begin(), relaxation.left_reliability().end(),
+                out.left_reliability.row(y));
+      std::copy(relaxation.right_reliability().begin(), relaxation.right_reliability().end(),
+                out.right_reliability.row(y));
+    }
     progress.Advance();
   });
   for (std::size_t s = 0; s < stages; ++s) {
@@ -128,8 +130,8 @@ StereoResult MatchDense(const ImageU8& left, const ImageU8& right,
       RelaxScanlines(left, right, options.unambiguous, options.fill_discontinuity_cost);
   StereoResult result;
   result.stages = std::move(relaxed.stages);
-  result.left_reliability = std::move(relaxed.full_reliability);
-  result.left_disparity_px = ToDisparityPx(relaxed.full, options.unambiguous.cost.min_disparity);
+  result.left_reliability = std::move(relaxed.left_reliability);
+  result.left_disparity_px = ToDisparityPx(relaxed.left, options.unambiguous.cost.min_disparity);
   result.right_disparity_px = ToDisparityPx(relaxed.right, options.unambiguous.cost.min_disparity);
   return result;
 }
