@@ -5,6 +5,7 @@
 #include <map>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -72,15 +73,21 @@ void BM_ReliabilityDpVolume(benchmark::State& state) {
   }
 }
 
-// The default matching cost of an Aloe-sized pair of random RGB images, d = 16 … 111 (the
-// range of Aloe at half size), on 2 threads.
-void BM_MatchingCost(benchmark::State& state) {
+// A pair of random RGB images of Aloe's size at half resolution.
+std::pair<rayset::ImageU8, rayset::ImageU8> RandomAloeSizedPair() {
   constexpr int kHeight = 555;
   std::mt19937 rng(1);
   rayset::ImageU8 left(kWidth, kHeight, 3), right(kWidth, kHeight, 3);
   for (rayset::ImageU8* image : {&left, &right})
     for (int y = 0; y < kHeight; ++y)
       for (int x = 0; x < 3 * kWidth; ++x) image->row(y)[x] = std::uint8_t(rng());
+  return {std::move(left), std::move(right)};
+}
+
+// The default matching cost of an Aloe-sized pair of random RGB images, d = 16 … 111 (the
+// range of Aloe at half size), on 2 threads.
+void BM_MatchingCost(benchmark::State& state) {
+  const auto [left, right] = RandomAloeSizedPair();
   rayset::stereo::MatchingCostOptions options;
   options.min_disparity = 16;
   options.max_disparity = 111;
@@ -91,6 +98,20 @@ void BM_MatchingCost(benchmark::State& state) {
   }
 }
 
+// The same pair's costs as the two-view matchers receive them: 16-bit codes, a row at a time.
+void BM_QuantizedMatchingCost(benchmark::State& state) {
+  const auto [left, right] = RandomAloeSizedPair();
+  rayset::stereo::MatchingCostOptions options;
+  options.min_disparity = 16;
+  options.max_disparity = 111;
+  rayset::SetNumThreads(2);
+  for (auto _ : state) {
+    ForEachQuantizedCostRow(left, right, options, [](int, const std::uint16_t* codes) {
+      benchmark::DoNotOptimize(codes);
+    });
+  }
+}
+
 BENCHMARK(BM_ReliabilityDp)->Name("BM_ReliabilityDp/641")->Arg(96)->Arg(128)->Arg(240);
 BENCHMARK(BM_ScanlineOptimization)->Name("BM_ScanlineOptimization/641")->Arg(96)->Arg(128);
 BENCHMARK(BM_ReliabilityDpVolume)
@@ -98,6 +119,10 @@ BENCHMARK(BM_ReliabilityDpVolume)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MatchingCost)
     ->Name("BM_MatchingCost/641x555x96")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_QuantizedMatchingCost)
+    ->Name("BM_QuantizedMatchingCost/641x555x96")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -1,6 +1,7 @@
 #include "rayset/stereo/census_transform.h"
 
 #include <algorithm>
+#include <numeric>
 #include <vector>
 
 #include "rayset/core/error.h"
@@ -43,13 +44,17 @@ void CensusTransformRows(const ImageU8& image, int radius_x, int radius_y, int y
   intensity.resize(std::size_t(padded_width) * std::max(0, last - first));
   for (int y = first; y < last; ++y) {
     const std::uint8_t* in = image.row(y);
-    std::uint16_t* out = intensity.data() + std::size_t(y - first) * padded_width;
-    for (int x = -radius_x; x < width + radius_x; ++x) {
-      const std::uint8_t* pixel = in + std::size_t(std::clamp(x, 0, width - 1)) * channels;
-      int sum = 0;
-      for (int c = 0; c < channels; ++c) sum += pixel[c];
-      out[x + radius_x] = std::uint16_t(sum);
+    std::uint16_t* out = intensity.data() + std::size_t(y - first) * padded_width + radius_x;
+    // The channel count spelled out, so that the sums vectorise.
+    if (channels == 3) {
+      for (int x = 0; x < width; ++x)
+        out[x] = std::uint16_t(in[3 * x] + in[3 * x + 1] + in[3 * x + 2]);
+    } else {
+      for (int x = 0; x < width; ++x)
+        out[x] = std::uint16_t(std::accumulate(in + x * channels, in + (x + 1) * channels, 0));
     }
+    std::fill(out - radius_x, out, out[0]);
+    std::fill(out + width, out + width + radius_x, out[width - 1]);
   }
   const auto padded_row = [&](int y) {
     return intensity.data() + std::size_t(std::clamp(y, 0, height - 1) - first) * padded_width +

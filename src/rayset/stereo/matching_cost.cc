@@ -5,6 +5,9 @@
 #include <cmath>
 #include <cstdint>
 #include <experimental/simd>
+#if defined(__AVX512BITALG__) && defined(__AVX512BW__)
+#include <immintrin.h>
+#endif
 #include <optional>
 #include <type_traits>
 #include <vector>
@@ -33,30 +36,44 @@ float AddCensus(float cost, float weight, int differing) {
 #endif
 }
 
+// The set bits of each lane.
+Uint16V CountBits(Uint16V v) {
+#if defined(__AVX512BITALG__) && defined(__AVX512BW__)
+  if constexpr (Uint16V::size() == 32) return Uint16V(_mm512_popcnt_epi16(static_cast<__m512i>(v)));
+#endif
+  v = v - ((v >> 1) & 0x5555);
+  v = (v & 0x3333) + ((v >> 2) & 0x3333);
+  v = (v + (v >> 4)) & 0x0f0f;
+  return (v + (v >> 8)) & 0x001f;
+}
+
 // One scanline's samples of one channel and, for Birchfield–Tomasi, the range spanned by the
 // linear interpolation half a pixel either side: [lo, hi] ∋ I(x). All three doubled, so that
 // they and the dissimilarities are integers; 16-bit lanes compute twice as many as floats.
+// `reversed`: pixel x written at index width − 1 − x. `samples`: scratch of width + 2.
 void FillRange(const std::uint8_t* row, int width, int channels, int channel,
-               bool sampling_insensitive, std::int16_t* value, std::int16_t* lo, std::int16_t* hi) {
-  const auto fill = [&](int x, int v, int left, int right) {
-    value[x] = std::int16_t(2 * v);
-    const int minus = sampling_insensitive ? v + left : 2 * v;
-    const int plus = sampling_insensitive ? v + right : 2 * v;
-    lo[x] = std::int16_t(std::min({2 * v, minus, plus}));
-    hi[x] = std::int16_t(std::max({2 * v, minus, plus}));
-  };
+               bool sampling_insensitive, bool reversed, std::int16_t* samples, std::int16_t* value,
+               std::int16_t* lo, std::int16_t* hi) {
+  // The channel's samples with the border replicated: samples[x + 1] = I(x).
   const std::uint8_t* in = row + channel;
-  const auto at = [&](int x) { return int(in[std::clamp(x, 0, width - 1) * channels]); };
-  fill(0, at(0), at(-1), at(1));
-  // Inside the row no neighbour needs clamping, and the loop vectorises.
-  for (int x = 1; x < width - 1; ++x)
-    fill(x, in[x * channels], in[(x - 1) * channels], in[(x + 1) * channels]);
-  if (width > 1) fill(width - 1, at(width - 1), at(width - 2), at(width));
+  for (int x = 0; x < width; ++x) samples[x + 1] = in[x * channels];
+  samples[0] = samples[1];
+  samples[width + 1] = samples[width];
+  const int last = width - 1;
+  for (int x = 0; x < width; ++x) {
+    const int v = samples[x + 1];
+    const int minus = sampling_insensitive ? v + samples[x] : 2 * v;
+    const int plus = sampling_insensitive ? v + samples[x + 2] : 2 * v;
+    const int i = reversed ? last - x : x;
+    value[i] = std::int16_t(2 * v);
+    lo[i] = std::int16_t(std::min(2 * v, std::min(minus, plus)));
+    hi[i] = std::int16_t(std::max(2 * v, std::max(minus, plus)));
+  }
 }
 
 // Where SumRows puts its sums: floats times a scale, 16-bit codes rounded to the nearest code,
-// or integer sums times a whole number of codes (ForEachQuantizedCostRow), written as they are
-// summed rather than in a second pass.
+// or integer sums as they are (ForEachQuantizedCostRow), written as they are summed rather than
+// in a second pass.
 struct FloatSums {
   float* out;
   float scale = 1;
@@ -87,13 +104,12 @@ struct CodeSums {
 };
 struct IntegerSums {
   std::uint16_t* out;
-  std::uint16_t codes_per_unit;
   using Cell = std::uint16_t;
   void Store(std::size_t i, const Uint16V& sums) const {
-    (sums * codes_per_unit).copy_to(out + i, stdx::element_aligned);
+    sums.copy_to(out + i, stdx::element_aligned);
   }
   void Store(std::size_t i, const Uint16V& sums, std::size_t count) const {
-    for (std::size_t l = 0; l < count; ++l) out[i + l] = std::uint16_t(sums[l] * codes_per_unit);
+    for (std::size_t l = 0; l < count; ++l) out[i + l] = sums[l];
   }
 };
 
@@ -130,6 +146,19 @@ void SumRows(const typename Sums::Cell* const* in, int count, std::size_t n, con
   if (i < n) sums.Store(i, sum(i), n - i);
 }
 
+// to[i] = from[i] + add[i] − subtract[i] for i < n, a whole number of vectors: the sum of a
+// sliding window from that of the window before. Integer sums of 5 cells each way take 10
+// reads per cell; sliding takes 4. 16-bit lanes wrap, but every window's sum fits 16 bits, so
+// each is exact. `to` may be `from` or overlap its lanes past the ones that matter.
+void Slide(const std::uint16_t* from, const std::uint16_t* add, const std::uint16_t* subtract,
+           std::uint16_t* to, std::size_t n) {
+  constexpr std::size_t lanes = Uint16V::size();
+  for (std::size_t i = 0; i < n; i += lanes) {
+    const auto load = [&](const std::uint16_t* p) { return Uint16V(p + i, stdx::element_aligned); };
+    (load(from) + load(add) - load(subtract)).copy_to(to + i, stdx::element_aligned);
+  }
+}
+
 // Pixel costs as integers, cost = unit · (colour · min(S, truncation) + census · bits) with S the
 // doubled dissimilarity summed over the channels: where the two weights are small whole
 // multiples of one unit (the defaults: 0.05, 1 and 4) and the box sum of the largest pixel cost
@@ -138,6 +167,8 @@ struct IntegerCosts {
   float unit = 0;
   int colour = 0, census = 0, truncation = 0;
   int largest = 0;  // of a pixel
+  // Codes per unit: as many as 16 bits allow for the box sum of the largest pixel cost.
+  int codes_per_unit = 0;
 };
 std::optional<IntegerCosts> FindIntegerCosts(const MatchingCostOptions& options, int channels) {
   // Per unit of S: colour_weight / channels / 2; truncation in units of S: 2 · truncation ·
@@ -159,6 +190,7 @@ std::optional<IntegerCosts> FindIntegerCosts(const MatchingCostOptions& options,
                        int(std::round(truncation)), 0};
     costs.largest = costs.colour * costs.truncation + costs.census * bits;
     if (costs.largest == 0 || double(costs.largest) * box > 65535) return std::nullopt;
+    costs.codes_per_unit = 65535 / (costs.largest * box);
     return costs;
   }
   return std::nullopt;
@@ -176,11 +208,13 @@ struct CensusRows {
 // truncated colour dissimilarity summed over the channels and the census term, weighted. The
 // right scanline is kept reversed, so that the right pixels x − min_disparity − k of left pixel
 // x are contiguous in k and a pixel's costs are computed a vector of disparities at a time. The
-// pixel costs live in a ring of the window's 2 r + 1 cells, which stays in the L1 cache.
+// pixel costs live in a ring of the 2 r + 2 cells (rounded up to a power of two) that a window
+// and the pixel it leaves behind span, which stays in the L1 cache. Integer costs are codes: the
+// units times IntegerCosts::codes_per_unit, so that their sums need no scaling.
 template <typename Cell>
 class WindowSums {
  public:
-  // `integer`: the pixel costs as integers (Cell = std::uint16_t), else floats.
+  // `integer`: the pixel costs as integer codes (Cell = std::uint16_t), else floats.
   WindowSums(const ImageU8& left, const ImageU8& right, CensusRows left_census,
              CensusRows right_census, const MatchingCostOptions& options,
              const IntegerCosts* integer);
@@ -192,26 +226,40 @@ class WindowSums {
   static constexpr int kCellLanes = int(stdx::native_simd<Cell>::size());
   // Pixel x's costs into cell[0, D).
   void PixelCosts(int x, Cell* cell);
+  Cell* RingCell(int x) { return cells_.data() + std::size_t(x & (ring_ - 1)) * cell_stride_; }
+  // The parts of `code` to parts[p · padded_ + i] (kParts).
+  void SplitCode(std::uint64_t code, int i, std::uint16_t* parts) const {
+    for (int p = 0; p < kParts; ++p) parts[p * padded_ + i] = std::uint16_t(code >> (16 * p));
+  }
 
   const ImageU8& left_;
   const ImageU8& right_;
   const CensusRows left_census_, right_census_;
   const MatchingCostOptions& options_;
   const IntegerCosts* integer_;
-  const int width_, channels_, num_d_, radius_;
+  const int width_, channels_, num_d_, radius_, census_radius_x_;
   const float truncation_sum_, colour_scale_;
+  const int colour_codes_, census_codes_;  // per unit of each term, integer costs only
   const Cell outside_;
   // Reversed index W − 1 − x_right of every right pixel a vector of left pixel x reads.
   const std::size_t padded_;
   const std::size_t cell_stride_;  // D rounded up to whole vectors
 
-  std::vector<std::uint64_t> inside_, right_inside_;  // census bits inside the image, per column
+  // Census codes in 16-bit parts, part p holding bits [16 p, 16 p + 16) of every column's code
+  // in a row of padded_: 16-bit lanes count the differing bits of twice as many matches per
+  // instruction as 64-bit codes, and need no conversion to the 16-bit costs.
+  static constexpr int kParts = 4;
+  std::vector<std::uint16_t> inside_, right_inside_;  // census bits inside the image
   // Per channel: value, lo and hi of the left scanline, then of the reversed right one.
   std::vector<std::int16_t> left_ranges_, right_ranges_;
-  std::vector<std::int16_t> colour_;           // dissimilarity summed over the channels, per k
-  const std::uint64_t* left_codes_ = nullptr;  // of the row being summed
-  std::vector<std::uint64_t> right_codes_;     // reversed
-  std::vector<Cell> cells_;                    // ring of pixel costs
+  std::vector<std::int16_t> samples_;  // FillRange's scratch
+  // Float costs only, per k: the colour dissimilarity summed over the channels, and the census
+  // bits that differ.
+  std::vector<std::int16_t> colour_;
+  std::vector<std::uint16_t> differing_;
+  std::vector<std::uint16_t> left_codes_, right_codes_;  // of the row being summed; reversed
+  const int ring_;                                       // cells in the ring of pixel costs
+  std::vector<Cell> cells_;
   std::vector<const Cell*> window_;
 };
 
@@ -229,22 +277,34 @@ WindowSums<Cell>::WindowSums(const ImageU8& left, const ImageU8& right, CensusRo
       channels_(left.channels()),
       num_d_(options.num_disparities()),
       radius_(options.window_radius),
+      census_radius_x_(options.census_radius_x),
       truncation_sum_(options.truncation * float(channels_)),
       colour_scale_(options.colour_weight / float(channels_)),
-      outside_(integer != nullptr ? Cell(integer->largest) : Cell(options.max_pixel_cost())),
+      colour_codes_(integer != nullptr ? integer->colour * integer->codes_per_unit : 0),
+      census_codes_(integer != nullptr ? integer->census * integer->codes_per_unit : 0),
+      outside_(integer != nullptr ? Cell(integer->largest * integer->codes_per_unit)
+                                  : Cell(options.max_pixel_cost())),
       padded_(std::size_t(width_ + options.min_disparity + num_d_ + kInt16Lanes)),
       cell_stride_(std::size_t(num_d_ + kCellLanes - 1) / kCellLanes * kCellLanes),
       left_ranges_(3 * channels_ * std::size_t(width_)),
       right_ranges_(3 * channels_ * padded_),
+      samples_(width_ + 2),
       colour_(num_d_ + kInt16Lanes),
-      cells_((2 * radius_ + 1) * cell_stride_),
+      differing_(num_d_ + kInt16Lanes),
+      ring_(int(std::bit_ceil(unsigned(2 * radius_ + 2)))),
+      cells_(ring_ * cell_stride_),
       window_(2 * radius_ + 1) {
   if (left_census.codes == nullptr) return;
-  inside_.resize(width_);
-  for (int x = 0; x < width_; ++x)
-    inside_[x] = CensusInsideBits(x, width_, options.census_radius_x, options.census_radius_y);
-  right_inside_.assign(inside_.rbegin(), inside_.rend());
-  right_codes_.resize(width_);
+  inside_.resize(kParts * padded_);
+  right_inside_.resize(kParts * padded_);
+  for (int x = 0; x < width_; ++x) {
+    const std::uint64_t inside =
+        CensusInsideBits(x, width_, options.census_radius_x, options.census_radius_y);
+    SplitCode(inside, x, inside_.data());
+    SplitCode(inside, width_ - 1 - x, right_inside_.data());
+  }
+  left_codes_.resize(kParts * padded_);
+  right_codes_.resize(kParts * padded_);
 }
 
 template <typename Cell>
@@ -253,31 +313,47 @@ void WindowSums<Cell>::SumRow(int y, Cell* out) {
   const std::size_t w = std::size_t(width_);
   for (int c = 0; c < channels_; ++c) {
     std::int16_t* l = left_ranges_.data() + 3 * c * w;
-    FillRange(left_.row(y), width_, channels_, c, bt, l, l + w, l + 2 * w);
+    FillRange(left_.row(y), width_, channels_, c, bt, false, samples_.data(), l, l + w, l + 2 * w);
     std::int16_t* r = right_ranges_.data() + 3 * c * padded_;
-    FillRange(right_.row(y), width_, channels_, c, bt, r, r + padded_, r + 2 * padded_);
-    for (int i = 0; i < 3; ++i) std::reverse(r + i * padded_, r + i * padded_ + w);
+    FillRange(right_.row(y), width_, channels_, c, bt, true, samples_.data(), r, r + padded_,
+              r + 2 * padded_);
   }
   if (left_census_.codes != nullptr) {
-    left_codes_ = left_census_.row(y);
-    std::reverse_copy(right_census_.row(y), right_census_.row(y) + w, right_codes_.begin());
+    const std::uint64_t *left_codes = left_census_.row(y), *right_codes = right_census_.row(y);
+    for (int x = 0; x < width_; ++x) {
+      SplitCode(left_codes[x], x, left_codes_.data());
+      SplitCode(right_codes[x], width_ - 1 - x, right_codes_.data());
+    }
   }
 
-  const int ring = 2 * radius_ + 1;
-  const auto cell = [&](int x) { return cells_.data() + std::size_t(x % ring) * cell_stride_; };
-  int summed = 0;  // next pixel whose window to sum
-  for (int x = 0; x < width_; ++x) {
-    PixelCosts(x, cell(x));
-    // Pixel x completes the window of x − r; the last one completes all remaining windows.
-    for (const int last = x + 1 < width_ ? x - radius_ : x; summed <= last; ++summed) {
-      for (int j = -radius_; j <= radius_; ++j)
-        window_[j + radius_] = cell(std::clamp(summed + j, 0, width_ - 1));
-      // Whole vectors: the spill into the next cell is overwritten by its own sums.
-      Cell* sums = out + std::size_t(summed) * num_d_;
-      if constexpr (std::is_same_v<Cell, float>)
-        SumRows(window_.data(), ring, cell_stride_, FloatSums{sums});
-      else
-        SumRows(window_.data(), ring, cell_stride_, IntegerSums{sums, 1});
+  const int last = width_ - 1;
+  if constexpr (std::is_same_v<Cell, float>) {
+    // Every window summed in full, in a fixed order.
+    int summed = 0;  // next pixel whose window to sum
+    for (int x = 0; x < width_; ++x) {
+      PixelCosts(x, RingCell(x));
+      // Pixel x completes the window of x − r; the last one completes all remaining windows.
+      for (const int complete = x < last ? x - radius_ : x; summed <= complete; ++summed) {
+        for (int j = -radius_; j <= radius_; ++j)
+          window_[j + radius_] = RingCell(std::clamp(summed + j, 0, last));
+        // Whole vectors: the spill into the next cell is overwritten by its own sums.
+        SumRows(window_.data(), 2 * radius_ + 1, cell_stride_,
+                FloatSums{out + std::size_t(summed) * num_d_});
+      }
+    }
+  } else {
+    // The first window summed, each further one slid from the one before it. Whole vectors:
+    // the spill into the next cell is overwritten by its own sums.
+    const int first = std::min(radius_, last);
+    for (int x = 0; x <= first; ++x) PixelCosts(x, RingCell(x));
+    for (int j = -radius_; j <= radius_; ++j)
+      window_[j + radius_] = RingCell(std::clamp(j, 0, last));
+    SumRows(window_.data(), 2 * radius_ + 1, cell_stride_, IntegerSums{out});
+    for (int x = 1; x < width_; ++x) {
+      const int enters = x + radius_, leaves = std::max(0, x - radius_ - 1);
+      if (enters <= last) PixelCosts(enters, RingCell(enters));
+      Cell* sums = out + std::size_t(x) * num_d_;
+      Slide(sums - num_d_, RingCell(std::min(enters, last)), RingCell(leaves), sums, cell_stride_);
     }
   }
 }
@@ -289,9 +365,17 @@ void WindowSums<Cell>::PixelCosts(int x, Cell* cell) {
   // Right pixel x − min_d − k at reversed index base + k; k from k_end on has x_right < 0.
   const std::size_t base = std::size_t(width_ - 1 - x + min_d);
   const int k_end = std::clamp(x - min_d + 1, 0, num_d_);
-  std::int16_t* colour = colour_.data();
+  const bool census = left_census_.codes != nullptr;
+  const bool left_inside_all = x >= census_radius_x_ && x < width_ - census_radius_x_;
+  Uint16V code[kParts], inside[kParts];
+  if (census)
+    for (int p = 0; p < kParts; ++p) {
+      code[p] = left_codes_[p * padded_ + x];
+      inside[p] = inside_[p * padded_ + x];
+    }
+  // A vector of k at a time, the last one past k_end: the cells there are overwritten below.
   for (int k = 0; k < k_end; k += kInt16Lanes) {
-    Int16V sum = 0;
+    Int16V colour = 0;
     for (int c = 0; c < channels_; ++c) {
       const std::int16_t* l = left_ranges_.data() + 3 * c * w + x;
       const Int16V lv = l[0], llo = l[w], lhi = l[2 * w];
@@ -301,30 +385,42 @@ void WindowSums<Cell>::PixelCosts(int x, Cell* cell) {
       // Birchfield–Tomasi: the smaller of the two one-sided distances.
       const Int16V left_to_right = stdx::max(stdx::max(Int16V(0), lv - rhi), rlo - lv);
       const Int16V right_to_left = stdx::max(stdx::max(Int16V(0), rv - lhi), llo - rv);
-      sum += stdx::min(left_to_right, right_to_left);
+      colour += stdx::min(left_to_right, right_to_left);
     }
-    sum.copy_to(colour + k, stdx::element_aligned);
-  }
-  // A cell from the dissimilarity summed over the channels and the census bits that differ (0
-  // adds nothing in either form).
-  const auto combine = [&](int k, int differing) {
+    Uint16V differing = 0;
+    if (census) {
+      // Away from the borders every bit lies inside both windows, and the masks' loads are
+      // saved: they cost a quarter of the whole.
+      const int right_first = x - min_d - (k + kInt16Lanes - 1), right_last = x - min_d - k;
+      const bool inside_both = left_inside_all && right_first >= census_radius_x_ &&
+                               right_last < width_ - census_radius_x_;
+      for (int p = 0; p < kParts; ++p) {
+        const std::size_t i = p * padded_ + base + k;
+        const Uint16V right(right_codes_.data() + i, stdx::element_aligned);
+        if (inside_both) {
+          differing += CountBits(code[p] ^ right);
+        } else {
+          const Uint16V right_inside(right_inside_.data() + i, stdx::element_aligned);
+          differing += CountBits((code[p] ^ right) & inside[p] & right_inside);
+        }
+      }
+    }
     if constexpr (std::is_same_v<Cell, std::uint16_t>) {
-      return Cell(integer_->colour * std::min(int(colour[k]), integer_->truncation) +
-                  integer_->census * differing);
+      const auto truncated = stdx::static_simd_cast<Uint16V>(
+          stdx::min(colour, Int16V(std::int16_t(integer_->truncation))));
+      const Uint16V costs = Cell(colour_codes_) * truncated + Cell(census_codes_) * differing;
+      costs.copy_to(cell + k, stdx::element_aligned);
     } else {
-      // Halved back, a sum is exactly the float sum of the channels' dissimilarities it replaces.
-      const float colour_cost = colour_scale_ * std::min(0.5f * float(colour[k]), truncation_sum_);
-      return AddCensus(colour_cost, options_.census_weight, differing);
+      colour.copy_to(colour_.data() + k, stdx::element_aligned);
+      differing.copy_to(differing_.data() + k, stdx::element_aligned);
     }
-  };
-  if (left_codes_ != nullptr) {
-    const std::uint64_t code = left_codes_[x], inside = inside_[x];
-    const std::uint64_t* right_codes = right_codes_.data() + base;
-    const std::uint64_t* right_inside = right_inside_.data() + base;
-    for (int k = 0; k < k_end; ++k)
-      cell[k] = combine(k, std::popcount((code ^ right_codes[k]) & inside & right_inside[k]));
-  } else {
-    for (int k = 0; k < k_end; ++k) cell[k] = combine(k, 0);
+  }
+  if constexpr (std::is_same_v<Cell, float>) {
+    for (int k = 0; k < k_end; ++k) {
+      // Halved back, a sum is exactly the float sum of the channels' dissimilarities it replaces.
+      const float colour = colour_scale_ * std::min(0.5f * float(colour_[k]), truncation_sum_);
+      cell[k] = AddCensus(colour, options_.census_weight, differing_[k]);
+    }
   }
   std::fill(cell + k_end, cell + num_d_, outside_);
 }
@@ -373,27 +469,31 @@ void CheckPair(const ImageU8& left, const ImageU8& right, const MatchingCostOpti
   options.Check(left.width());
 }
 
-// The costs of a checked pair, row by row, as floats or (given `integer`) integers:
+// The costs of a checked pair, row by row, as floats or (given `integer`) integer codes. Floats:
 // write_row(y, sum_into) receives a function that writes row y's box sums (width × D of them) to
-// the FloatSums, CodeSums or IntegerSums it is given.
+// the FloatSums or CodeSums it is given. Codes: write_row(y, codes) receives the row's codes.
 template <typename Cell, typename WriteRow>
 void ComputeCosts(const ImageU8& left, const ImageU8& right, const MatchingCostOptions& options,
                   const IntegerCosts* integer, const WriteRow& write_row) {
   const int width = left.width(), height = left.height(), num_d = options.num_disparities();
   const int r = options.window_radius;
   const bool census = options.census_weight > 0;
+  constexpr bool kFloat = std::is_same_v<Cell, float>;
+  constexpr std::size_t lanes = stdx::native_simd<Cell>::size();
   const std::size_t row_size = std::size_t(width) * num_d;
-  const std::size_t padded_row_size = row_size + stdx::native_simd<Cell>::size();
+  const std::size_t padded_row_size = (row_size + lanes - 1) / lanes * lanes + lanes;
 
   // Each chunk of output rows keeps the horizontal sums of the rows its vertical window still
-  // needs in a ring, so that the volume is written once. A chunk recomputes the 2 r rows it
+  // needs in a ring, so that the volume is written once: the window's 2 r + 1 rows, and for the
+  // sliding integer sums the row the window leaves behind. A chunk recomputes the 2 r rows it
   // shares with its neighbours; four chunks per thread keep both that and the imbalance small.
-  const int ring_rows = 2 * r + 1;
+  const int ring_rows = kFloat ? 2 * r + 1 : 2 * r + 2;
   const int chunk_rows = std::max(1, (height + 4 * NumThreads() - 1) / (4 * NumThreads()));
   ParallelFor(0, (height + chunk_rows - 1) / chunk_rows, [&](std::int64_t chunk) {
-    thread_local std::vector<Cell> ring;
+    thread_local std::vector<Cell> ring, slid;  // slid: the codes of the row being written
     ring.resize(ring_rows * padded_row_size);
-    std::vector<const Cell*> window(ring_rows);
+    if constexpr (!kFloat) slid.resize(padded_row_size);
+    std::vector<const Cell*> window(2 * r + 1);
     const int begin = int(chunk) * chunk_rows, end = std::min(height, begin + chunk_rows);
     // The census codes of the rows the chunk's windows reach, computed here rather than for the
     // whole image: a volume's worth of codes allocated and freed per pair made the allocator
@@ -413,10 +513,21 @@ void ComputeCosts(const ImageU8& left, const ImageU8& right, const MatchingCostO
     }
     WindowSums<Cell> sums(left, right, left_census, right_census, options, integer);
     const auto ring_row = [&](int y) { return ring.data() + (y % ring_rows) * padded_row_size; };
+    const auto row = [&](int y) { return ring_row(std::clamp(y, 0, height - 1)); };
     for (int y = begin, next = std::max(0, begin - r); y < end; ++y) {
       for (; next <= std::min(height - 1, y + r); ++next) sums.SumRow(next, ring_row(next));
-      for (int j = -r; j <= r; ++j) window[j + r] = ring_row(std::clamp(y + j, 0, height - 1));
-      write_row(y, [&](const auto& sums) { SumRows(window.data(), ring_rows, row_size, sums); });
+      if (kFloat || y == begin)
+        for (int j = -r; j <= r; ++j) window[j + r] = row(y + j);
+      if constexpr (kFloat) {
+        write_row(y, [&](const auto& sums) { SumRows(window.data(), 2 * r + 1, row_size, sums); });
+      } else {
+        // The chunk's first row summed, each further one slid from the one before it.
+        if (y == begin)
+          SumRows(window.data(), 2 * r + 1, row_size, IntegerSums{slid.data()});
+        else
+          Slide(slid.data(), row(y + r), row(y - r - 1), slid.data(), padded_row_size - lanes);
+        write_row(y, static_cast<const Cell*>(slid.data()));
+      }
     }
   });
 }
@@ -440,18 +551,12 @@ CostVolume ComputeMatchingCost(const ImageU8& left, const ImageU8& right,
   return volume;
 }
 
-namespace {
-// Codes per unit of an integer box sum: as many as 16 bits allow.
-int CodesPerUnit(const MatchingCostOptions& options, const IntegerCosts& integer) {
-  const int side = 2 * options.window_radius + 1;
-  return 65535 / (integer.largest * side * side);
-}
-}  // namespace
+namespace {}  // namespace
 
 float QuantizedCostPerCode(const MatchingCostOptions& options, int channels) {
   if (const auto integer = FindIntegerCosts(options, channels)) {
     const int side = 2 * options.window_radius + 1;
-    return integer->unit / float(side * side * CodesPerUnit(options, *integer));
+    return integer->unit / float(side * side * integer->codes_per_unit);
   }
   return options.max_pixel_cost() / 65535.0f;
 }
@@ -460,23 +565,17 @@ void ForEachQuantizedCostRow(
     const ImageU8& left, const ImageU8& right, const MatchingCostOptions& options,
     const std::function<void(int y, const std::uint16_t* codes)>& consume) {
   CheckPair(left, right, options);
-  const std::size_t row_size = std::size_t(left.width()) * options.num_disparities();
-  const auto consume_row = [&](int y, const auto& sums) {
-    thread_local std::vector<std::uint16_t> codes;
-    codes.resize(row_size);
-    sums(codes.data());
-    consume(y, codes.data());
-  };
   if (const auto integer = FindIntegerCosts(options, left.channels())) {
-    const auto codes_per_unit = std::uint16_t(CodesPerUnit(options, *integer));
-    ComputeCosts<std::uint16_t>(left, right, options, &*integer, [&](int y, const auto& sum_into) {
-      consume_row(y, [&](std::uint16_t* out) { sum_into(IntegerSums{out, codes_per_unit}); });
-    });
+    ComputeCosts<std::uint16_t>(left, right, options, &*integer, consume);
     return;
   }
+  const std::size_t row_size = std::size_t(left.width()) * options.num_disparities();
   const float scale = BoxScale(options), codes_per_cost = 65535.0f / options.max_pixel_cost();
   ComputeCosts<float>(left, right, options, nullptr, [&](int y, const auto& sum_into) {
-    consume_row(y, [&](std::uint16_t* out) { sum_into(CodeSums{out, scale, codes_per_cost}); });
+    thread_local std::vector<std::uint16_t> codes;
+    codes.resize(row_size);
+    sum_into(CodeSums{codes.data(), scale, codes_per_cost});
+    consume(y, codes.data());
   });
 }
 

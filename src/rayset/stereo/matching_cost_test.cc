@@ -169,33 +169,40 @@ TEST(MatchingCostTest, QuantizedCostsAreTheFloatsToTheNearestCode) {
     int channels;
     float truncation, colour_weight;
     bool exact;
+    int window_radius = 2, width = 53, height = 9;
   };
+  // Integer windows slide, so the radii and images shorter than a window matter.
   for (const Case c : {Case{3, 10, 0.3f, true}, Case{3, 40, 0.3f, true}, Case{1, 10, 0.3f, true},
-                       Case{3, 10, 0.3137f, false}}) {
-    ShiftedPair(53, 9, c.channels, 4, left, right);
+                       Case{3, 10, 0.3137f, false}, Case{3, 10, 0.3f, true, 0},
+                       Case{3, 10, 0.3f, true, 1}, Case{3, 10, 0.3f, true, 3},
+                       Case{3, 10, 0.3f, true, 2, 21, 3}, Case{3, 10, 0.3f, true, 2, 23, 1}}) {
+    ShiftedPair(c.width, c.height, c.channels, 4, left, right);
     MatchingCostOptions options;
     options.min_disparity = 1;
     options.max_disparity = 20;
     options.truncation = c.truncation;
     options.colour_weight = c.colour_weight;
+    options.window_radius = c.window_radius;
     const CostVolume floats = ComputeMatchingCost(left, right, options);
     const float per_code = QuantizedCostPerCode(options, c.channels);
     // Defaults: 0.05 per unit over a 5 × 5 box, 8 codes per unit of the sum (25 · 308 · 8 ≤ 65535;
     // grey: 3 units per doubled level, truncated at 20, the same largest cost).
-    if (c.truncation == 10 && c.exact) EXPECT_FLOAT_EQ(per_code, 0.05f / (25 * 8));
+    if (c.truncation == 10 && c.exact && c.window_radius == 2)
+      EXPECT_FLOAT_EQ(per_code, 0.05f / (25 * 8));
     if (!c.exact) EXPECT_FLOAT_EQ(per_code, options.max_pixel_cost() / 65535);
-    std::vector<int> rows(9, 0);
+    std::vector<int> rows(c.height, 0);
     ForEachQuantizedCostRow(left, right, options, [&](int y, const std::uint16_t* codes) {
       ++rows[y];
       for (std::size_t i = 0; i < floats.row_size(); ++i) {
         const float error = std::abs(float(codes[i]) * per_code - floats.row(y)[i]);
         ASSERT_LE(error, c.exact ? 1e-5f : 0.51f * per_code) << "y " << y << " i " << i;
-        if (c.exact && c.truncation == 10) ASSERT_EQ(codes[i] % 8, 0) << "y " << y << " i " << i;
+        if (c.exact && c.truncation == 10 && c.window_radius == 2)
+          ASSERT_EQ(codes[i] % 8, 0) << "y " << y << " i " << i;
       }
       // Pixel 0: right pixel 0 − 20 lies outside.
       EXPECT_NEAR(float(codes[19]) * per_code, options.max_pixel_cost(), 1e-5f);
     });
-    EXPECT_EQ(rows, std::vector<int>(9, 1));  // every row once
+    EXPECT_EQ(rows, std::vector<int>(c.height, 1));  // every row once
   }
   ShiftedPair(53, 9, 3, 4, left, right);
   EXPECT_THROW(ForEachQuantizedCostRow(left, ImageU8(52, 9, 3), MatchingCostOptions(),
