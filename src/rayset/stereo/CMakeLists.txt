@@ -2,6 +2,7 @@ rayset_library(stereo
   SRCS
     cost_volume.cc
     census_transform.cc
+    disparity_index_image.cc
     matching_cost.cc
     metrics.cc
     multiview_matching.cc
@@ -18,6 +19,7 @@ rayset_library(stereo
   TESTS
     census_transform_test.cc
     cost_volume_test.cc
+    disparity_index_image_test.cc
     matching_cost_test.cc
     metrics_test.cc
     middlebury_aloe_test.cc

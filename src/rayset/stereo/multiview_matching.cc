@@ -6,13 +6,13 @@
 
 #include "rayset/core/error.h"
 #include "rayset/core/parallel.h"
+#include "rayset/stereo/disparity_index_image.h"
 #include "rayset/stereo/reliability_dp.h"
 
 namespace rayset::stereo {
 namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
-using IndexImage = Image<DisparityIndex>;
 
 ImageU8 Transposed(const ImageU8& image) {
   ImageU8 out(image.height(), image.width(), image.channels());
@@ -32,7 +32,7 @@ struct StereoPair {
   CostVolume space;
   std::vector<std::uint8_t> row_changed;
   // The reliable suggestions of the last iteration for a's and b's pixels (view coordinates).
-  IndexImage suggest_a, suggest_b;
+  DisparityIndexImage suggest_a, suggest_b;
 
   PixelIndex ViewPixel(int c, int r) const {
     return transposed ? PixelIndex{r, c} : PixelIndex{c, r};
@@ -71,8 +71,8 @@ class MultiviewRelaxation {
             below ? ComputeMatchingCost(Transposed(images[s]), Transposed(images[t]), options.cost)
                   : ComputeMatchingCost(images[s], images[t], options.cost);
         pair.row_changed.assign(pair.space.height(), 1);
-        pair.suggest_a = IndexImage(warps.width(), warps.height(), 1, kNoDisparity);
-        pair.suggest_b = IndexImage(warps.width(), warps.height(), 1, kNoDisparity);
+        pair.suggest_a = DisparityIndexImage(warps.width(), warps.height(), 1, kNoDisparity);
+        pair.suggest_b = DisparityIndexImage(warps.width(), warps.height(), 1, kNoDisparity);
         pairs_of_[s].push_back(int(pairs_.size()));
         pairs_of_[t].push_back(int(pairs_.size()));
         pairs_.push_back(std::move(pair));
@@ -81,7 +81,7 @@ class MultiviewRelaxation {
   }
 
   int num_pairs() const { return int(pairs_.size()); }
-  const std::vector<IndexImage>& matches() const { return matches_; }
+  const std::vector<DisparityIndexImage>& matches() const { return matches_; }
 
   // One iteration (steps 1–4); returns the number of matches confirmed through a pair.
   std::int64_t Iterate(float discontinuity_cost) {
@@ -95,7 +95,7 @@ class MultiviewRelaxation {
 
   std::int64_t CountMatches() const {
     std::int64_t n = 0;
-    for (const IndexImage& m : matches_)
+    for (const DisparityIndexImage& m : matches_)
       for (int y = 0; y < m.height(); ++y)
         for (int x = 0; x < m.width(); ++x) n += m.at(x, y) != kNoDisparity;
     return n;
@@ -114,12 +114,13 @@ class MultiviewRelaxation {
       pairs_[work[w][0]].row_changed[work[w][1]] = 0;
     });
     ParallelFor(0, warps_.num_views(), [&](std::int64_t s) {
-      IndexImage& lo = min_suggest_[s];
-      IndexImage& hi = max_suggest_[s];
+      DisparityIndexImage& lo = min_suggest_[s];
+      DisparityIndexImage& hi = max_suggest_[s];
       lo.Fill(kNoDisparity);
       hi.Fill(kNoDisparity);
       for (const int i : pairs_of_[s]) {
-        const IndexImage& suggest = pairs_[i].a == s ? pairs_[i].suggest_a : pairs_[i].suggest_b;
+        const DisparityIndexImage& suggest =
+            pairs_[i].a == s ? pairs_[i].suggest_a : pairs_[i].suggest_b;
         for (int y = 0; y < lo.height(); ++y)
           for (int x = 0; x < lo.width(); ++x) {
             const DisparityIndex k = suggest.at(x, y);
@@ -230,18 +231,18 @@ class MultiviewRelaxation {
   const MultiviewMatchingOptions& options_;
   std::vector<StereoPair> pairs_;
   std::vector<std::vector<int>> pairs_of_;
-  std::vector<IndexImage> matches_, min_suggest_, max_suggest_;
+  std::vector<DisparityIndexImage> matches_, min_suggest_, max_suggest_;
   float last_discontinuity_cost_ = -1;
 };
 
 // Median filtering under weak consistency: pass after pass, every pixel without a value that has
 // values in its window takes their median, or the largest smaller value whose point occludes no
 // match of another view (the smallest value when none qualifies), until no pixel changes.
-std::vector<IndexImage> FillMedian(const std::vector<IndexImage>& matches, const ViewWarps& warps,
-                                   int d_min, int radius) {
-  std::vector<IndexImage> filled(matches.size());
+std::vector<DisparityIndexImage> FillMedian(const std::vector<DisparityIndexImage>& matches,
+                                            const ViewWarps& warps, int d_min, int radius) {
+  std::vector<DisparityIndexImage> filled(matches.size());
   ParallelFor(0, warps.num_views(), [&](std::int64_t s) {
-    IndexImage current = matches[s].Clone();
+    DisparityIndexImage current = matches[s].Clone();
     std::vector<DisparityIndex> window;
     const auto occludes_a_match = [&](int x, int y, DisparityIndex k) {
       for (int t = 0; t < warps.num_views(); ++t) {
@@ -255,7 +256,7 @@ std::vector<IndexImage> FillMedian(const std::vector<IndexImage>& matches, const
     };
     for (bool changed = true; changed;) {
       changed = false;
-      IndexImage next = current.Clone();
+      DisparityIndexImage next = current.Clone();
       for (int y = 0; y < warps.height(); ++y)
         for (int x = 0; x < warps.width(); ++x) {
           if (current.at(x, y) != kNoDisparity) continue;
@@ -279,14 +280,6 @@ std::vector<IndexImage> FillMedian(const std::vector<IndexImage>& matches, const
     filled[s] = std::move(current);
   });
   return filled;
-}
-
-ImageF ToDisparityPx(const IndexImage& index, int d_min) {
-  ImageF out(index.width(), index.height(), 1, kInf);
-  for (int y = 0; y < index.height(); ++y)
-    for (int x = 0; x < index.width(); ++x)
-      if (index.at(x, y) != kNoDisparity) out.at(x, y) = float(d_min + index.at(x, y));
-  return out;
 }
 
 }  // namespace
@@ -320,9 +313,9 @@ MultiviewResult MatchMultiview(const std::vector<ImageU8>& images, const ViewWar
       "multi-view matching", [&](float lambda) { return relaxation.Iterate(lambda); },
       [&] { return relaxation.CountMatches(); });
   const int d_min = options.cost.min_disparity;
-  const std::vector<IndexImage> filled =
+  const std::vector<DisparityIndexImage> filled =
       options.fill ? FillMedian(relaxation.matches(), warps, d_min, options.fill_radius)
-                   : std::vector<IndexImage>{};
+                   : std::vector<DisparityIndexImage>{};
   for (int s = 0; s < warps.num_views(); ++s) {
     result.matched_px.push_back(ToDisparityPx(relaxation.matches()[s], d_min));
     result.disparity_px.push_back(options.fill ? ToDisparityPx(filled[s], d_min)

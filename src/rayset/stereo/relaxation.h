@@ -5,13 +5,12 @@
 
 #include "rayset/core/image.h"
 #include "rayset/stereo/cost_volume.h"
+#include "rayset/stereo/disparity_index_image.h"
 #include "rayset/stereo/reliability_dp.h"
 
 namespace rayset::stereo {
 
 struct PartnerMatches;
-
-using DisparityIndexImage = Image<DisparityIndex>;
 
 // Enforcing consistency through relaxation (§5.3) on one scanline of a rectified pair, whose two
 // views share an image plane with the warping function w^{L,R}(x, d) = x − d. A match pairs two

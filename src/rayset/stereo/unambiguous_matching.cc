@@ -13,19 +13,12 @@
 namespace rayset::stereo {
 namespace {
 
-ImageF ToDisparityPx(const DisparityIndexImage& index, int min_disparity) {
-  ImageF out(index.width(), index.height(), 1, std::numeric_limits<float>::infinity());
-  for (int y = 0; y < index.height(); ++y)
-    for (int x = 0; x < index.width(); ++x)
-      if (index.at(x, y) != kNoDisparity) out.at(x, y) = float(min_disparity + index.at(x, y));
-  return out;
-}
-
 // The relaxation of every scanline (ScanlineRelaxation): both views' confirmed matches and their
 // R', or, with a fill, the left view completed (CompleteLeft) with its R' and the right view's
-// matches alone.
+// matches alone, both in pixels (converted while each row is in the cache).
 struct RelaxedScanlines {
-  DisparityIndexImage left, right;
+  DisparityIndexImage left, right;  // without a fill
+  ImageF left_px, right_px;         // with a fill
   ImageF left_reliability, right_reliability;
   std::vector<StageReport> stages;  // iterations: the most that any scanline took
 };
@@ -48,11 +41,12 @@ RelaxedScanlines RelaxScanlines(const ImageU8& left, const ImageU8& right,
       schedule.occlusion_cost,
       schedule.reliability_tolerance};
   const bool fill = fill_discontinuity_cost >= 0;
-  RelaxedScanlines out{DisparityIndexImage(width, height, 1),
-                       DisparityIndexImage(width, height, 1),
-                       ImageF(width, height, 1),
-                       fill ? ImageF() : ImageF(width, height, 1),
-                       {}};
+  const auto indices = [&] {
+    return fill ? DisparityIndexImage() : DisparityIndexImage(width, height, 1);
+  };
+  const auto floats = [&](bool wanted) { return wanted ? ImageF(width, height, 1) : ImageF(); };
+  RelaxedScanlines out{indices(),     indices(), floats(fill), floats(fill), floats(true),
+                       floats(!fill), {}};
   const std::size_t stages = schedule.discontinuity_costs.size();
   // Per stage and scanline: iterations, and matches after the stage.
   std::vector<int> iterations(stages * height);
@@ -71,11 +65,16 @@ RelaxedScanlines RelaxScanlines(const ImageU8& left, const ImageU8& right,
       });
       matches[s * height + y] = matched;
     }
-    std::copy(relaxation.right().begin(), relaxation.right().end(), out.right.row(y));
+    const int min_d = options.cost.min_disparity;
     if (fill) {
-      relaxation.CompleteLeft(fill_discontinuity_cost, out.left.row(y),
+      ToDisparityPx(relaxation.right().data(), width, min_d, out.right_px.row(y));
+      thread_local std::vector<DisparityIndex> completed;
+      completed.resize(width);
+      relaxation.CompleteLeft(fill_discontinuity_cost, completed.data(),
                               out.left_reliability.row(y));
+      ToDisparityPx(completed.data(), width, min_d, out.left_px.row(y));
     } else {
+      std::copy(relaxation.right().begin(), relaxation.right().end(), out.right.row(y));
       std::copy(relaxation.left().begin(), relaxation.left().end(), out.left.row(y));
       std::copy(relaxation.left_reliability().begin(), relaxation.left_reliability().end(),
                 out.left_reliability.row(y));
@@ -131,8 +130,8 @@ StereoResult MatchDense(const ImageU8& left, const ImageU8& right,
   StereoResult result;
   result.stages = std::move(relaxed.stages);
   result.left_reliability = std::move(relaxed.left_reliability);
-  result.left_disparity_px = ToDisparityPx(relaxed.left, options.unambiguous.cost.min_disparity);
-  result.right_disparity_px = ToDisparityPx(relaxed.right, options.unambiguous.cost.min_disparity);
+  result.left_disparity_px = std::move(relaxed.left_px);
+  result.right_disparity_px = std::move(relaxed.right_px);
   return result;
 }
 
