@@ -21,7 +21,16 @@ class Image {
  public:
   Image() = default;
   Image(int width, int height, int channels, T fill = T{}) {
-    Allocate(width, height, channels, fill);
+    Allocate(width, height, channels);
+    std::fill(data_, data_ + std::size_t(width) * height * channels, fill);
+  }
+  // An image whose every pixel the caller writes next, left unwritten until then: filling it
+  // first would cost a pass over memory, and in one thread the first touch of every page too
+  // (the page faults of a fresh buffer), where rows written in parallel share them out.
+  static Image Uninitialized(int width, int height, int channels) {
+    Image image;
+    image.Allocate(width, height, channels);
+    return image;
   }
   // Wraps memory that `owner` keeps alive.
   Image(T* data, int width, int height, int channels, std::ptrdiff_t row_stride,
@@ -91,12 +100,11 @@ class Image {
   }
 
  private:
-  void Allocate(int width, int height, int channels, T fill) {
+  void Allocate(int width, int height, int channels) {
     CheckInput(width >= 0 && height >= 0 && channels > 0,
                "image size {}x{} with {} channels is invalid", width, height, channels);
     const std::size_t count = std::size_t(width) * height * channels;
     std::shared_ptr<T[]> buffer(new T[count]);
-    std::fill(buffer.get(), buffer.get() + count, fill);
     data_ = buffer.get();
     owner_ = std::move(buffer);
     width_ = width;

@@ -13,7 +13,7 @@ void ToDisparityPx(const DisparityIndex* index, int width, int min_disparity, fl
 }
 
 ImageF ToDisparityPx(const DisparityIndexImage& index, int min_disparity) {
-  ImageF out(index.width(), index.height(), 1);
+  ImageF out = ImageF::Uninitialized(index.width(), index.height(), 1);
   ParallelFor(0, index.height(), [&](std::int64_t y) {
     ToDisparityPx(index.row(int(y)), index.width(), min_disparity, out.row(int(y)));
   });

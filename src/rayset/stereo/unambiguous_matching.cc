@@ -41,10 +41,13 @@ RelaxedScanlines RelaxScanlines(const ImageU8& left, const ImageU8& right,
       schedule.occlusion_cost,
       schedule.reliability_tolerance};
   const bool fill = fill_discontinuity_cost >= 0;
+  // Every row is written below, in parallel.
   const auto indices = [&] {
-    return fill ? DisparityIndexImage() : DisparityIndexImage(width, height, 1);
+    return fill ? DisparityIndexImage() : DisparityIndexImage::Uninitialized(width, height, 1);
   };
-  const auto floats = [&](bool wanted) { return wanted ? ImageF(width, height, 1) : ImageF(); };
+  const auto floats = [&](bool wanted) {
+    return wanted ? ImageF::Uninitialized(width, height, 1) : ImageF();
+  };
   RelaxedScanlines out{indices(),     indices(), floats(fill), floats(fill), floats(true),
                        floats(!fill), {}};
   const std::size_t stages = schedule.discontinuity_costs.size();
