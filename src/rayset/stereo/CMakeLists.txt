@@ -6,6 +6,7 @@ rayset_library(stereo
     matching_cost.cc
     metrics.cc
     multiview_matching.cc
+    pixel_lanes_search.cc
     relaxation.cc
     relaxation_schedule.cc
     reliability_dp.cc
@@ -24,6 +25,7 @@ rayset_library(stereo
     metrics_test.cc
     middlebury_aloe_test.cc
     multiview_matching_test.cc
+    pixel_lanes_search_test.cc
     relaxation_test.cc
     reliability_dp_test.cc
     slant_gaps_test.cc

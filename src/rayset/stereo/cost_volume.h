@@ -59,9 +59,9 @@ extern template class BasicCostVolume<float>;
 // A row of a disparity space (`width` pixels × `num_disparities` costs, as BasicCostVolume::row)
 // as the right view reads it, in the same layout: right pixel q's costs contiguous at [q · D],
 // cell (q + min_disparity + k, k) at [q · D + k], `outside_cost` where that cell lies beyond the
-// row. For floats and 16-bit codes.
+// row. For floats and 16-bit codes. Right pixels from `first` on (and a few before it).
 template <typename Cost>
 void SkewRow(const Cost* row, int width, int min_disparity, int num_disparities, Cost outside_cost,
-             Cost* out);
+             Cost* out, int first = 0);
 
 }  // namespace rayset::stereo

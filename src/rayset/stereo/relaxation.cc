@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "rayset/stereo/best_two_matches.h"
+#include "rayset/stereo/pixel_lanes_search.h"
 #include "rayset/stereo/reliability_dp.h"
 
 namespace rayset::stereo {
@@ -213,8 +214,7 @@ void ScanlineRelaxation::Reset(const Parameters& parameters, const std::uint16_t
   codes_ = codes;
   const int width = parameters.width, num_d = parameters.num_disparities;
   right_codes_.resize(std::size_t(width) * num_d);
-  SkewRow(codes, width, parameters.min_disparity, num_d, std::uint16_t(0),
-          right_codes_.data());  // beyond the row: see PartnerMatches
+  skewed_from_ = width;
   const std::size_t laid_out = std::size_t(width + parameters.min_disparity + num_d);
   right_.laid_out.assign(laid_out, kNoDisparity);
   left_.laid_out.assign(laid_out, kOutside);
@@ -229,6 +229,35 @@ void ScanlineRelaxation::Reset(const Parameters& parameters, const std::uint16_t
     view->changed.assign(width, 1);
   }
   last_discontinuity_cost_ = last_threshold_ = -1;
+}
+
+void ScanlineRelaxation::SkewFrom(int first) {
+  if (first >= skewed_from_) return;
+  const Parameters& p = parameters_;
+  SkewRow(codes_, p.width, p.min_disparity, p.num_disparities, std::uint16_t(0),
+          right_codes_.data(),
+          first);  // beyond the row: see PartnerMatches
+  skewed_from_ = first;
+}
+
+int ScanlineRelaxation::SuggestByPixelLanes() {
+  const Parameters& p = parameters_;
+  const int lanes = int(PixelLanes::size()), num_d = p.num_disparities;
+  const std::size_t pitch = std::size_t(p.width);
+  transposed_.resize(pitch * num_d);
+  TransposeCodes(codes_, p.width, num_d, pitch, transposed_.data());
+  // Whole vectors of pixels [0, end), which Suggest then skips.
+  const auto search = [&](View& view, int offset, int slope, int end) {
+    const int whole = std::max(end, 0) / lanes * lanes;
+    FindBestTwoCodesByPixel(transposed_.data(), pitch, offset, slope, 0, whole, num_d,
+                            p.reliability_tolerance, p.cost_per_code, view.path.data(),
+                            view.path_reliability.data(), view.runner_up.data());
+    std::fill_n(view.changed.begin(), whole, 0);
+    return whole;
+  };
+  search(left_, 0, 0, p.width);
+  // Right pixel q's cells lie inside the row for q + d_min + D − 1 < W.
+  return search(right_, p.min_disparity, 1, p.width - p.min_disparity - num_d + 1);
 }
 
 bool ScanlineRelaxation::PixelByPixel(float discontinuity_cost) const {
@@ -330,8 +359,12 @@ int ScanlineRelaxation::Iterate(float discontinuity_cost, float reliability_thre
   const int d_min = parameters_.min_disparity;
 
   // Step 1: suggestions in the left view, then in the right view, whose pixel q at index k is
-  // left pixel q + d_k.
+  // left pixel q + d_k. Before either view has a match, each pixel's costs at λ = 0 are its codes.
+  const bool codes_only =
+      PixelByPixel(discontinuity_cost) && left_.matched == 0 && right_.matched == 0;
+  const int right_left_over = codes_only ? SuggestByPixelLanes() : 0;
   Suggest(codes_, left_, right_, true, discontinuity_cost);
+  SkewFrom(right_left_over);
   Suggest(right_codes_.data(), right_, left_, false, discontinuity_cost);
 
   // Step 2: strong consistency. A new left match <x, k> is confirmed when the right pixel
@@ -351,6 +384,7 @@ int ScanlineRelaxation::Iterate(float discontinuity_cost, float reliability_thre
   // again: only where matches are few is it worth it.
   const bool mark_affected =
       PixelByPixel(discontinuity_cost) && 16 * new_matches_.size() <= std::size_t(width);
+  if (mark_affected) SkewFrom(0);
   for (const int x : new_matches_) {
     const int k = left_.path[x], q = x - d_min - k;
     left_.matches[x] = right_.matches[q] = DisparityIndex(k);

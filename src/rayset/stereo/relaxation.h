@@ -85,6 +85,10 @@ class ScanlineRelaxation {
   bool PixelByPixel(float discontinuity_cost) const;
   // `view`'s matches as the partners of the other view's pixels: the right view's reversed.
   PartnerMatches Partners(const View& view, bool reversed) const;
+  // Step 1 at λ = 0 before either view has a match, on the pixels that FindBestTwoCodesByPixel
+  // (pixel_lanes_search.h) can take: whole vectors of them, for the right view those whose cells
+  // all lie inside the row. Returns the first right pixel that it leaves to Suggest.
+  int SuggestByPixelLanes();
   // Step 1 on one view: re-solves the changed ranges, or pixels.
   void Suggest(const std::uint16_t* codes, View& view, const View& other, bool reversed,
                float discontinuity_cost);
@@ -94,17 +98,21 @@ class ScanlineRelaxation {
 
   Parameters parameters_;
   const std::uint16_t* codes_ = nullptr;
-  // The same costs in the right view's layout (SkewRow), skewed once per scanline: gathering
-  // the diagonals on every iteration took as long as both DPs.
+  // The same costs in the right view's layout (SkewRow), skewed once per scanline (gathering
+  // the diagonals on every iteration took as long as both DPs), from right pixel skewed_from_ on:
+  // a scanline relaxed in one iteration at λ = 0 needs only the last few (SuggestByPixelLanes).
   std::vector<std::uint16_t> right_codes_;
+  int skewed_from_ = 0;
+  void SkewFrom(int first);  // skews right pixels [first, width) if not yet
   View left_, right_;
   float last_discontinuity_cost_ = -1;
   float last_threshold_ = -1;
   // Work arrays.
   ReliabilityDp dp_;
-  std::vector<float> costs_;      // a range's updated disparity space
-  std::vector<int> pending_;      // pixels to solve at λ = 0
-  std::vector<int> new_matches_;  // left pixels
+  std::vector<float> costs_;               // a range's updated disparity space
+  std::vector<int> pending_;               // pixels to solve at λ = 0
+  std::vector<int> new_matches_;           // left pixels
+  std::vector<std::uint16_t> transposed_;  // the codes, TransposeCodes
 };
 
 }  // namespace rayset::stereo
