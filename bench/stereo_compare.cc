@@ -147,13 +147,22 @@ int main(int argc, char** argv) {
     ours.push_back(
         {label, rayset::stereo::EvaluateDisparity(result.left_disparity_px, gt, kMaxD), ms});
   }
+  // The dense mode with its default schedule (λ = 0, one iteration) and with the unambiguous
+  // mode's (λ = 0, 1, 2).
   rayset::stereo::DenseMatchingOptions dense;
   dense.unambiguous.cost = options.cost;
-  rayset::stereo::StereoResult dense_result;
-  const double dense_ms = MedianMs(3, [&] { dense_result = MatchDense(left, right, dense); });
-  const Point dense_point{
-      "dense (lambda 0 1 2, fill " + cv::format("%g", dense.fill_discontinuity_cost) + ")",
-      rayset::stereo::EvaluateDisparity(dense_result.left_disparity_px, gt, kMaxD), dense_ms};
+  rayset::stereo::DenseMatchingOptions dense_thesis = dense;
+  dense_thesis.unambiguous.schedule = rayset::stereo::UnambiguousMatchingOptions().schedule;
+  const auto dense_point = [&](const rayset::stereo::DenseMatchingOptions& o,
+                               const std::string& schedule) {
+    rayset::stereo::StereoResult result;
+    const double ms = MedianMs(3, [&] { result = MatchDense(left, right, o); });
+    return Point{
+        "dense (" + schedule + ", fill " + cv::format("%g", o.fill_discontinuity_cost) + ")",
+        rayset::stereo::EvaluateDisparity(result.left_disparity_px, gt, kMaxD), ms};
+  };
+  const Point dense_points[] = {dense_point(dense, "default: lambda 0, 1 iteration"),
+                                dense_point(dense_thesis, "lambda 0 1 2, up to 8 iterations")};
 
   std::printf(
       "| method | density | error | bad-1 | bad-2 | time (ms) |\n|---|---|---|---|---|---|\n");
@@ -164,16 +173,16 @@ int main(int argc, char** argv) {
   };
   for (const Point& p : sgbm) row(p);
   for (const Point& p : ours) row(p);
-  row(dense_point);
+  for (const Point& p : dense_points) row(p);
 
-  // The peer ratios: SGBM (uniqueness 10), the default unambiguous schedule and the dense mode
+  // The peer ratios: SGBM (uniqueness 10), the default unambiguous mode and both dense variants
   // in turn, 7 times, so that a change in the machine's speed during the run (a shared host)
-  // affects all three alike. Each is run once untimed first: the other's idle workers (OpenCV's
-  // TBB, our OpenMP) spin for a while after a parallel region and would take cores from it.
+  // affects all alike. Each is run once untimed first: the other's idle workers (OpenCV's TBB,
+  // our OpenMP) spin for a while after a parallel region and would take cores from it.
   auto peer = cv::StereoSGBM::create(kMinD, kMaxD - kMinD + 1, 5, 8 * 3 * 25, 32 * 3 * 25, 0, 0, 10,
                                      100, 32, cv::StereoSGBM::MODE_SGBM_3WAY);
   options.schedule.discontinuity_costs = {0, 1, 2};
-  std::vector<double> sgbm_ms, unambiguous_ms, dense_runs_ms;
+  std::vector<double> sgbm_ms, unambiguous_ms, dense_runs_ms, dense_thesis_ms;
   cv::Mat raw;
   const auto second_run = [](auto&& f) {
     f();
@@ -183,6 +192,7 @@ int main(int argc, char** argv) {
     sgbm_ms.push_back(second_run([&] { peer->compute(l, r, raw); }));
     unambiguous_ms.push_back(second_run([&] { MatchUnambiguous(left, right, options); }));
     dense_runs_ms.push_back(second_run([&] { MatchDense(left, right, dense); }));
+    dense_thesis_ms.push_back(second_run([&] { MatchDense(left, right, dense_thesis); }));
   }
   const auto median = [](std::vector<double> v) {
     std::sort(v.begin(), v.end());
@@ -191,9 +201,9 @@ int main(int argc, char** argv) {
   const double peer_ms = median(sgbm_ms);
   std::printf(
       "\nalternated, medians of 7: SGBM (uniqueness 10) %.1f ms, unambiguous %.1f ms (%.2fx), "
-      "dense %.1f ms (%.2fx)\n",
+      "dense %.1f ms (%.2fx), dense with lambda 0 1 2 %.1f ms (%.2fx)\n",
       peer_ms, median(unambiguous_ms), median(unambiguous_ms) / peer_ms, median(dense_runs_ms),
-      median(dense_runs_ms) / peer_ms);
+      median(dense_runs_ms) / peer_ms, median(dense_thesis_ms), median(dense_thesis_ms) / peer_ms);
   DrawPlot(ours, sgbm, plot_path);
   std::printf("plot: %s\n", plot_path.c_str());
   return 0;

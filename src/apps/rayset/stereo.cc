@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <CLI/CLI.hpp>
 
 #include "apps/rayset/cli_util.h"
@@ -24,6 +26,8 @@ struct StereoArgs {
   stereo::DenseMatchingOptions options;
   int threads = 0;
   bool keep_slant_gaps = false;
+  // Whether --lambdas and --max-iterations were given: if not, each mode keeps its own default.
+  bool lambdas_given = false, iterations_given = false;
 };
 
 void RunStereo(StereoArgs& args) {
@@ -39,6 +43,12 @@ void RunStereo(StereoArgs& args) {
              "{} is {}x{} but {} is {}x{}", args.left, left.width(), left.height(), args.right,
              right.width(), right.height());
   args.options.unambiguous.close_slant_gaps = !args.keep_slant_gaps;
+  if (args.mode == "unambiguous") {
+    const stereo::RelaxationSchedule thesis = stereo::UnambiguousMatchingOptions().schedule;
+    stereo::RelaxationSchedule& schedule = args.options.unambiguous.schedule;
+    if (!args.lambdas_given) schedule.discontinuity_costs = thesis.discontinuity_costs;
+    if (!args.iterations_given) schedule.max_iterations_per_stage = thesis.max_iterations_per_stage;
+  }
   args.options.Check(left.width());
   SetNumThreads(args.threads);
 
@@ -87,13 +97,25 @@ void AddStereo(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")
       ->capture_default_str();
   AddMatchingOptions(cmd, u);
+  const stereo::RelaxationSchedule thesis = stereo::UnambiguousMatchingOptions().schedule;
+  cmd->get_option("--lambdas")
+      ->default_str(fmt::format("{} (unambiguous mode: {})",
+                                fmt::join(u.schedule.discontinuity_costs, ","),
+                                fmt::join(thesis.discontinuity_costs, ",")));
+  cmd->get_option("--max-iterations")
+      ->default_str(fmt::format("{} (unambiguous mode: {})", u.schedule.max_iterations_per_stage,
+                                thesis.max_iterations_per_stage));
   cmd->add_flag("--keep-slant-gaps", args->keep_slant_gaps,
                 "Unambiguous mode: leave the one-pixel gaps of slanted surfaces open (each value "
                 "then strongly consistent)");
   cmd->add_option("--fill-lambda", args->options.fill_discontinuity_cost,
                   "Discontinuity cost of the dense mode's filling pass")
       ->capture_default_str();
-  cmd->callback([args] { RunStereo(*args); });
+  cmd->callback([args, cmd] {
+    args->lambdas_given = cmd->count("--lambdas") > 0;
+    args->iterations_given = cmd->count("--max-iterations") > 0;
+    RunStereo(*args);
+  });
 }
 
 }  // namespace rayset::cli

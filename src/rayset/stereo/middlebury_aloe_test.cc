@@ -3,6 +3,7 @@
 // x ≥ 111), which measures the time as well.
 #include <filesystem>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -48,21 +49,28 @@ TEST(MiddleburyAloeTest, UnambiguousAndDenseModesMeetTheTargetsAgainstGroundTrut
     GTEST_SKIP() << "opencv-doc's Aloe is not installed";
   const AloeHalf aloe = LoadAloeHalf();
   ASSERT_EQ(aloe.left.width(), 641);
-  DenseMatchingOptions options;
-  options.unambiguous.cost.min_disparity = kMinDisparity;
-  options.unambiguous.cost.max_disparity = kMaxDisparity;
-
-  const DisparityMetrics unambiguous = EvaluateDisparity(
-      MatchUnambiguous(aloe.left, aloe.right, options.unambiguous).left_disparity_px,
-      aloe.ground_truth, kMaxDisparity);
+  UnambiguousMatchingOptions options;
+  options.cost.min_disparity = kMinDisparity;
+  options.cost.max_disparity = kMaxDisparity;
+  const DisparityMetrics unambiguous =
+      EvaluateDisparity(MatchUnambiguous(aloe.left, aloe.right, options).left_disparity_px,
+                        aloe.ground_truth, kMaxDisparity);
   EXPECT_GE(unambiguous.density(), 0.80);
   EXPECT_LE(unambiguous.error(), 0.015);
 
-  const DisparityMetrics dense =
-      EvaluateDisparity(MatchDense(aloe.left, aloe.right, options).left_disparity_px,
-                        aloe.ground_truth, kMaxDisparity);
-  EXPECT_EQ(dense.density(), 1.0);
-  EXPECT_LE(dense.bad1_rate(), 0.12);
+  // The dense mode's default schedule (10.0 % on record), and the unambiguous mode's (7.4 %).
+  DenseMatchingOptions dense_options;
+  dense_options.unambiguous.cost = options.cost;
+  const std::pair<RelaxationSchedule, double> schedules[] = {
+      {dense_options.unambiguous.schedule, 0.11}, {options.schedule, 0.08}};
+  for (const auto& [schedule, bad1] : schedules) {
+    dense_options.unambiguous.schedule = schedule;
+    const DisparityMetrics dense =
+        EvaluateDisparity(MatchDense(aloe.left, aloe.right, dense_options).left_disparity_px,
+                          aloe.ground_truth, kMaxDisparity);
+    EXPECT_EQ(dense.density(), 1.0);
+    EXPECT_LE(dense.bad1_rate(), bad1);
+  }
 }
 
 }  // namespace

@@ -119,6 +119,13 @@ StereoResult MatchUnambiguous(const ImageU8& left, const ImageU8& right,
   return result;
 }
 
+UnambiguousMatchingOptions DenseMatchingOptions::FastSchedule() {
+  UnambiguousMatchingOptions options;
+  options.schedule.discontinuity_costs = {0};
+  options.schedule.max_iterations_per_stage = 1;
+  return options;
+}
+
 void DenseMatchingOptions::Check(int image_width) const {
   unambiguous.Check(image_width);
   CheckInput(fill_discontinuity_cost >= 0, "fill discontinuity cost {} must be >= 0",

@@ -44,17 +44,26 @@ struct StereoResult {
 StereoResult MatchUnambiguous(const ImageU8& left, const ImageU8& right,
                               const UnambiguousMatchingOptions& options);
 
-// Dense two-view matching: the unambiguous matches, then the rest of the left view filled by the
+// Dense two-view matching: unambiguous matches, then the rest of the left view filled by the
 // reliability DP with the unambiguous matches as ground control points (§5.2.3), whose
 // minimum-cost path reaches every pixel; the disparity space then holds the occlusion costs of
 // the confirmed matches, so occluded pixels take the background disparity.
 struct DenseMatchingOptions {
-  UnambiguousMatchingOptions unambiguous;
+  // The relaxation whose matches the fill starts from: by default the unambiguous options with
+  // one iteration of one stage at λ = 0 (FastSchedule), which the fill makes nearly as good as
+  // the thesis schedule in a fraction of the time. Aloe at half size (docs/stereo.md): bad-1
+  // 10.0 % in about SGBM's time, against 7.6 % for λ = 0, 2 one iteration each and 7.4 % for
+  // the unambiguous mode's schedule (λ = 0, 1, 2, up to 8 iterations each), 1.3 and 2.6 times as
+  // long.
+  UnambiguousMatchingOptions unambiguous = FastSchedule();
   // λ of the filling pass, in cost units: far larger than the last stage's, so that the fill
   // follows the confirmed matches rather than the costs of the ambiguous pixels (Aloe at half
   // size: λ = 8, 16, 32, 64, 128 gave bad-1 13.6 %, 11.1 %, 8.9 %, 7.6 %, 7.3 %).
   float fill_discontinuity_cost = 64;
   void Check(int image_width) const;
+
+  // UnambiguousMatchingOptions with one iteration of one stage at λ = 0.
+  static UnambiguousMatchingOptions FastSchedule();
 };
 
 // A full solution of the left view (the right view keeps its unambiguous matches only).
