@@ -84,13 +84,19 @@ std::pair<rayset::ImageU8, rayset::ImageU8> RandomAloeSizedPair() {
   return {std::move(left), std::move(right)};
 }
 
+// The default matching cost options over the range of Aloe at half size.
+rayset::stereo::MatchingCostOptions AloeHalfSizeRange() {
+  rayset::stereo::MatchingCostOptions options;
+  options.min_disparity = 16;
+  options.max_disparity = 111;
+  return options;
+}
+
 // The default matching cost of an Aloe-sized pair of random RGB images, d = 16 … 111 (the
 // range of Aloe at half size), on 2 threads.
 void BM_MatchingCost(benchmark::State& state) {
   const auto [left, right] = RandomAloeSizedPair();
-  rayset::stereo::MatchingCostOptions options;
-  options.min_disparity = 16;
-  options.max_disparity = 111;
+  const rayset::stereo::MatchingCostOptions options = AloeHalfSizeRange();
   rayset::SetNumThreads(2);
   for (auto _ : state) {
     const rayset::stereo::CostVolume volume = ComputeMatchingCost(left, right, options);
@@ -101,9 +107,7 @@ void BM_MatchingCost(benchmark::State& state) {
 // The same pair's costs as the two-view matchers receive them: 16-bit codes, a row at a time.
 void BM_QuantizedMatchingCost(benchmark::State& state) {
   const auto [left, right] = RandomAloeSizedPair();
-  rayset::stereo::MatchingCostOptions options;
-  options.min_disparity = 16;
-  options.max_disparity = 111;
+  const rayset::stereo::MatchingCostOptions options = AloeHalfSizeRange();
   rayset::SetNumThreads(2);
   for (auto _ : state) {
     ForEachQuantizedCostRow(left, right, options, [](int, const std::uint16_t* codes) {
