@@ -52,9 +52,9 @@ struct DenseMatchingOptions {
   // The relaxation whose matches the fill starts from: by default the unambiguous options with
   // one iteration of one stage at λ = 0 (FastSchedule), which the fill makes nearly as good as
   // the thesis schedule in a fraction of the time. Aloe at half size (docs/stereo.md): bad-1
-  // 10.0 % in about SGBM's time, against 7.6 % for λ = 0, 2 one iteration each and 7.4 % for
-  // the unambiguous mode's schedule (λ = 0, 1, 2, up to 8 iterations each), 1.3 and 2.6 times as
-  // long.
+  // 10.0 % in 0.72 of SGBM's time, against 7.6 % for λ = 0, 2 with one iteration each (1.5
+  // times as long as the default) and 7.4 % for the unambiguous mode's schedule (λ = 0, 1, 2, up
+  // to 8 iterations each; 3.4 times as long).
   UnambiguousMatchingOptions unambiguous = FastSchedule();
   // λ of the filling pass, in cost units: far larger than the last stage's, so that the fill
   // follows the confirmed matches rather than the costs of the ambiguous pixels (Aloe at half
