@@ -147,8 +147,8 @@ int main(int argc, char** argv) {
     ours.push_back(
         {label, rayset::stereo::EvaluateDisparity(result.left_disparity_px, gt, kMaxD), ms});
   }
-  // The dense mode with its default schedule (λ = 0, one iteration) and with the unambiguous
-  // mode's (λ = 0, 1, 2).
+  // The dense mode with its default schedule (λ = 0, one iteration, threshold 1) and with the
+  // unambiguous mode's (λ = 0, 1, 2, threshold 2).
   rayset::stereo::DenseMatchingOptions dense;
   dense.unambiguous.cost = options.cost;
   rayset::stereo::DenseMatchingOptions dense_thesis = dense;
@@ -161,7 +161,7 @@ int main(int argc, char** argv) {
         "dense (" + schedule + ", fill " + cv::format("%g", o.fill_discontinuity_cost) + ")",
         rayset::stereo::EvaluateDisparity(result.left_disparity_px, gt, kMaxD), ms};
   };
-  const Point dense_points[] = {dense_point(dense, "default: lambda 0, 1 iteration"),
+  const Point dense_points[] = {dense_point(dense, "default: lambda 0, 1 iteration, threshold 1"),
                                 dense_point(dense_thesis, "lambda 0 1 2, up to 8 iterations")};
 
   std::printf(

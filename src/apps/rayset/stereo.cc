@@ -26,8 +26,9 @@ struct StereoArgs {
   stereo::DenseMatchingOptions options;
   int threads = 0;
   bool keep_slant_gaps = false;
-  // Whether --lambdas and --max-iterations were given: if not, each mode keeps its own default.
-  bool lambdas_given = false, iterations_given = false;
+  // Whether --lambdas, --max-iterations and --threshold were given: if not, each mode keeps its
+  // own default.
+  bool lambdas_given = false, iterations_given = false, threshold_given = false;
 };
 
 void RunStereo(StereoArgs& args) {
@@ -48,6 +49,7 @@ void RunStereo(StereoArgs& args) {
     stereo::RelaxationSchedule& schedule = args.options.unambiguous.schedule;
     if (!args.lambdas_given) schedule.discontinuity_costs = thesis.discontinuity_costs;
     if (!args.iterations_given) schedule.max_iterations_per_stage = thesis.max_iterations_per_stage;
+    if (!args.threshold_given) schedule.reliability_threshold = thesis.reliability_threshold;
   }
   args.options.Check(left.width());
   SetNumThreads(args.threads);
@@ -105,6 +107,9 @@ void AddStereo(CLI::App& app) {
   cmd->get_option("--max-iterations")
       ->default_str(fmt::format("{} (unambiguous mode: {})", u.schedule.max_iterations_per_stage,
                                 thesis.max_iterations_per_stage));
+  cmd->get_option("--threshold")
+      ->default_str(fmt::format("{} (unambiguous mode: {})", u.schedule.reliability_threshold,
+                                thesis.reliability_threshold));
   cmd->add_flag("--keep-slant-gaps", args->keep_slant_gaps,
                 "Unambiguous mode: leave the one-pixel gaps of slanted surfaces open (each value "
                 "then strongly consistent)");
@@ -114,6 +119,7 @@ void AddStereo(CLI::App& app) {
   cmd->callback([args, cmd] {
     args->lambdas_given = cmd->count("--lambdas") > 0;
     args->iterations_given = cmd->count("--max-iterations") > 0;
+    args->threshold_given = cmd->count("--threshold") > 0;
     RunStereo(*args);
   });
 }

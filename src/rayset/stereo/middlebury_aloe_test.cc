@@ -58,11 +58,11 @@ TEST(MiddleburyAloeTest, UnambiguousAndDenseModesMeetTheTargetsAgainstGroundTrut
   EXPECT_GE(unambiguous.density(), 0.80);
   EXPECT_LE(unambiguous.error(), 0.015);
 
-  // The dense mode's default schedule (10.0 % on record), and the unambiguous mode's (7.4 %).
+  // The dense mode's default schedule (7.53 % on record), and the unambiguous mode's (7.44 %).
   DenseMatchingOptions dense_options;
   dense_options.unambiguous.cost = options.cost;
   const std::pair<RelaxationSchedule, double> schedules[] = {
-      {dense_options.unambiguous.schedule, 0.11}, {options.schedule, 0.08}};
+      {dense_options.unambiguous.schedule, 0.08}, {options.schedule, 0.08}};
   for (const auto& [schedule, bad1] : schedules) {
     dense_options.unambiguous.schedule = schedule;
     const DisparityMetrics dense =

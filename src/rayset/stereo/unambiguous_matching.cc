@@ -123,6 +123,7 @@ UnambiguousMatchingOptions DenseMatchingOptions::FastSchedule() {
   UnambiguousMatchingOptions options;
   options.schedule.discontinuity_costs = {0};
   options.schedule.max_iterations_per_stage = 1;
+  options.schedule.reliability_threshold = 1;
   return options;
 }
 

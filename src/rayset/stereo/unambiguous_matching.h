@@ -50,11 +50,12 @@ StereoResult MatchUnambiguous(const ImageU8& left, const ImageU8& right,
 // the confirmed matches, so occluded pixels take the background disparity.
 struct DenseMatchingOptions {
   // The relaxation whose matches the fill starts from: by default the unambiguous options with
-  // one iteration of one stage at λ = 0 (FastSchedule), which the fill makes nearly as good as
-  // the thesis schedule in a fraction of the time. Aloe at half size (docs/stereo.md): bad-1
-  // 10.0 % in 0.72 of SGBM's time, against 7.6 % for λ = 0, 2 with one iteration each (1.5
-  // times as long as the default) and 7.4 % for the unambiguous mode's schedule (λ = 0, 1, 2, up
-  // to 8 iterations each; 3.4 times as long).
+  // one iteration of one stage at λ = 0 and threshold 1 (FastSchedule). The fill needs many
+  // matches more than the last few reliable ones: on Aloe at half size (docs/stereo.md) bad-1
+  // 7.5 %, against 10.0 % at threshold 2 and 7.4 % for the unambiguous mode's schedule (λ = 0,
+  // 1, 2, up to 8 iterations each, threshold 2) in 3.4 times as long; at full size 12.5 %
+  // against 16.3 % and 12.3 %; on the scene module's camera field 2.4–2.7 % against 2.5–2.8 %
+  // and 2.4–2.7 %.
   UnambiguousMatchingOptions unambiguous = FastSchedule();
   // λ of the filling pass, in cost units: far larger than the last stage's, so that the fill
   // follows the confirmed matches rather than the costs of the ambiguous pixels (Aloe at half
@@ -62,7 +63,7 @@ struct DenseMatchingOptions {
   float fill_discontinuity_cost = 64;
   void Check(int image_width) const;
 
-  // UnambiguousMatchingOptions with one iteration of one stage at λ = 0.
+  // UnambiguousMatchingOptions with one iteration of one stage at λ = 0, threshold 1.
   static UnambiguousMatchingOptions FastSchedule();
 };
 
