@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdint>
 #include <experimental/simd>
 #include <limits>
 
@@ -26,40 +25,23 @@ struct BestTwoMatches {
   }
 };
 
-// Vectors of a pixel's 16-bit codes where they are its costs, twice the lanes of CostLanes.
-using CodeLanes = std::experimental::native_simd<std::uint16_t>;
-
-// The identity, for costs that are floats already.
-struct FloatCosts {
-  float operator()(float cost) const { return cost; }
-};
-
 // BestTwoMatches of `Pixels` pixels in one pass over the vectors load(n, d) = costs d .. d +
-// lanes − 1 of pixel n (from num_d on +inf, or for codes the largest code), for 2 · tolerance +
-// 1 ≤ lanes: the window hidden around m then holds at most one disparity of each lane, and a
-// lane's smallest outside it is the lane's smallest or, where that is hidden, its second
-// smallest. Each lane keeps both (first occurrences first). Each pixel's search is a chain of
-// dependent compares and blends; several pixels at once keep the core busy while each chain
-// waits. Lanes: CostLanes, or CodeLanes of codes that decode(code) turns into costs (in the same
-// order; a code is never forbidden, and the largest code is found where it is the best too).
-template <int Pixels, typename Lanes = CostLanes, typename Load, typename Decode = FloatCosts>
+// kCostLanes − 1 of pixel n (+inf from num_d on), for 2 · tolerance + 1 ≤ kCostLanes: the window
+// hidden around m then holds at most one disparity of each lane, and a lane's smallest outside it
+// is the lane's smallest or, where that is hidden, its second smallest. Each lane keeps both
+// (first occurrences first). Each pixel's search is a chain of dependent compares and blends;
+// several pixels at once keep the core busy while each chain waits.
+template <int Pixels, typename Load>
 std::array<BestTwoMatches, Pixels> FindBestTwoMatchesInOnePass(const Load& load, int num_d,
-                                                               int tolerance,
-                                                               const Decode& decode = {}) {
+                                                               int tolerance) {
   namespace stdx = std::experimental;
-  using T = typename Lanes::value_type;
-  constexpr float kInf = std::numeric_limits<float>::infinity();
-  // Neither is ever taken for a cell: ties keep the first, and the indices of cells are smaller.
-  constexpr T kHighest = std::numeric_limits<T>::has_infinity ? std::numeric_limits<T>::infinity()
-                                                              : std::numeric_limits<T>::max();
-  constexpr T kNoIndex = std::numeric_limits<T>::max();  // past any index: D ≤ 32767
-  constexpr int kLanes = int(Lanes::size());
-  std::array<Lanes, Pixels> m1, m2, i1, i2;
-  for (int n = 0; n < Pixels; ++n) m1[n] = m2[n] = kHighest, i1[n] = i2[n] = kNoIndex;
-  Lanes index([](int i) { return T(i); });  // exact
-  for (int d = 0; d < num_d; d += kLanes, index += T(kLanes))
+  constexpr float kInf = std::numeric_limits<float>::infinity(), kNoIndex = 1e9f;
+  std::array<CostLanes, Pixels> m1, m2, i1, i2;
+  for (int n = 0; n < Pixels; ++n) m1[n] = m2[n] = kInf, i1[n] = i2[n] = kNoIndex;
+  CostLanes index([](int i) { return float(i); });  // exact: D ≤ 32767
+  for (int d = 0; d < num_d; d += kCostLanes, index += float(kCostLanes))
     for (int n = 0; n < Pixels; ++n) {
-      const Lanes value = load(n, d);
+      const CostLanes value = load(n, d);
       const auto first = value < m1[n];
       const auto second = !first && value < m2[n];
       stdx::where(second, m2[n]) = value;
@@ -72,19 +54,18 @@ std::array<BestTwoMatches, Pixels> FindBestTwoMatchesInOnePass(const Load& load,
   std::array<BestTwoMatches, Pixels> results;
   for (int n = 0; n < Pixels; ++n) {
     BestTwoMatches& result = results[n];
-    const T lowest = stdx::hmin(m1[n]);
-    result = {decode(lowest), kInf, -1};
+    result = {stdx::hmin(m1[n]), kInf, -1};
     if (!(result.lowest < kInf)) continue;
-    Lanes at(kNoIndex);
-    stdx::where(m1[n] == lowest, at) = i1[n];
+    CostLanes at(kNoIndex);
+    stdx::where(m1[n] == result.lowest, at) = i1[n];
     result.best = int(stdx::hmin(at));
     const int hidden_begin = std::max(result.best - tolerance, 0);
     const int hidden_end = std::min(result.best + tolerance + 1, num_d);
     if (hidden_end - hidden_begin == num_d) continue;
-    const auto hidden = i1[n] >= T(hidden_begin) && i1[n] < T(hidden_end);
-    Lanes outside = m1[n];
+    const auto hidden = i1[n] >= float(hidden_begin) && i1[n] < float(hidden_end);
+    CostLanes outside = m1[n];
     stdx::where(hidden, outside) = m2[n];
-    result.runner_up = decode(stdx::hmin(outside));
+    result.runner_up = stdx::hmin(outside);
   }
   return results;
 }

@@ -128,29 +128,6 @@ std::array<BestTwoMatches, Pixels> UpdatedBestTwoMatches(const std::uint16_t* co
       },
       num_d, tolerance);
 }
-
-// BestTwoMatches of `Pixels` pixels whose costs are their codes (the other view has no match
-// yet, and no partner lies past the right border), searched in the codes' 16-bit lanes: twice as
-// many per vector as the floats they decode to, in the same order.
-template <int Pixels>
-std::array<BestTwoMatches, Pixels> CodeBestTwoMatches(const std::uint16_t* codes, const int* pixels,
-                                                      int num_d, float cost_per_code,
-                                                      int tolerance) {
-  constexpr int kCodeLanes = int(CodeLanes::size());
-  std::array<const std::uint16_t*, Pixels> c;
-  for (int n = 0; n < Pixels; ++n) c[n] = codes + std::size_t(pixels[n]) * num_d;
-  return FindBestTwoMatchesInOnePass<Pixels, CodeLanes>(
-      [&](int n, int j) __attribute__((always_inline)) {
-        if (j + kCodeLanes > num_d) {
-          CodeLanes tail(std::numeric_limits<std::uint16_t>::max());
-          for (int i = 0; j + i < num_d; ++i) tail[i] = c[n][j + i];
-          return tail;
-        }
-        return CodeLanes(c[n] + j, stdx::element_aligned);
-      },
-      num_d, tolerance,
-      [cost_per_code](std::uint16_t code) { return float(code) * cost_per_code; });
-}
 #pragma GCC diagnostic pop
 
 // Step 1 on one view's scanline: re-solves each range between neighbouring ground control points
@@ -234,9 +211,9 @@ void ScanlineRelaxation::Reset(const Parameters& parameters, const std::uint16_t
 void ScanlineRelaxation::SkewFrom(int first) {
   if (first >= skewed_from_) return;
   const Parameters& p = parameters_;
+  // Beyond the row: see PartnerMatches.
   SkewRow(codes_, p.width, p.min_disparity, p.num_disparities, std::uint16_t(0),
-          right_codes_.data(),
-          first);  // beyond the row: see PartnerMatches
+          right_codes_.data(), first);
   skewed_from_ = first;
 }
 
@@ -285,36 +262,18 @@ void ScanlineRelaxation::Suggest(const std::uint16_t* codes, View& view, const V
   // Partners past the right border: left pixel q + d_min + j ≥ W of right pixel q.
   const bool unmatched = other.matched == 0;
   const int outside = reversed ? std::numeric_limits<int>::max() / 2 : p.width - p.min_disparity;
-  // Pixels whose costs are their codes, searched apart in 16-bit lanes: while the other view has
-  // no match, all but the right view's last D − 1 + d_min pixels.
-  std::size_t codes_only = 0;
-  if (unmatched) {
-    const auto costs_are_codes = [&](int x) {
-      return outside - partners.step * x >= p.num_disparities;
-    };
-    codes_only =
-        std::size_t(std::stable_partition(pending_.begin(), pending_.end(), costs_are_codes) -
-                    pending_.begin());
-  }
-  const auto keep = [&](const int x, const BestTwoMatches& found) {
-    view.path[x] = DisparityIndex(std::max(found.best, 0));
-    view.path_reliability[x] = found.margin();
-    view.runner_up[x] = found.runner_up;
-  };
   const auto suggest = [&]<int Pixels>(const int* pixels) {
     const std::array<BestTwoMatches, Pixels> found =
         UpdatedBestTwoMatches<Pixels>(codes, update, pixels, p.num_disparities, partners, unmatched,
                                       outside, p.reliability_tolerance);
-    for (int n = 0; n < Pixels; ++n) keep(pixels[n], found[n]);
-  };
-  const auto suggest_codes = [&]<int Pixels>(const int* pixels) {
-    const std::array<BestTwoMatches, Pixels> found = CodeBestTwoMatches<Pixels>(
-        codes, pixels, p.num_disparities, p.cost_per_code, p.reliability_tolerance);
-    for (int n = 0; n < Pixels; ++n) keep(pixels[n], found[n]);
+    for (int n = 0; n < Pixels; ++n) {
+      const int x = pixels[n];
+      view.path[x] = DisparityIndex(std::max(found[n].best, 0));
+      view.path_reliability[x] = found[n].margin();
+      view.runner_up[x] = found[n].runner_up;
+    }
   };
   std::size_t i = 0;
-  for (; i + 8 <= codes_only; i += 8) suggest_codes.operator()<8>(pending_.data() + i);
-  for (; i < codes_only; ++i) suggest_codes.operator()<1>(pending_.data() + i);
   for (; i + 8 <= pending_.size(); i += 8) suggest.operator()<8>(pending_.data() + i);
   for (; i < pending_.size(); ++i) suggest.operator()<1>(pending_.data() + i);
 }
