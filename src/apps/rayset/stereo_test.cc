@@ -80,6 +80,28 @@ TEST_F(StereoCliTest, UnambiguousModeLeavesInfinityAndWritesReliability) {
   EXPECT_LE(wrong, given / 100);
 }
 
+// The dense mode's schedule defaults to one iteration at λ = 0, the unambiguous mode's to the
+// thesis's three stages; either takes the schedule it is given.
+TEST_F(StereoCliTest, EachModeHasItsOwnScheduleUnlessOneIsGiven) {
+  const std::string out = JoinPath(dir_, "disp.pfm");
+  const auto run = [&](const std::string& flags) {
+    const auto result =
+        testing::RunRayset("stereo " + Pair() + " -o " + out + " --max-disp 15 " + flags);
+    EXPECT_EQ(result.exit_code, 0) << result.output;
+    return result.output;
+  };
+  const std::string dense = run("");
+  EXPECT_NE(dense.find("stage lambda=0: 1 iterations"), std::string::npos) << dense;
+  EXPECT_EQ(dense.find("stage lambda=1"), std::string::npos) << dense;
+  const std::string unambiguous = run("--mode unambiguous");
+  EXPECT_NE(unambiguous.find("stage lambda=2"), std::string::npos) << unambiguous;
+  const std::string given = run("--lambdas 0,1,2 --max-iterations 2");
+  EXPECT_NE(given.find("stage lambda=2"), std::string::npos) << given;
+  EXPECT_EQ(given.find(" 3 iterations"), std::string::npos) << given;
+  const std::string given_unambiguous = run("--mode unambiguous --lambdas 0");
+  EXPECT_EQ(given_unambiguous.find("stage lambda=1"), std::string::npos) << given_unambiguous;
+}
+
 TEST_F(StereoCliTest, BadInputIsOneLineAndExitCodeTwo) {
   const std::string out = JoinPath(dir_, "disp.pfm");
   const std::string small = JoinPath(dir_, "small.png"), empty = JoinPath(dir_, "empty.png");
