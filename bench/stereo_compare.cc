@@ -143,7 +143,7 @@ int main(int argc, char** argv) {
     rayset::stereo::StereoResult result;
     const double ms = MedianMs(3, [&] { result = MatchUnambiguous(left, right, options); });
     std::string label = "unambiguous lambda";
-    for (const float lambda : schedule) label += " " + cv::format("%g", lambda);
+    for (const float lambda : schedule) label += cv::format(" %g", lambda);
     ours.push_back(
         {label, rayset::stereo::EvaluateDisparity(result.left_disparity_px, gt, kMaxD), ms});
   }

@@ -56,7 +56,7 @@ TEST(CensusTransformTest, ChunksOfRowsAreTheImagesRows) {
     for (int x = 0; x < 11; ++x)
       for (int c = 0; c < 3; ++c) image.at(x, y, c) = std::uint8_t((x * 53 + y * 29 + c * 7) % 251);
   const std::vector<std::uint64_t> all = CensusTransform(image, 4, 3);
-  for (const auto [begin, end] : {std::pair(0, 2), std::pair(2, 7), std::pair(7, 9)}) {
+  for (const auto& [begin, end] : {std::pair(0, 2), std::pair(2, 7), std::pair(7, 9)}) {
     std::vector<std::uint64_t> chunk(std::size_t(11) * (end - begin));
     CensusTransformRows(image, 4, 3, begin, end, chunk.data());
     EXPECT_TRUE(std::equal(chunk.begin(), chunk.end(), all.begin() + 11 * begin))

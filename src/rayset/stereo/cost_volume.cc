@@ -50,7 +50,7 @@ void BasicCostVolume<Cost>::SkewedRow(int y, Cost outside_cost, Cost* out) const
 
 template <typename Cost>
 void SkewRow(const Cost* in, int width, int min_disparity, int num_disparities, Cost outside_cost,
-             Cost* out, int first) {
+             Cost* out, int first, int end) {
   using Vector = stdx::native_simd<Cost>;
   constexpr int kLanes = int(Vector::size());
   const int num_d = num_disparities;
@@ -64,10 +64,12 @@ void SkewRow(const Cost* in, int width, int min_disparity, int num_disparities, 
   for (int step = 1; step < kLanes; step *= 2, ++stages)
     bit_set[stages] = Vector([step](int lane) { return Cost(lane & step); }) > Cost(0);
   const int tiled_q = width / kLanes * kLanes, tiled_k = num_d / kLanes * kLanes;
+  // Whole tiles from the one that holds `first` to the one that holds end − 1.
   const int first_tile = first / kLanes * kLanes;
+  const int end_tile = end < 0 ? width : std::min(width, (end + kLanes - 1) / kLanes * kLanes);
   std::array<Vector, 2 * kLanes - 1> v;
   for (int k0 = 0; k0 < tiled_k; k0 += kLanes)
-    for (int q0 = first_tile; q0 < tiled_q; q0 += kLanes) {
+    for (int q0 = first_tile; q0 < std::min(tiled_q, end_tile); q0 += kLanes) {
       for (int r = 0; r < 2 * kLanes - 1; ++r) {
         const int x = q0 + min_disparity + k0 + r;
         v[r] = x < width ? Vector(in + std::size_t(x) * num_d + k0, stdx::element_aligned)
@@ -79,7 +81,7 @@ void SkewRow(const Cost* in, int width, int min_disparity, int num_disparities, 
         v[i].copy_to(out + std::size_t(q0 + i) * num_d + k0, stdx::element_aligned);
     }
   // The cells outside the tiles, one by one.
-  for (int q = first_tile; q < width; ++q)
+  for (int q = first_tile; q < end_tile; ++q)
     for (int k = q < tiled_q ? tiled_k : 0; k < num_d; ++k) {
       const int x = q + min_disparity + k;
       out[std::size_t(q) * num_d + k] = x < width ? in[std::size_t(x) * num_d + k] : outside_cost;
@@ -87,7 +89,7 @@ void SkewRow(const Cost* in, int width, int min_disparity, int num_disparities, 
 }
 
 template class BasicCostVolume<float>;
-template void SkewRow(const float*, int, int, int, float, float*, int);
-template void SkewRow(const std::uint16_t*, int, int, int, std::uint16_t, std::uint16_t*, int);
+template void SkewRow(const float*, int, int, int, float, float*, int, int);
+template void SkewRow(const std::uint16_t*, int, int, int, std::uint16_t, std::uint16_t*, int, int);
 
 }  // namespace rayset::stereo

@@ -59,9 +59,10 @@ extern template class BasicCostVolume<float>;
 // A row of a disparity space (`width` pixels × `num_disparities` costs, as BasicCostVolume::row)
 // as the right view reads it, in the same layout: right pixel q's costs contiguous at [q · D],
 // cell (q + min_disparity + k, k) at [q · D + k], `outside_cost` where that cell lies beyond the
-// row. For floats and 16-bit codes. Right pixels from `first` on (and a few before it).
+// row. For floats and 16-bit codes. Right pixels [first, end) only (and up to a vector's
+// worth either side); end −1: to the end of the row.
 template <typename Cost>
 void SkewRow(const Cost* row, int width, int min_disparity, int num_disparities, Cost outside_cost,
-             Cost* out, int first = 0);
+             Cost* out, int first = 0, int end = -1);
 
 }  // namespace rayset::stereo

@@ -16,7 +16,7 @@ TEST(DisparityIndexImageTest, PixelsAreTheMinimumPlusTheIndexAndInfinityWhereNon
   EXPECT_EQ(px.at(0, 0), 16.0f);
   EXPECT_EQ(px.at(2, 0), 21.0f);
   EXPECT_EQ(px.at(1, 1), 111.0f);
-  for (const auto [x, y] : {std::pair{1, 0}, std::pair{0, 1}, std::pair{2, 1}})
+  for (const auto& [x, y] : {std::pair{1, 0}, std::pair{0, 1}, std::pair{2, 1}})
     EXPECT_TRUE(std::isinf(px.at(x, y)) && px.at(x, y) > 0) << x << ", " << y;
 }
 

@@ -232,10 +232,8 @@ class WindowSums {
   // Pixel x's costs into cell[0, D).
   void PixelCosts(int x, Cell* cell);
   Cell* RingCell(int x) { return cells_.data() + std::size_t(x & (ring_ - 1)) * cell_stride_; }
-  // The parts of `code` to parts[p · padded_ + i] (kParts).
-  void SplitCode(std::uint64_t code, int i, std::uint16_t* parts) const {
-    for (int p = 0; p < kParts; ++p) parts[p * padded_ + i] = std::uint16_t(code >> (16 * p));
-  }
+  // Part p of `code`, bits [16 p, 16 p + 16).
+  static std::uint16_t Part(std::uint64_t code, int p) { return std::uint16_t(code >> (16 * p)); }
 
   const ImageU8& left_;
   const ImageU8& right_;
@@ -250,11 +248,13 @@ class WindowSums {
   const std::size_t padded_;
   const std::size_t cell_stride_;  // D rounded up to whole vectors
 
-  // Census codes in 16-bit parts, part p holding bits [16 p, 16 p + 16) of every column's code
-  // in a row of padded_: 16-bit lanes count the differing bits of twice as many matches per
-  // instruction as 64-bit codes, and need no conversion to the 16-bit costs.
+  // The census bits inside the image, per column. The right scanline's, and its codes, in 16-bit
+  // parts (Part), part p of every column in a row of padded_: 16-bit lanes count the differing
+  // bits of twice as many matches per instruction as 64-bit codes, and need no conversion to the
+  // 16-bit costs.
   static constexpr int kParts = 4;
-  std::vector<std::uint16_t> inside_, right_inside_;  // census bits inside the image
+  std::vector<std::uint64_t> inside_;
+  std::vector<std::uint16_t> right_inside_;
   // Per channel: value, lo and hi of the left scanline, then of the reversed right one.
   std::vector<std::int16_t> left_ranges_, right_ranges_;
   std::vector<std::int16_t> samples_;  // FillRange's scratch
@@ -262,8 +262,9 @@ class WindowSums {
   // bits that differ.
   std::vector<std::int16_t> colour_;
   std::vector<std::uint16_t> differing_;
-  std::vector<std::uint16_t> left_codes_, right_codes_;  // of the row being summed; reversed
-  const int ring_;                                       // cells in the ring of pixel costs
+  const std::uint64_t* left_codes_ = nullptr;  // of the row being summed
+  std::vector<std::uint16_t> right_codes_;     // reversed, in parts
+  const int ring_;                             // cells in the ring of pixel costs
   std::vector<Cell> cells_;
   std::vector<const Cell*> window_;
 };
@@ -300,16 +301,14 @@ WindowSums<Cell>::WindowSums(const ImageU8& left, const ImageU8& right, CensusRo
       cells_(ring_ * cell_stride_),
       window_(2 * radius_ + 1) {
   if (left_census.codes == nullptr) return;
-  inside_.resize(kParts * padded_);
+  inside_.resize(width_);
   right_inside_.resize(kParts * padded_);
-  for (int x = 0; x < width_; ++x) {
-    const std::uint64_t inside =
-        CensusInsideBits(x, width_, options.census_radius_x, options.census_radius_y);
-    SplitCode(inside, x, inside_.data());
-    SplitCode(inside, width_ - 1 - x, right_inside_.data());
-  }
-  left_codes_.resize(kParts * padded_);
   right_codes_.resize(kParts * padded_);
+  for (int x = 0; x < width_; ++x) {
+    inside_[x] = CensusInsideBits(x, width_, options.census_radius_x, options.census_radius_y);
+    for (int p = 0; p < kParts; ++p)
+      right_inside_[p * padded_ + width_ - 1 - x] = Part(inside_[x], p);
+  }
 }
 
 template <typename Cell>
@@ -324,11 +323,11 @@ void WindowSums<Cell>::SumRow(int y, Cell* out) {
               r + 2 * padded_);
   }
   if (left_census_.codes != nullptr) {
-    const std::uint64_t *left_codes = left_census_.row(y), *right_codes = right_census_.row(y);
-    for (int x = 0; x < width_; ++x) {
-      SplitCode(left_codes[x], x, left_codes_.data());
-      SplitCode(right_codes[x], width_ - 1 - x, right_codes_.data());
-    }
+    left_codes_ = left_census_.row(y);
+    const std::uint64_t* right_codes = right_census_.row(y);
+    for (int x = 0; x < width_; ++x)
+      for (int p = 0; p < kParts; ++p)
+        right_codes_[p * padded_ + width_ - 1 - x] = Part(right_codes[x], p);
   }
 
   const int last = width_ - 1;
@@ -375,8 +374,8 @@ void WindowSums<Cell>::PixelCosts(int x, Cell* cell) {
   Uint16V code[kParts], inside[kParts];
   if (census)
     for (int p = 0; p < kParts; ++p) {
-      code[p] = left_codes_[p * padded_ + x];
-      inside[p] = inside_[p * padded_ + x];
+      code[p] = Part(left_codes_[x], p);
+      inside[p] = Part(inside_[x], p);
     }
   // A vector of k at a time, the last one past k_end: the cells there are overwritten below.
   for (int k = 0; k < k_end; k += kInt16Lanes) {

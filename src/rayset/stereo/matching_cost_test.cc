@@ -187,17 +187,21 @@ TEST(MatchingCostTest, QuantizedCostsAreTheFloatsToTheNearestCode) {
     const float per_code = QuantizedCostPerCode(options, c.channels);
     // Defaults: 0.05 per unit over a 5 × 5 box, 8 codes per unit of the sum (25 · 308 · 8 ≤ 65535;
     // grey: 3 units per doubled level, truncated at 20, the same largest cost).
-    if (c.truncation == 10 && c.exact && c.window_radius == 2)
+    if (c.truncation == 10 && c.exact && c.window_radius == 2) {
       EXPECT_FLOAT_EQ(per_code, 0.05f / (25 * 8));
-    if (!c.exact) EXPECT_FLOAT_EQ(per_code, options.max_pixel_cost() / 65535);
+    }
+    if (!c.exact) {
+      EXPECT_FLOAT_EQ(per_code, options.max_pixel_cost() / 65535);
+    }
     std::vector<int> rows(c.height, 0);
     ForEachQuantizedCostRow(left, right, options, [&](int y, const std::uint16_t* codes) {
       ++rows[y];
       for (std::size_t i = 0; i < floats.row_size(); ++i) {
         const float error = std::abs(float(codes[i]) * per_code - floats.row(y)[i]);
         ASSERT_LE(error, c.exact ? 1e-5f : 0.51f * per_code) << "y " << y << " i " << i;
-        if (c.exact && c.truncation == 10 && c.window_radius == 2)
+        if (c.exact && c.truncation == 10 && c.window_radius == 2) {
           ASSERT_EQ(codes[i] % 8, 0) << "y " << y << " i " << i;
+        }
       }
       // Pixel 0: right pixel 0 − 20 lies outside.
       EXPECT_NEAR(float(codes[19]) * per_code, options.max_pixel_cost(), 1e-5f);

@@ -19,7 +19,7 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 TEST(PixelLanesSearchTest, TransposeCodesPutsCellKOfPixelXInRowK) {
   std::mt19937 rng(3);
   // Widths and ranges below, at and beyond whole 32 × 32 tiles.
-  for (const auto [width, num_d] : {std::pair{70, 40}, std::pair{64, 32}, std::pair{31, 7}}) {
+  for (const auto& [width, num_d] : {std::pair{70, 40}, std::pair{64, 32}, std::pair{31, 7}}) {
     std::vector<std::uint16_t> codes(std::size_t(width) * num_d);
     for (std::uint16_t& c : codes) c = std::uint16_t(rng());
     const std::size_t pitch = width + 5;

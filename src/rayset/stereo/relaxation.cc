@@ -213,7 +213,7 @@ void ScanlineRelaxation::SkewFrom(int first) {
   const Parameters& p = parameters_;
   // Beyond the row: see PartnerMatches.
   SkewRow(codes_, p.width, p.min_disparity, p.num_disparities, std::uint16_t(0),
-          right_codes_.data(), first);
+          right_codes_.data(), first, skewed_from_);
   skewed_from_ = first;
 }
 

@@ -3,9 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "rayset/core/image.h"
 #include "rayset/stereo/cost_volume.h"
-#include "rayset/stereo/disparity_index_image.h"
 #include "rayset/stereo/reliability_dp.h"
 
 namespace rayset::stereo {
@@ -103,7 +101,7 @@ class ScanlineRelaxation {
   // a scanline relaxed in one iteration at λ = 0 needs only the last few (SuggestByPixelLanes).
   std::vector<std::uint16_t> right_codes_;
   int skewed_from_ = 0;
-  void SkewFrom(int first);  // skews right pixels [first, width) if not yet
+  void SkewFrom(int first);  // skews right pixels [first, skewed_from_)
   View left_, right_;
   float last_discontinuity_cost_ = -1;
   float last_threshold_ = -1;

@@ -3,7 +3,7 @@
 #include <cstdint>
 
 #include "rayset/core/image.h"
-#include "rayset/stereo/relaxation.h"
+#include "rayset/stereo/disparity_index_image.h"
 
 namespace rayset::stereo {
 

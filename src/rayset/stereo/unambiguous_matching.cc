@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <limits>
 #include <vector>
 
 #include "rayset/core/error.h"
 #include "rayset/core/progress.h"
+#include "rayset/stereo/disparity_index_image.h"
 #include "rayset/stereo/relaxation.h"
 #include "rayset/stereo/slant_gaps.h"
 
