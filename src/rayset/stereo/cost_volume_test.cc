@@ -1,6 +1,7 @@
 #include "rayset/stereo/cost_volume.h"
 
 #include <random>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -21,16 +22,22 @@ void ExpectSkewRowIsTheRightViewsLayout() {
     const int num_d = size.num_disparities;
     std::vector<Cost> row(std::size_t(size.width) * num_d);
     for (Cost& cost : row) cost = Cost(rng() % 60000);
-    std::vector<Cost> skewed(row.size());
     const Cost outside = Cost(65535);
-    SkewRow(row.data(), size.width, size.min_disparity, num_d, outside, skewed.data());
-    for (int q = 0; q < size.width; ++q)
-      for (int k = 0; k < num_d; ++k) {
-        const int x = q + size.min_disparity + k;
-        const Cost expected = x < size.width ? row[std::size_t(x) * num_d + k] : outside;
-        ASSERT_EQ(skewed[std::size_t(q) * size.num_disparities + k], expected)
-            << "width " << size.width << " q " << q << " k " << k;
-      }
+    // The whole row, and ranges of right pixels [first, end) that start and end inside and
+    // outside whole tiles.
+    const int w = size.width;
+    for (const auto& [first, end] : {std::pair{0, -1}, std::pair{w / 3, -1}, std::pair{5, w - 3},
+                                     std::pair{w - 1, w}, std::pair{0, w / 2}}) {
+      std::vector<Cost> skewed(row.size(), Cost(1));
+      SkewRow(row.data(), w, size.min_disparity, num_d, outside, skewed.data(), first, end);
+      for (int q = first; q < (end < 0 ? w : end); ++q)
+        for (int k = 0; k < num_d; ++k) {
+          const int x = q + size.min_disparity + k;
+          const Cost expected = x < w ? row[std::size_t(x) * num_d + k] : outside;
+          ASSERT_EQ(skewed[std::size_t(q) * num_d + k], expected)
+              << "width " << w << " [" << first << ", " << end << ") q " << q << " k " << k;
+        }
+    }
   }
 }
 
