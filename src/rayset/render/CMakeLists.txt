@@ -28,6 +28,7 @@ rayset_library(render
     camera_field_render_test.cc
     camera_field_views_test.cc
     disparity_search_test.cc
+    field_rays_test.cc
     tile_max_map_test.cc
     image_metrics_test.cc
     light_slab_renderer_test.cc

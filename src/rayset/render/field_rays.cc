@@ -6,13 +6,19 @@ namespace rayset {
 
 namespace {
 
+// Crossings up to this fraction of a cell outside the grid count as on its border. A virtual
+// camera on the border (or at a reference camera) sends every ray through one point, which
+// rounding in the crossing and in the fitted lattice puts on either side of the border; the
+// fitted lattice of cameras written with 6 decimals is off by about 1e-5 of a cell.
+constexpr double kBorderTolerance = 1e-4;
+
 // The cell index and fraction along one grid axis of `count` points; false when outside.
 bool CellAxis(double coordinate, int count, bool periodic, int* i0, int* i1, double* fraction) {
   if (count == 1) {
     // A single row or column covers half a step either side.
     *i0 = *i1 = 0;
     *fraction = 0;
-    return std::abs(coordinate) <= 0.5;
+    return std::abs(coordinate) <= 0.5 + kBorderTolerance;
   }
   if (periodic) {
     const double wrapped = coordinate - count * std::floor(coordinate / count);
@@ -21,7 +27,9 @@ bool CellAxis(double coordinate, int count, bool periodic, int* i0, int* i1, dou
     *fraction = wrapped - *i0;
     return true;
   }
-  if (!(coordinate >= 0 && coordinate <= count - 1)) return false;
+  if (!(coordinate >= -kBorderTolerance && coordinate <= count - 1 + kBorderTolerance))
+    return false;
+  coordinate = std::clamp(coordinate, 0.0, double(count - 1));
   *i0 = std::min(int(coordinate), count - 2);
   *i1 = *i0 + 1;
   *fraction = coordinate - *i0;
