@@ -143,9 +143,12 @@ void RunRender(const RenderArgs& args) {
     WriteImage(mask, view.mask);
     progress.Advance();
   }
-  CheckInput(refused.empty(), "{}: {} of {} frames not rendered ({}{}); the others are in {}",
-             args.cameras, refused.size(), cameras.frames.size(), refused.front(),
-             refused.size() > 1 ? ", ..." : "", args.output_dir);
+  // Not CheckInput: it would evaluate refused.front() when nothing was refused.
+  if (!refused.empty())
+    throw InputError(fmt::format("{}: {} of {} frames not rendered ({}{}); the others are in {}",
+                                 args.cameras, refused.size(), cameras.frames.size(),
+                                 refused.front(), refused.size() > 1 ? ", ..." : "",
+                                 args.output_dir));
   std::printf("%s: %zu views (NNNN.png colour, NNNN_mask.png object mask)\n",
               args.output_dir.c_str(), cameras.frames.size());
 }

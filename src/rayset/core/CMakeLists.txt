@@ -23,6 +23,7 @@ rayset_library(core
     image_psnr_test.cc
     image_test.cc
     lattice_test.cc
+    progress_test.cc
     io/image_io_test.cc
     io/pfm_test.cc
     io/transforms_test.cc

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,9 @@ struct AttributeChannel {
 };
 
 // The attribute function A: U → T of a sampled rayset (Eq. 3-3), stored per lattice sample as
-// any number of named channels (colour, depth, normal, …).
+// any number of named channels (colour, depth, normal, …). A channel never moves once added: the
+// references Add and Get return stay valid while the store lives (later Adds included), so a
+// caller may hold one channel while it adds the next.
 class AttributeStore {
  public:
   AttributeStore() = default;
@@ -38,11 +41,12 @@ class AttributeStore {
   // Throws InputError when the channel does not exist.
   AttributeChannel& Get(const std::string& name);
   const AttributeChannel& Get(const std::string& name) const;
-  const std::vector<AttributeChannel>& channels() const { return channels_; }
+  const std::deque<AttributeChannel>& channels() const { return channels_; }
 
  private:
   std::int64_t num_samples_ = 0;
-  std::vector<AttributeChannel> channels_;
+  // A deque, not a vector: push_back keeps references to the existing elements valid.
+  std::deque<AttributeChannel> channels_;
 };
 
 }  // namespace rayset

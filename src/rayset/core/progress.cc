@@ -23,10 +23,10 @@ void Progress::Advance(std::int64_t done) {
   done_ += done;
   if (!g_progress_enabled) return;
   const auto now = std::chrono::steady_clock::now();
-  if (now - start_ < std::chrono::seconds(1) || now - last_print_ < std::chrono::milliseconds(500))
-    return;
+  if (now - start_ < std::chrono::seconds(1)) return;
   std::unique_lock lock(mutex_, std::try_to_lock);
-  if (!lock.owns_lock()) return;
+  // last_print_ is read and written only under the lock (another thread may be printing).
+  if (!lock.owns_lock() || now - last_print_ < std::chrono::milliseconds(500)) return;
   last_print_ = now;
   Print(false);
 }
