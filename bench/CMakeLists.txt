@@ -39,3 +39,15 @@ target_link_libraries(camera_field_bench PRIVATE rayset_render benchmark::benchm
 add_executable(occm_bench occm_bench.cc)
 target_link_libraries(occm_bench PRIVATE rayset_render rayset_scene benchmark::benchmark_main
                                          rayset_warnings)
+
+# Every camera-field method on fields with held-out views: a table of PSNR per field and the
+# worst views' pictures. `cmake --build build --target povray_bench` renders the POV-Ray fields
+# of bench/povray/fields.txt (needs Debian's povray and povray-examples), computes their
+# disparities with `rayset mvs` and prints the table (scripts/povray_bench.sh).
+add_executable(field_table field_table.cc)
+target_link_libraries(field_table PRIVATE rayset_render rayset_warnings)
+add_custom_target(
+  povray_bench
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/povray_bench.sh ${PROJECT_BINARY_DIR}/povray_bench
+  DEPENDS field_table rayset
+  USES_TERMINAL)

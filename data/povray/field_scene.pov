@@ -1,20 +1,10 @@
 // A scene for camera-field evaluation with another ray tracer (POV-Ray 3.7): procedural
-// textures, a mirror ball, a glass ball, soft area light. Rendered by scripts/povray_field.sh
-// with one pinhole camera per grid point; CAM_X, CAM_Y, WIDTH, HEIGHT and FOCAL come from the
-// command line (Declare=...). POV-Ray is left-handed with y up; the script maps a POV point
-// (x, y, z) to rayset's world (x, -y, z), so cameras look along +z with image y down.
+// textures, a mirror ball, a glass ball, soft area light. scripts/povray_field.sh renders it
+// (its default scene) with one pinhole camera per grid point, added after this file; the field
+// lies in the plane z = 0, cameras looking along +z. POV-Ray is left-handed with y up; the
+// script maps a POV point (x, y, z) to rayset's world (x, -y, z), so image y is down.
 #version 3.7;
 global_settings { assumed_gamma 1.0 max_trace_level 8 }
-
-// right/up in pixels and direction = focal length in pixels: an exact pinhole camera with
-// its principal point at the image centre.
-camera {
-  perspective
-  location <CAM_X, CAM_Y, 0>
-  right <WIDTH, 0, 0>
-  up <0, HEIGHT, 0>
-  direction <0, 0, FOCAL>
-}
 
 background { color rgb <0.05, 0.06, 0.09> }
 light_source { <-2.5, 4.5, -1.5> color rgb 1.1

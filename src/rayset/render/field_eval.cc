@@ -39,6 +39,10 @@ Scored ScoreOnce(const CameraField& field, const HeldOutView& view,
   out.score.ssim = ImageSsim(color, view.truth);
   if (!view.mask.empty()) out.score.psnr_mask_db = ImagePsnrDb(color, view.truth, &view.mask);
   out.score.focal_depth = options.drlf.focal_depth;
+  std::int64_t no_data = 0;
+  for (int y = 0; y < rendering.no_data.height(); ++y)
+    for (int x = 0; x < rendering.no_data.width(); ++x) no_data += rendering.no_data.at(x, y) != 0;
+  out.score.no_data_fraction = double(no_data) / (double(color.width()) * color.height());
   if (options.method == FieldMethod::kDisparitySearch) {
     ImageU8 found(rendering.holes.width(), rendering.holes.height(), 1);
     std::int64_t holes = 0;
@@ -144,6 +148,7 @@ FieldEvaluation EvaluateCameraField(const CameraField& field, const std::vector<
       mean.hole_fraction += s.hole_fraction / n;
       mean.psnr_found_db += s.psnr_found_db / n;
       mean.psnr_mask_db += s.psnr_mask_db / n;
+      mean.no_data_fraction = std::max(mean.no_data_fraction, s.no_data_fraction);
       mean.focal_depth = s.focal_depth;
       times.push_back(s.seconds);
       out.per_view[v].push_back(s);
@@ -169,6 +174,9 @@ std::string FormatFieldEvaluation(const FieldEvaluation& evaluation) {
     if (s.method == FieldMethod::kDisparitySearch)
       notes = fmt::format("holes {:.2f}% (black), {:.2f} dB where found", 100 * s.hole_fraction,
                           s.psnr_found_db);
+    if (s.no_data_fraction > 0)
+      notes += fmt::format("{}no data in up to {:.2f}% of a view", notes.empty() ? "" : "; ",
+                           100 * s.no_data_fraction);
     text += fmt::format("{:<10} {:>9.2f}{} {:>7.4f} {:>9.3f}  {}\n", ToString(s.method), s.psnr_db,
                         masked ? fmt::format(" {:>9.2f}", s.psnr_mask_db) : "", s.ssim, s.seconds,
                         notes);

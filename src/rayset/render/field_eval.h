@@ -50,6 +50,9 @@ struct MethodScore {
   double psnr_found_db = 0;
   // PSNR over the held-out view's mask (0 without one).
   double psnr_mask_db = 0;
+  // The share of pixels with no data (the ray leaves the field or sees none of its views); in
+  // FieldEvaluation::mean the largest over the views.
+  double no_data_fraction = 0;
 };
 
 struct FieldEvaluation {
