@@ -11,6 +11,11 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "rayset/core/image_psnr.h"
+#include "rayset/core/io/image_io.h"
 
 namespace rayset::cli::testing {
 
@@ -57,6 +62,8 @@ int CountLines(const std::string& text) {
 }
 
 void ExpectOneLineError(const CommandResult& result, const std::string& needle) {
+  // An empty needle would accept any message.
+  EXPECT_FALSE(needle.empty()) << "a bad-input test must name the message it expects";
   EXPECT_EQ(result.exit_code, 2) << result.output;
   EXPECT_EQ(CountLines(result.output), 1) << result.output;
   EXPECT_NE(result.output.find(needle), std::string::npos) << result.output;
@@ -65,6 +72,31 @@ void ExpectOneLineError(const CommandResult& result, const std::string& needle) 
 void ExpectOneLineError(const std::string& args, const std::string& needle) {
   SCOPED_TRACE("rayset " + args);
   ExpectOneLineError(RunRayset(args), needle);
+}
+
+void ExpectVideoOfFrames(const std::string& video_path, const std::vector<std::string>& frame_paths,
+                         double min_psnr_db) {
+  SCOPED_TRACE(video_path);
+  std::vector<ImageU8> images;
+  for (const std::string& path : frame_paths) images.push_back(ReadImageRgb(path));
+  cv::VideoCapture video(video_path);
+  ASSERT_TRUE(video.isOpened()) << "cannot decode";
+  std::size_t decoded = 0;
+  for (cv::Mat bgr; video.read(bgr); ++decoded) {
+    if (decoded >= images.size()) continue;
+    cv::Mat rgb;
+    cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+    const ImageU8 frame = FromMat<std::uint8_t>(rgb);
+    ASSERT_EQ(frame.width(), images[decoded].width()) << "frame " << decoded;
+    ASSERT_EQ(frame.height(), images[decoded].height()) << "frame " << decoded;
+    const double own_db = ImagePsnrDb(frame, images[decoded]);
+    EXPECT_GE(own_db, min_psnr_db) << "frame " << decoded;
+    for (std::size_t other = 0; other < images.size(); ++other)
+      if (other != decoded)
+        EXPECT_GT(own_db, ImagePsnrDb(frame, images[other]) + 3)
+            << "frame " << decoded << " is not clearly its own image rather than " << other;
+  }
+  EXPECT_EQ(decoded, images.size());
 }
 
 }  // namespace rayset::cli::testing

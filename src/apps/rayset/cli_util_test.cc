@@ -29,9 +29,7 @@ TEST(CliUtilTest, OutputFolderMustNotBeAFile) {
 }
 
 TEST(CliTest, UnknownSubcommandIsOneLineAndExitCodeTwo) {
-  const testing::CommandResult result = testing::RunRayset("no-such-command");
-  EXPECT_EQ(result.exit_code, 2);
-  EXPECT_EQ(testing::CountLines(result.output), 1) << result.output;
+  testing::ExpectOneLineError("no-such-command", "subcommand");
 }
 
 TEST(CliTest, HelpListsSubcommandsAndSucceeds) {

@@ -1,4 +1,7 @@
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -73,11 +76,14 @@ TEST_F(FieldCliTest, BadInputGivesOneLine) {
   cams.frames[0].file_path.clear();
   const std::string no_images = JoinPath(dir_, "no_images.json");
   WriteTransforms(no_images, cams);
-  for (const std::string& args :
-       {"field eval " + field_ + " " + no_images, "field eval " + field_ + " nothere.json",
-        "field eval " + field_ + " " + cams_ + " --methods linear,magic",
-        "field info " + JoinPath(dir_, "none.json")}) {
-    testing::ExpectOneLineError(args, "");
+  // Each bad command and what its message must name.
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"field eval " + field_ + " " + no_images, "no_images.json"},
+      {"field eval " + field_ + " nothere.json", "nothere.json"},
+      {"field eval " + field_ + " " + cams_ + " --methods linear,magic", "magic"},
+      {"field info " + JoinPath(dir_, "none.json"), "none.json"}};
+  for (const auto& [args, needle] : bad) {
+    testing::ExpectOneLineError(args, needle);
   }
 }
 

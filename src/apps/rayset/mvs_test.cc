@@ -1,6 +1,9 @@
 #include <cmath>
 #include <filesystem>
 #include <random>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -155,22 +158,23 @@ TEST_F(MvsCliTest, BadInputIsOneLineAndExitCodeTwo) {
   std::fputs("{\"frames\": [", file);
   std::fclose(file);
 
-  const std::vector<std::string> bad = {
-      "mvs " + off_grid + " -o " + out,                     // a centre off the grid
-      "mvs " + turned + " -o " + out,                       // a camera turned
-      "mvs " + wrong_cell + " -o " + out,                   // a grid cell against its centre
-      "mvs " + missing + " -o " + out,                      // an image missing
-      "mvs " + mixed + " -o " + out,                        // images of mixed sizes
-      "mvs " + single + " -o " + out,                       // one view only
-      "mvs " + malformed + " -o " + out,                    // malformed JSON
-      "mvs " + JoinPath(dir_, "none.json") + " -o " + out,  // no such file
-      "mvs " + json_ + " -o " + dir_,                       // would overwrite the field
-      "mvs " + json_ + " -o " + out + " --max-disp 60 --vertical",   // wider than views are high
-      "mvs " + json_ + " -o " + out + " --min-disp 5 --max-disp 5",  // empty range
-      "mvs " + json_,                                                // no output
+  // Each bad command and what its message must name.
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"mvs " + off_grid + " -o " + out, "grid"},             // a centre off the grid
+      {"mvs " + turned + " -o " + out, "rotated"},                  // a camera turned
+      {"mvs " + wrong_cell + " -o " + out, "cell"},           // a grid cell against its centre
+      {"mvs " + missing + " -o " + out, "nowhere.png"},       // an image missing
+      {"mvs " + mixed + " -o " + out, "small.png"},           // images of mixed sizes
+      {"mvs " + single + " -o " + out, "1"},                  // one view only
+      {"mvs " + malformed + " -o " + out, "malformed.json"},  // malformed JSON
+      {"mvs " + JoinPath(dir_, "none.json") + " -o " + out, "none.json"},  // no such file
+      {"mvs " + json_ + " -o " + dir_, "is an input"},  // would overwrite the field
+      {"mvs " + json_ + " -o " + out + " --max-disp 60 --vertical", "60"},  // wider than views
+      {"mvs " + json_ + " -o " + out + " --min-disp 5 --max-disp 5", "5"},  // empty range
+      {"mvs " + json_, "--output is required"},                             // no output
   };
-  for (const std::string& args : bad) {
-    testing::ExpectOneLineError(args, "");
+  for (const auto& [args, needle] : bad) {
+    testing::ExpectOneLineError(args, needle);
   }
   EXPECT_FALSE(std::filesystem::exists(JoinPath(out, "transforms.json")));
 }

@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include "apps/rayset/cli_test_util.h"
 #include "rayset/core/io/image_io.h"
+#include "rayset/core/test_data.h"
 #include "rayset/scene/scene_loader.h"
 
 namespace rayset::cli {
@@ -109,7 +111,7 @@ TEST(OccmPipelineTest, TurnaroundWritesTheOccmFramesAndVideo) {
   EXPECT_EQ(raysets::ReadOccm(result.occm_path).size().angles, result.size.angles);
   ASSERT_EQ(result.frame_paths.size(), 3u);
   EXPECT_EQ(ReadImageRgb(result.frame_paths[2]).width(), 64);
-  EXPECT_GT(std::filesystem::file_size(result.video_path), 0u);
+  testing::ExpectVideoOfFrames(result.video_path, result.frame_paths);
   EXPECT_THROW(WriteOccmTurnaround(setup.scene, "floor", dir, build, orbit), InputError);
 }
 
@@ -139,7 +141,7 @@ struct MeshTarget {
 // defaults of `rayset occm build` (336 samples along the larger side, the thesis's Buddha rows,
 // which it rendered into 320-pixel views); the object spans about 180 of the 200 pixels.
 void ExpectMeshMatchesRayTracing(const std::string& path, char up, const MeshTarget& target) {
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is not installed";
+  RAYSET_SKIP_WITHOUT_DATA(std::filesystem::exists(path), path);
   const scene::SceneSetup setup = scene::LoadScene(path, up);
   const int object = FindOccmObject(setup.scene, "");
   const OccmBuildOptions options;

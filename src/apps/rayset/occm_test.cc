@@ -3,6 +3,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -120,8 +122,9 @@ TEST(OccmCliTest, OrbitWritesFramesAndVideo) {
   const testing::CommandResult result = testing::RunRayset(
       fmt::format("occm render {} --path orbit --frames 6 --size 64x48 -o {}", b.occm, out));
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_TRUE(fs::is_regular_file(JoinPath(out, "frame_0005.png")));
-  EXPECT_GT(fs::file_size(JoinPath(out, "orbit.mp4")), 0u);
+  std::vector<std::string> frames;
+  for (int f = 0; f < 6; ++f) frames.push_back(JoinPath(out, fmt::format("frame_{:04d}.png", f)));
+  testing::ExpectVideoOfFrames(JoinPath(out, "orbit.mp4"), frames);
 }
 
 using testing::ExpectOneLineError;

@@ -1,5 +1,7 @@
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -83,8 +85,10 @@ TEST_F(RenderCliTest, OrbitPathWritesFramesAndVideo) {
   const std::string out = JoinPath(dir_, "orbit");
   const auto result = testing::RunRayset("render " + field_ + " --path orbit --frames 4 -o " + out);
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_TRUE(fs::exists(JoinPath(out, "0003.png")));
-  EXPECT_GT(fs::file_size(JoinPath(out, "path.mp4")), 0u);
+  std::vector<std::string> frames;
+  for (const char* name : {"0000.png", "0001.png", "0002.png", "0003.png"})
+    frames.push_back(JoinPath(out, name));
+  testing::ExpectVideoOfFrames(JoinPath(out, "path.mp4"), frames);
 }
 
 TEST_F(RenderCliTest, BadInputGivesOneLine) {

@@ -1,5 +1,8 @@
 #include <filesystem>
 #include <limits>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -58,16 +61,17 @@ TEST_F(StereoEvalCliTest, RegionStartsAtMinX) {
 TEST_F(StereoEvalCliTest, BadInputIsOneLineAndExitCodeTwo) {
   const std::string wrong_size = JoinPath(dir_, "gt_big.png");
   WriteImage(wrong_size, ImageU8(5, 2, 1, 40));
-  const std::vector<std::string> bad = {
-      "stereo-eval " + disp_ + " " + wrong_size,                     // GT of the wrong size
-      "stereo-eval " + disp_ + " " + JoinPath(dir_, "missing.png"),  // missing GT
-      "stereo-eval " + gt_ + " " + gt_,                              // not a PFM
-      "stereo-eval " + disp_ + " " + gt_ + " --gt-scale 0",          // bad scale
-      "stereo-eval " + disp_ + " " + gt_ + " --min-x 9",             // region outside
-      "stereo-eval " + disp_ + " " + gt_ + " -o " + gt_,             // output folder is input
+  // Each bad command and what its message must name.
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"stereo-eval " + disp_ + " " + wrong_size, "5x2"},  // GT of the wrong size
+      {"stereo-eval " + disp_ + " " + JoinPath(dir_, "missing.png"), "missing.png"},  // missing GT
+      {"stereo-eval " + gt_ + " " + gt_, "not a PFM file"},                           // not a PFM
+      {"stereo-eval " + disp_ + " " + gt_ + " --gt-scale 0", "--gt-scale"},           // bad scale
+      {"stereo-eval " + disp_ + " " + gt_ + " --min-x 9", "9"},  // region outside
+      {"stereo-eval " + disp_ + " " + gt_ + " -o " + gt_, "output folder is an input"},
   };
-  for (const std::string& args : bad) {
-    testing::ExpectOneLineError(args, "");
+  for (const auto& [args, needle] : bad) {
+    testing::ExpectOneLineError(args, needle);
   }
 }
 

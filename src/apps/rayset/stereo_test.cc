@@ -1,6 +1,9 @@
 #include <cmath>
 #include <fstream>
 #include <random>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -107,19 +110,21 @@ TEST_F(StereoCliTest, BadInputIsOneLineAndExitCodeTwo) {
   const std::string small = JoinPath(dir_, "small.png"), empty = JoinPath(dir_, "empty.png");
   WriteImage(small, ImageU8(32, 24, 3));
   std::ofstream(empty).close();
-  const std::vector<std::string> bad = {
-      "stereo " + left_ + " " + small + " -o " + out,                          // sizes differ
-      "stereo " + left_ + " " + empty + " -o " + out,                          // empty file
-      "stereo " + left_ + " " + JoinPath(dir_, "missing.png") + " -o " + out,  // missing
-      "stereo " + Pair() + " -o " + out + " --min-disp 8 --max-disp 8",        // min >= max
-      "stereo " + Pair() + " -o " + out + " --min-disp 0 --max-disp 64",       // wider than image
-      "stereo " + Pair() + " -o " + left_,                                     // overwrite input
-      "stereo " + Pair() + " -o " + out + " --mode fast",                      // unknown mode
-      "stereo " + Pair() + " -o " + out + " --lambdas 0,-1",                   // negative λ
-      "stereo " + Pair(),                                                      // no output
+  // Each bad command and what its message must name.
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"stereo " + left_ + " " + small + " -o " + out, "32x24"},                // sizes differ
+      {"stereo " + left_ + " " + empty + " -o " + out, "empty.png"},            // empty file
+      {"stereo " + left_ + " " + JoinPath(dir_, "missing.png") + " -o " + out,  // missing
+       "missing.png: no such file"},
+      {"stereo " + Pair() + " -o " + out + " --min-disp 8 --max-disp 8", "8"},    // min >= max
+      {"stereo " + Pair() + " -o " + out + " --min-disp 0 --max-disp 64", "64"},  // too wide
+      {"stereo " + Pair() + " -o " + left_, "output path is an input"},           // overwrite input
+      {"stereo " + Pair() + " -o " + out + " --mode fast", "fast not in {dense,unambiguous}"},
+      {"stereo " + Pair() + " -o " + out + " --lambdas 0,-1", "-1"},  // negative λ
+      {"stereo " + Pair(), "--output is required"},                   // no output
   };
-  for (const std::string& args : bad) {
-    testing::ExpectOneLineError(args, "");
+  for (const auto& [args, needle] : bad) {
+    testing::ExpectOneLineError(args, needle);
   }
   EXPECT_EQ(ReadImageRgb(left_).width(), 64);  // the input survived
 }

@@ -148,11 +148,11 @@ TEST(CameraFieldRender, DisparityMethodsNeedMapsAndHolesAreGreen) {
   options.method = FieldMethod::kColorMatching;
   EXPECT_NO_THROW(RenderCameraField(no_maps, camera, options));
 
-  // A threshold far below the disparity jumps along the epipolar lines leaves holes where the
-  // references see only occlusion boundaries; they are green in the debug picture.
+  // Near the field's corner every reference lies to one side of the ray, and a few rays meet
+  // only occlusion boundaries in all of them: holes, green in the debug picture.
   options.method = FieldMethod::kDisparitySearch;
   const FieldRendering rendering =
-      RenderCameraField(PlanarField(), PlanarField().Rayset().IdealCamera(1.5, 1.5), options);
+      RenderCameraField(PlanarField(), PlanarField().Rayset().IdealCamera(0.1, 0.1), options);
   const ImageU8 debug = FieldDebugImage(rendering);
   std::int64_t holes = 0;
   for (int y = 0; y < debug.height(); ++y)
@@ -162,7 +162,9 @@ TEST(CameraFieldRender, DisparityMethodsNeedMapsAndHolesAreGreen) {
       EXPECT_EQ(debug.at(x, y, 1), 255);
       EXPECT_EQ(debug.at(x, y, 0), 0);
     }
-  // Only a thin band, if any, at the occlusion boundaries: under 2% of the image.
+  // Holes there are (else the colour check above checked nothing), but only along occlusion
+  // boundaries: under 2% of the image.
+  EXPECT_GT(holes, 0);
   EXPECT_LT(holes, 160 * 120 / 50);
 }
 

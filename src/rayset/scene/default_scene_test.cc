@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "rayset/core/test_data.h"
 #include "rayset/scene/camera_render.h"
 #include "rayset/scene/camera_rig.h"
 
@@ -39,7 +40,7 @@ TEST(DefaultSceneTest, EveryCameraOfTheDefaultGridSeesEveryObject) {
 }
 
 TEST(DefaultSceneTest, TheBunnyIsIncludedWhenInstalled) {
-  if (!BunnyInstalled()) GTEST_SKIP() << "opencv-doc's bunny.ply is not installed";
+  RAYSET_SKIP_WITHOUT_DATA(BunnyInstalled(), "opencv-doc's bunny.ply");
   const SceneSetup setup = MakeDefaultScene();
   ASSERT_EQ(setup.scene.objects().size(), 6u);
   EXPECT_EQ(setup.scene.objects().back().name, "bunny");

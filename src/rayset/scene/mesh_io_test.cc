@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "rayset/core/error.h"
+#include "rayset/core/test_data.h"
 #include "rayset/scene/default_scene.h"
 #include "rayset/scene/mesh_placement.h"
 
@@ -38,8 +39,8 @@ TEST(MeshIoTest, ReadsATinyObjWrittenByTheTest) {
 }
 
 TEST(MeshIoTest, ReadsTheBunnyWhenInstalled) {
-  if (!std::filesystem::is_regular_file(kOpenCvDocBunnyPath))
-    GTEST_SKIP() << "opencv-doc's bunny.ply is not installed";
+  RAYSET_SKIP_WITHOUT_DATA(std::filesystem::is_regular_file(kOpenCvDocBunnyPath),
+                           "opencv-doc's bunny.ply");
   const TriangleMesh mesh = LoadMesh(kOpenCvDocBunnyPath);
   EXPECT_GT(mesh.triangles.size(), 3000u);
   EXPECT_EQ(mesh.normals.size(), mesh.vertices.size());

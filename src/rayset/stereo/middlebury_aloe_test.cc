@@ -10,6 +10,7 @@
 
 #include "rayset/core/image.h"
 #include "rayset/core/io/image_io.h"
+#include "rayset/core/test_data.h"
 #include "rayset/stereo/metrics.h"
 #include "rayset/stereo/unambiguous_matching.h"
 
@@ -45,8 +46,7 @@ AloeHalf LoadAloeHalf() {
 }
 
 TEST(MiddleburyAloeTest, UnambiguousAndDenseModesMeetTheTargetsAgainstGroundTruth) {
-  if (!std::filesystem::exists(kAloeDir + "/aloeGT.png"))
-    GTEST_SKIP() << "opencv-doc's Aloe is not installed";
+  RAYSET_SKIP_WITHOUT_DATA(std::filesystem::exists(kAloeDir + "/aloeGT.png"), "opencv-doc's Aloe");
   const AloeHalf aloe = LoadAloeHalf();
   ASSERT_EQ(aloe.left.width(), 641);
   UnambiguousMatchingOptions options;
