@@ -26,6 +26,27 @@ if(RAYSET_MARCH)
 endif()
 add_compile_options("$<$<CONFIG:Release>:-O3>")
 
+# Sanitizer builds (`make check-sanitizers`, `make fuzz`): every target, the libraries included,
+# instrumented with -fsanitize=<list>, e.g. address,undefined or thread. Undefined behaviour stops
+# the program like the other sanitizers' findings, so a test that triggers it fails.
+set(RAYSET_SANITIZE "" CACHE STRING "Value of -fsanitize= for every target (empty: none)")
+if(RAYSET_SANITIZE)
+  add_compile_options(-fsanitize=${RAYSET_SANITIZE} -fno-omit-frame-pointer -g1)
+  add_link_options(-fsanitize=${RAYSET_SANITIZE})
+  if(RAYSET_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+endif()
+# libFuzzer targets (fuzz/, `make fuzz`): clang only; every library is built with coverage
+# instrumentation for them.
+option(RAYSET_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (needs clang)" OFF)
+if(RAYSET_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RAYSET_BUILD_FUZZERS needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(embree 3 REQUIRED)
@@ -51,4 +72,8 @@ add_subdirectory(src/rayset)
 add_subdirectory(src/apps/rayset)
 if(RAYSET_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(RAYSET_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(fuzz)
 endif()
