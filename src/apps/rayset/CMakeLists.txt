@@ -21,6 +21,7 @@ add_executable(rayset
   mvs.cc
   render.cc
   field.cc
+  video.cc
 )
 target_include_directories(rayset PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rayset PRIVATE rayset_core rayset_scene rayset_stereo CLI11::CLI11 spdlog::spdlog rayset_warnings)
@@ -28,6 +29,7 @@ target_link_libraries(rayset PRIVATE rayset_morph_traced)
 target_link_libraries(rayset PRIVATE rayset_raysets)
 target_link_libraries(rayset PRIVATE rayset_spiral)
 target_link_libraries(rayset PRIVATE rayset_render)
+target_link_libraries(rayset PRIVATE rayset_capture)
 set_target_properties(rayset PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 if(RAYSET_BUILD_TESTS)
@@ -49,6 +51,8 @@ if(RAYSET_BUILD_TESTS)
     mvs_test.cc
     render_test.cc
     field_test.cc
+    video_test.cc
+    ${PROJECT_SOURCE_DIR}/src/rayset/capture/testing.cc
   )
   target_include_directories(rayset_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(rayset_cli_test PRIVATE rayset_core GTest::gtest_main rayset_warnings)
@@ -57,6 +61,7 @@ if(RAYSET_BUILD_TESTS)
   target_link_libraries(rayset_cli_test PRIVATE rayset_raysets)
   target_link_libraries(rayset_cli_test PRIVATE rayset_render)
   target_link_libraries(rayset_cli_test PRIVATE rayset_scene)
+  target_link_libraries(rayset_cli_test PRIVATE rayset_capture)
   target_compile_definitions(rayset_cli_test PRIVATE RAYSET_BINARY="$<TARGET_FILE:rayset>"
                                                      RAYSET_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   add_dependencies(rayset_cli_test rayset)

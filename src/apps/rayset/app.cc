@@ -25,6 +25,7 @@ std::unique_ptr<CLI::App> MakeApp() {
   AddMvs(*app);
   AddRender(*app);
   AddField(*app);
+  AddVideo(*app);
   AddLightfield(*app);
   AddMosaic(*app);
   AddSpiral(*app);

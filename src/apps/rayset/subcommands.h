@@ -23,5 +23,6 @@ void AddOccm(CLI::App& app);        // occm.cc
 void AddInfo(CLI::App& app);        // info.cc
 void AddRender(CLI::App& app);      // render.cc
 void AddField(CLI::App& app);       // field.cc
+void AddVideo(CLI::App& app);       // video.cc
 
 }  // namespace rayset::cli

@@ -1,0 +1,31 @@
+rayset_library(capture
+  SRCS
+    background.cc
+    calibration.cc
+    deinterlace.cc
+    frame_reader.cc
+    normal_equations.cc
+    picture_sequence.cc
+    rectified_view.cc
+    rig.cc
+    rig_calibration.cc
+    rig_files.cc
+    rig_rectification.cc
+    rig_field.cc
+    rotations_from_matches.cc
+    synchronisation.cc
+    vanishing_points.cc
+  PUBLIC_DEPS
+    rayset_core
+  TESTS
+    calibration_test.cc
+    deinterlace_test.cc
+    rig_test.cc
+    rectified_view_test.cc
+    rotations_from_matches_test.cc
+    synchronisation_test.cc
+    vanishing_points_test.cc
+    testing.cc
+  TEST_DEPS
+    rayset_scene
+)
