@@ -46,6 +46,7 @@ if(RAYSET_BUILD_TESTS)
     occm_pipeline_test.cc
     occm_pipeline.cc
     cli_util_test.cc
+    main_test.cc
     stereo_test.cc
     stereo_eval_test.cc
     mvs_test.cc

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "apps/rayset/cli_util.h"
 #include "apps/rayset/subcommands.h"
 #include "rayset/core/error.h"
 
@@ -39,6 +40,7 @@ int RunCommandLine(const std::vector<std::string>& args) {
   std::unique_ptr<CLI::App> app = MakeApp();
   // CLI11 takes a vector of arguments last-first.
   std::vector<std::string> reversed(args.rbegin(), args.rend());
+  OutputDirsOfCommand output_dirs;
   try {
     app->parse(reversed);
   } catch (const CLI::CallForHelp& e) {
@@ -48,12 +50,15 @@ int RunCommandLine(const std::vector<std::string>& args) {
   } catch (const CLI::CallForVersion& e) {
     return app->exit(e);
   } catch (const CLI::ParseError& e) {
+    output_dirs.Abandon();
     std::fprintf(stderr, "rayset: %s (see --help)\n", e.what());
     return 2;
   } catch (const InputError& e) {
+    output_dirs.Abandon();
     std::fprintf(stderr, "rayset: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
+    output_dirs.Abandon();
     std::fprintf(stderr, "rayset: internal error: %s\n", e.what());
     return 1;
   }

@@ -285,8 +285,7 @@ void AddDemo(CLI::App& app) {
       "demo", "The main job on the built-in scene: every stage, and DIR/index.html to look at");
   cmd->add_option("-o,--output", args->output_dir, "Output folder")->capture_default_str();
   cmd->add_flag("--quick", args->quick, "Small sizes: a smoke test of every stage");
-  cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")
-      ->capture_default_str();
+  AddThreadsOption(cmd, &args->threads);
   cmd->callback([args] { RunDemo(*args); });
 }
 

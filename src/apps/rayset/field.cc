@@ -96,8 +96,7 @@ void AddField(CLI::App& app) {
   eval->add_option("--max-disp", o.max_disparity_px, "Largest disparity searched, px");
   eval->add_option("-o,--output", args->output,
                    "Also write side-by-side pictures (truth, then each method) to this folder");
-  eval->add_option("--threads", args->threads, "Worker threads (0: one per core)")
-      ->capture_default_str();
+  AddThreadsOption(eval, &args->threads);
   eval->callback([args] { RunEval(*args); });
 }
 

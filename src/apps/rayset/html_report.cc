@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "rayset/core/error.h"
+#include "rayset/core/io/atomic_file.h"
 
 namespace rayset::cli {
 
@@ -79,17 +80,17 @@ void HtmlReport::Preformatted(const std::string& text) {
 }
 
 void HtmlReport::Write(const std::string& path) const {
-  std::ofstream file(path);
-  CheckInput(bool(file), "{}: cannot write", path);
-  file << "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>" << HtmlEscape(title_)
-       << "</title>\n<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;}"
-          ".grid{display:grid;gap:8px;}figure{margin:0;}figcaption{font-size:12px;}"
-          "table{border-collapse:collapse;}td,th{border:1px solid #ccc;padding:3px 8px;"
-          "text-align:right;}pre{background:#f4f4f4;padding:6px;overflow-x:auto;}</style></"
-          "head>\n<body>\n<h1>"
-       << HtmlEscape(title_) << "</h1>\n"
-       << body_ << "</body></html>\n";
-  CheckInput(bool(file), "{}: write failed", path);
+  AtomicFile output(path);
+  output.OpenStream()
+      << "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>" << HtmlEscape(title_)
+      << "</title>\n<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;}"
+         ".grid{display:grid;gap:8px;}figure{margin:0;}figcaption{font-size:12px;}"
+         "table{border-collapse:collapse;}td,th{border:1px solid #ccc;padding:3px 8px;"
+         "text-align:right;}pre{background:#f4f4f4;padding:6px;overflow-x:auto;}</style></"
+         "head>\n<body>\n<h1>"
+      << HtmlEscape(title_) << "</h1>\n"
+      << body_ << "</body></html>\n";
+  output.Commit();
 }
 
 }  // namespace rayset::cli

@@ -87,14 +87,14 @@ void RunRender(const RenderArgs& args) {
   // Everything that can be checked before the (large) slab is read.
   const Edits edits(args.edits);
   const SlabInterpolation interpolation = ParseSlabInterpolation(args.interpolation);
-  const auto [width, height] = ParseViewSize(args.views.size);
+  const auto [width, height] = ParseSize(args.views.size, "--size");
   DrlfOptions drlf;
   if (args.focal_depth_m > 0) {
     drlf.focal_depth = args.focal_depth_m;
     drlf.aperture = args.aperture;
     drlf.Check();
   }
-  const std::vector<std::string> inputs = PrepareViews(args.views);
+  std::vector<std::string> inputs = PrepareViews(args.views);
   const std::string& path = args.views.input;
 
   raysets::RaysetFile file = ReadRaysetFileOf<raysets::LightSlab>(path, "a light slab");
@@ -107,7 +107,7 @@ void RunRender(const RenderArgs& args) {
   CheckInput(interpolation != SlabInterpolation::kDepthCorrected || renderer.has_depth(),
              "{}: --interpolation depth needs a slab with depth", path);
   const std::vector<PinholeCamera> cameras =
-      ReadViewCameras(args.views, SlabCentreCamera(slab, width, height));
+      ReadViewCameras(args.views, SlabCentreCamera(slab, width, height), &inputs);
 
   Progress progress("lightfield render", std::int64_t(cameras.size()));
   for (std::size_t i = 0; i < cameras.size(); ++i) {

@@ -166,5 +166,26 @@ TEST(LightfieldCliTest, BadInputGivesOneLine) {
   ExpectOneLineError(RunRayset("lightfield build -o " + dir + "/x.slab --uv-samples 0"), "samples");
 }
 
+// Each of these exited 1 (bad_alloc, "cannot create std::vector larger than max_size()"),
+// aborted on an Embree assertion, or wrapped round (--size 4294967297x1 rendered 1 x 1).
+TEST(LightfieldCliTest, CountsSizesAndLengthsAreCheckedAgainstStatedLimits) {
+  const std::string dir = FreshTempDir("lightfield_limits");
+  const std::string slab = " -o " + dir + "/x.slab";
+  ExpectOneLineError(RunRayset("lightfield build --uv-samples 100000 --st-samples 100000" + slab),
+                     "exceeds the limit of 2^40 samples");
+  ExpectOneLineError(RunRayset("lightfield build --uv-samples 64 --st-samples 4096" + slab),
+                     "68719476736 rays to trace exceed the limit of 134217728 (2^27) samples");
+  ExpectOneLineError(
+      RunRayset("lightfield build --uv-samples 2 --st-samples 4 --uv-size 1e308" + slab),
+      "within the limit of 1e+06 m");
+  const std::string views = " -o " + dir + "/views";
+  ExpectOneLineError(RunRayset("lightfield render " + SmallSlab() + " --size 4294967297x1" + views),
+                     "--size '4294967297x1': 4294967297 is too large");
+  ExpectOneLineError(RunRayset("lightfield render " + SmallSlab() + " --size 30000x30000" + views),
+                     "size 30000x30000 exceeds the limit of 268435456 pixels");
+  EXPECT_FALSE(fs::exists(dir + "/x.slab"));
+  EXPECT_FALSE(fs::exists(dir + "/views"));
+}
+
 }  // namespace
 }  // namespace rayset::cli

@@ -13,6 +13,7 @@
 #include "apps/rayset/cli_util.h"
 #include "apps/rayset/subcommands.h"
 #include "rayset/core/error.h"
+#include "rayset/core/io/atomic_file.h"
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/progress.h"
 #include "rayset/render/morph/cross_dissolve.h"
@@ -58,14 +59,18 @@ class Morpher {
 std::optional<std::string> WriteMp4(const std::string& path, const std::vector<ImageU8>& frames,
                                     double fps) {
   for (const char* codec : {"avc1", "mp4v"}) {
-    cv::VideoWriter writer(path, cv::VideoWriter::fourcc(codec[0], codec[1], codec[2], codec[3]),
-                           fps, cv::Size(frames[0].width(), frames[0].height()));
+    AtomicFile file(path);
+    cv::VideoWriter writer(file.temp_path(),
+                           cv::VideoWriter::fourcc(codec[0], codec[1], codec[2], codec[3]), fps,
+                           cv::Size(frames[0].width(), frames[0].height()));
     if (!writer.isOpened()) continue;
     cv::Mat bgr;
     for (const ImageU8& frame : frames) {
       cv::cvtColor(ToMat(frame), bgr, cv::COLOR_RGB2BGR);
       writer.write(bgr);
     }
+    writer.release();
+    file.Commit();
     return std::string(codec);
   }
   return std::nullopt;
@@ -80,8 +85,6 @@ void RunMorph(const MorphArgs& args) {
     CheckMorphT(args.t);
     CheckNotAnInput(args.output, inputs);
   } else {
-    CheckInput(args.frames >= 2, "--frames {} must be at least 2", args.frames);
-    CheckInput(args.fps > 0, "--fps {} must be positive", args.fps);
     PrepareOutputDir(args.output, inputs);
   }
   if (!args.layers_dir.empty()) {
@@ -144,8 +147,8 @@ void AddMorph(CLI::App& app) {
       ->required();
   CLI::Option* t =
       cmd->add_option("--t", args->t, "In-between parameter in [0, 1]")->capture_default_str();
-  cmd->add_option("--frames", args->frames, "Write N frames, t = 0 to 1, and an MP4")->excludes(t);
-  cmd->add_option("--fps", args->fps, "Frame rate of the MP4")->capture_default_str();
+  AddFramesOption(cmd, &args->frames, "Write N frames, t = 0 to 1, and an MP4", 2)->excludes(t);
+  AddFpsOption(cmd, &args->fps, "Frame rate of the MP4");
   cmd->add_option("--method", args->method,
                   "layer: layer-based (4.3); feature: one Beier-Neely warp with all segments; "
                   "dissolve: cross-dissolve")

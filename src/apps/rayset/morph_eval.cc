@@ -4,7 +4,6 @@
 // Writes the inputs, the regions, the truth, the three methods, difference images and PSNR, over
 // the whole frame and where the truth shows what one reference does not.
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <string>
 
@@ -15,6 +14,7 @@
 #include "apps/rayset/cli_util.h"
 #include "apps/rayset/subcommands.h"
 #include "rayset/core/error.h"
+#include "rayset/core/io/atomic_file.h"
 #include "rayset/core/io/image_io.h"
 #include "rayset/render/morph/cross_dissolve.h"
 #include "rayset/render/morph/morph_evaluation.h"
@@ -62,8 +62,8 @@ void RunMorphEval(const MorphEvalArgs& args) {
   const EvaluationInputs in = MakeInputs(args);
   WriteImage(JoinPath(args.output, "a.png"), in.a);
   WriteImage(JoinPath(args.output, "b.png"), in.b);
-  std::ofstream(JoinPath(args.output, "regions.json"))
-      << MorphRegionsToJson(in.regions).dump(1) << "\n";
+  WriteFileAtomically(JoinPath(args.output, "regions.json"),
+                      MorphRegionsToJson(in.regions).dump(1) + "\n");
   WriteImage(JoinPath(args.output, "truth.png"), in.truth);
   WriteImage(JoinPath(args.output, "one_view_only.png"), in.one_view_only);
 
@@ -85,7 +85,7 @@ void RunMorphEval(const MorphEvalArgs& args) {
     table += fmt::format("{:<9} {:>8.2f} {:>16.2f}\n", result.method, result.psnr_db,
                          result.psnr_one_view_only_db);
   }
-  std::ofstream(JoinPath(args.output, "psnr.txt")) << table;
+  WriteFileAtomically(JoinPath(args.output, "psnr.txt"), table);
   std::printf("%simages in %s (differences x%g)\n", table.c_str(), args.output.c_str(), args.gain);
 }
 

@@ -125,7 +125,10 @@ TEST_F(MorphCliTest, BadArguments) {
   testing::ExpectOneLineError("morph " + Inputs() + Regions() + " -o " + Path("a.png"),
                               "is an input");
   testing::ExpectOneLineError("morph " + Inputs() + Regions() + " --frames 1 -o " + Path("s"),
-                              "at least 2");
+                              "--frames: Value 1 not in range 2 to 10000");
+  testing::ExpectOneLineError(
+      "morph " + Inputs() + Regions() + " --frames 3 --fps 0 -o " + Path("s"),
+      "--fps: 0 must be a frame rate in (0, 1000]");
   testing::ExpectOneLineError(
       "morph " + Inputs() + Regions() + " --frames 3 --t 0.5 -o " + Path("s"), "excludes");
   testing::ExpectOneLineError(

@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/rayset/cli_util.h"
 #include "apps/rayset/plenoptic_cli.h"
 #include "apps/rayset/subcommands.h"
 #include "rayset/core/error.h"
@@ -66,9 +67,9 @@ void RunBuild(const BuildArgs& args) {
 void RunRender(const RenderArgs& args) {
   // Everything that can be checked before the mosaics are read.
   const Edits edits(args.edits);
-  const auto [width, height] = ParseViewSize(args.views.size);
+  const auto [width, height] = ParseSize(args.views.size, "--size");
   CheckInput(args.assumed_depth_m >= 0, "--assumed-depth {} must be >= 0", args.assumed_depth_m);
-  const std::vector<std::string> inputs = PrepareViews(args.views);
+  std::vector<std::string> inputs = PrepareViews(args.views);
   const std::string& path = args.views.input;
 
   raysets::RaysetFile file =
@@ -98,7 +99,8 @@ void RunRender(const RenderArgs& args) {
   const std::vector<PinholeCamera> cameras = ReadViewCameras(
       args.views,
       PinholeCamera(intrinsics,
-                    LookAt(mosaic->center(), mosaic->center() + Vec3::UnitY(), Vec3::UnitZ())));
+                    LookAt(mosaic->center(), mosaic->center() + Vec3::UnitY(), Vec3::UnitZ())),
+      &inputs);
 
   Progress progress("mosaic render", std::int64_t(cameras.size()));
   for (std::size_t i = 0; i < cameras.size(); ++i) {

@@ -89,5 +89,18 @@ TEST(MosaicCliTest, RefusesALightSlab) {
                      "not concentric mosaics");
 }
 
+// These exited 1 ("internal error: std::bad_alloc").
+TEST(MosaicCliTest, SamplesAndSizesAreCheckedAgainstStatedLimits) {
+  const std::string dir = FreshTempDir("mosaic_limits");
+  ExpectOneLineError(RunRayset("mosaic build -o " + dir +
+                               "/x.cm --radial-samples 100000 "
+                               "--angular-samples 100000 --vertical-samples 100000"),
+                     "exceeds the limit of 2^40 samples");
+  ExpectOneLineError(
+      RunRayset("mosaic render " + dir + "/x.cm -o " + dir + "/views --size 100000x100000"),
+      "--size: size 100000x100000 exceeds the limit of 65536 px a side");
+  EXPECT_FALSE(fs::exists(dir + "/views"));
+}
+
 }  // namespace
 }  // namespace rayset::cli

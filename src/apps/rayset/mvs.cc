@@ -75,12 +75,10 @@ void RunMvs(const MvsArgs& args) {
   }
   CheckGrid(field, lattice.warps, args.field);
 
-  std::vector<std::string> inputs = {args.field};
+  const std::vector<std::string> inputs = CameraSetFiles(args.field, field);
   std::vector<ImageU8> images;
   for (std::size_t s = 0; s < field.frames.size(); ++s) {
     const CameraFrame& frame = field.frames[s];
-    inputs.push_back(frame.image_path);
-    if (!frame.disparity_path.empty()) inputs.push_back(frame.disparity_path);
     CheckInput(fs::is_regular_file(frame.image_path), "{}: frame {}'s image {} does not exist",
                args.field, s, frame.image_path);
     images.push_back(ReadImageRgb(frame.image_path));
@@ -169,8 +167,7 @@ void AddMvs(CLI::App& app) {
                 "Leave pixels without a confirmed match at +inf (no median filling)");
   cmd->add_option("--fill-radius", o.fill_radius, "Radius of the median filter's window")
       ->capture_default_str();
-  cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")
-      ->capture_default_str();
+  AddThreadsOption(cmd, &args->threads);
   cmd->callback([args] { RunMvs(*args); });
 }
 

@@ -92,36 +92,36 @@ void RunRender(const RenderArgs& args) {
   CheckInput(args.cameras.empty() != args.path.empty(),
              "give either --cameras CAMS.json or --path orbit");
   std::vector<std::string> inputs = {args.occm};
-  if (!args.cameras.empty()) inputs.push_back(args.cameras);
-  PrepareOutputDir(args.output_dir, inputs);
+  CameraSet cameras;
+  if (!args.cameras.empty()) {
+    cameras = ReadTransforms(args.cameras);
+    CheckInput(!cameras.frames.empty(), "{}: no frames", args.cameras);
+    for (const std::string& file : CameraSetFiles(args.cameras, cameras)) inputs.push_back(file);
+  }
   const raysets::Occm occm = raysets::ReadOccm(args.occm);
 
   if (!args.path.empty()) {
     CheckInput(args.path == "orbit", "--path '{}': the one path is 'orbit'", args.path);
     OrbitOptions orbit;
     orbit.frames = args.frames;
-    int width = 0, height = 0;
-    char x = 0, rest = 0;
-    CheckInput(
-        std::sscanf(args.size.c_str(), "%d%c%d%c", &width, &x, &height, &rest) == 3 && x == 'x',
-        "--size '{}' must look like 640x480", args.size);
+    const auto [width, height] = ParseSize(args.size, "--size");
     orbit.width_px = width;
     orbit.height_px = height;
     orbit.distance_radii = args.distance_radii;
     orbit.height_fraction = args.height_fraction;
-    const std::vector<PinholeCamera> cameras = OrbitCameras(occm.rayset().cylinder(), orbit);
+    const std::vector<PinholeCamera> orbit_cameras = OrbitCameras(occm.rayset().cylinder(), orbit);
+    PrepareOutputDir(args.output_dir, inputs);
     CheckNotAnInput(JoinPath(args.output_dir, "orbit.mp4"), inputs);
     for (int f = 0; f < args.frames; ++f)
       CheckNotAnInput(JoinPath(args.output_dir, fmt::format("frame_{:04d}.png", f)), inputs);
     const std::vector<std::string> frames =
-        WriteOccmVideo(occm, cameras, args.output_dir, "orbit.mp4", args.fps);
+        WriteOccmVideo(occm, orbit_cameras, args.output_dir, "orbit.mp4", args.fps);
     std::printf("%s: %zu orbit frames (frame_0000.png ...) and orbit.mp4\n",
                 args.output_dir.c_str(), frames.size());
     return;
   }
 
-  const CameraSet cameras = ReadTransforms(args.cameras);
-  CheckInput(!cameras.frames.empty(), "{}: no frames", args.cameras);
+  PrepareOutputDir(args.output_dir, inputs);
   render::OccmRenderer renderer(occm);
   render::OccmView view;
   std::vector<std::string> refused;
@@ -192,8 +192,7 @@ void AddOccm(CLI::App& app) {
   build_cmd->add_flag("--allow-open", build->allow_open, "Build from a mesh with holes");
   build_cmd->add_flag("--from-parallel-images", build->from_parallel_images,
                       "Render depth parallel images and re-index them (4.1.2)");
-  build_cmd->add_option("--threads", build->threads, "Worker threads (0: one per core)")
-      ->capture_default_str();
+  AddThreadsOption(build_cmd, &build->threads);
   build_cmd->callback([build] { RunBuild(*build); });
 
   auto render = std::make_shared<RenderArgs>();
@@ -205,8 +204,7 @@ void AddOccm(CLI::App& app) {
   render_cmd->add_option("--cameras", render->cameras, "Cameras (transforms.json)");
   render_cmd->add_option("--path", render->path, "A camera path instead of --cameras: orbit");
   render_cmd->add_option("-o,--output", render->output_dir, "Output folder")->required();
-  render_cmd->add_option("--frames", render->frames, "Orbit: number of frames")
-      ->capture_default_str();
+  AddFramesOption(render_cmd, &render->frames, "Orbit: number of frames");
   render_cmd->add_option("--size", render->size, "Orbit: image size WxH")->capture_default_str();
   render_cmd
       ->add_option("--distance", render->distance_radii,
@@ -216,9 +214,8 @@ void AddOccm(CLI::App& app) {
       ->add_option("--height", render->height_fraction,
                    "Orbit: height above mid-height in half heights (within +-1)")
       ->capture_default_str();
-  render_cmd->add_option("--fps", render->fps, "Orbit: video frame rate")->capture_default_str();
-  render_cmd->add_option("--threads", render->threads, "Worker threads (0: one per core)")
-      ->capture_default_str();
+  AddFpsOption(render_cmd, &render->fps, "Orbit: video frame rate");
+  AddThreadsOption(render_cmd, &render->threads);
   render_cmd->callback([render] { RunRender(*render); });
 }
 

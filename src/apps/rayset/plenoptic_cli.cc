@@ -21,7 +21,7 @@ void AddSceneBuildOptions(CLI::App* command, SceneBuildArgs* args, const std::st
       ->check(CLI::IsMember({"x", "y", "z"}))
       ->capture_default_str();
   command->add_flag("--no-shadows", args->no_shadows, "Do not trace shadow rays");
-  command->add_option("--threads", args->threads, "Worker threads (0: one per core)");
+  AddThreadsOption(command, &args->threads);
 }
 
 scene::SceneSetup LoadBuildScene(const SceneBuildArgs& args) {
@@ -42,16 +42,7 @@ void AddViewOptions(CLI::App* command, ViewArgs* args, const std::string& input_
   command->add_option("-o,--output", args->output_dir, "Output folder")->required();
   command->add_option("--size", args->size, "Size WxH of the default camera")
       ->capture_default_str();
-  command->add_option("--threads", args->threads, "Worker threads (0: one per core)");
-}
-
-std::array<int, 2> ParseViewSize(const std::string& text) {
-  int a = 0, b = 0;
-  char x = 0, rest = 0;
-  const int n = std::sscanf(text.c_str(), "%d%c%d%c", &a, &x, &b, &rest);
-  CheckInput(n == 3 && (x == 'x' || x == 'X') && a > 0 && b > 0,
-             "--size '{}' must look like 640x480 (two positive integers)", text);
-  return {a, b};
+  AddThreadsOption(command, &args->threads);
 }
 
 std::vector<std::string> PrepareViews(const ViewArgs& args) {
@@ -63,10 +54,12 @@ std::vector<std::string> PrepareViews(const ViewArgs& args) {
 }
 
 std::vector<PinholeCamera> ReadViewCameras(const ViewArgs& args,
-                                           const PinholeCamera& default_camera) {
+                                           const PinholeCamera& default_camera,
+                                           std::vector<std::string>* inputs) {
   if (args.cameras.empty()) return {default_camera};
   const CameraSet set = ReadTransforms(args.cameras, &default_camera.intrinsics());
   CheckInput(!set.frames.empty(), "{}: no frames", args.cameras);
+  for (const std::string& file : CameraSetFiles(args.cameras, set)) inputs->push_back(file);
   std::vector<PinholeCamera> cameras;
   for (const CameraFrame& frame : set.frames) cameras.push_back(frame.camera);
   return cameras;

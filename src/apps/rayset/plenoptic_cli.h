@@ -45,15 +45,15 @@ struct ViewArgs {
 // `default_size` is the default of --size, `default_camera` says where the default camera is.
 void AddViewOptions(CLI::App* command, ViewArgs* args, const std::string& input_help,
                     const std::string& default_size, const std::string& default_camera);
-// --size as {width, height}; throws InputError unless it is WxH with two positive integers.
-std::array<int, 2> ParseViewSize(const std::string& text);
 // Checks the output folder against the inputs, makes it and sets the thread count; returns the
 // inputs (the rayset file and the cameras).
 std::vector<std::string> PrepareViews(const ViewArgs& args);
 // The cameras of --cameras (transforms.json; frames without intrinsics take those of
-// `default_camera`), or `default_camera` alone without it.
+// `default_camera`), or `default_camera` alone without it. Adds the files the cameras' file
+// names (its images) to `inputs`.
 std::vector<PinholeCamera> ReadViewCameras(const ViewArgs& args,
-                                           const PinholeCamera& default_camera);
+                                           const PinholeCamera& default_camera,
+                                           std::vector<std::string>* inputs);
 // DIR/0000.png … for view `index`; throws InputError when it is one of `inputs`.
 std::string ViewPath(const ViewArgs& args, std::size_t index,
                      const std::vector<std::string>& inputs);

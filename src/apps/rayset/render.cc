@@ -29,17 +29,6 @@ struct RenderArgs {
   int threads = 0;
 };
 
-// Every file the command reads, so that no output replaces one.
-std::vector<std::string> FieldInputs(const std::string& field_path) {
-  const CameraSet set = ReadTransforms(field_path);
-  std::vector<std::string> inputs = {field_path};
-  for (const CameraFrame& frame : set.frames) {
-    inputs.push_back(frame.image_path);
-    if (!frame.disparity_path.empty()) inputs.push_back(frame.disparity_path);
-  }
-  return inputs;
-}
-
 void RunRender(const RenderArgs& args) {
   CheckInput(args.cameras.empty() != args.path.empty(),
              "give exactly one of --cameras CAMS.json and --path (KEYS.json or orbit)");
@@ -53,22 +42,23 @@ void RunRender(const RenderArgs& args) {
              "them with `rayset mvs {} -o DIR`, then render DIR/transforms.json)",
              args.field, ToString(options.method), args.field);
 
-  std::vector<std::string> inputs = FieldInputs(args.field);
+  // Every file the command reads, so that no output replaces one.
+  std::vector<std::string> inputs = CameraSetFiles(args.field, ReadTransforms(args.field));
   const Intrinsics intrinsics = field.views()[0].camera.intrinsics();
+  const auto read_cameras = [&](const std::string& path) {
+    const CameraSet set = ReadTransforms(path, &intrinsics);
+    for (const std::string& file : CameraSetFiles(path, set)) inputs.push_back(file);
+    std::vector<PinholeCamera> cameras;
+    for (const CameraFrame& frame : set.frames) cameras.push_back(frame.camera);
+    return cameras;
+  };
   std::vector<PinholeCamera> cameras;
-  if (!args.cameras.empty()) {
-    inputs.push_back(args.cameras);
-    for (const CameraFrame& frame : ReadTransforms(args.cameras, &intrinsics).frames)
-      cameras.push_back(frame.camera);
-  } else if (args.path == "orbit") {
+  if (!args.cameras.empty())
+    cameras = read_cameras(args.cameras);
+  else if (args.path == "orbit")
     cameras = FieldOrbitPath(field, args.frames, intrinsics);
-  } else {
-    inputs.push_back(args.path);
-    std::vector<PinholeCamera> keys;
-    for (const CameraFrame& frame : ReadTransforms(args.path, &intrinsics).frames)
-      keys.push_back(frame.camera);
-    cameras = InterpolateCameraPath(keys, args.frames);
-  }
+  else
+    cameras = InterpolateCameraPath(read_cameras(args.path), args.frames);
   PrepareOutputDir(args.output, inputs);
 
   // Every file this run writes, checked before anything is written.
@@ -144,10 +134,9 @@ void AddRender(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--debug", args->debug,
                 "Also write NNNN_debug.png: holes of disparity-searching in green (Fig. 6-10)");
-  cmd->add_option("--frames", args->frames, "Frames of a --path")->capture_default_str();
-  cmd->add_option("--fps", args->fps, "Frame rate of path.mp4")->capture_default_str();
-  cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")
-      ->capture_default_str();
+  AddFramesOption(cmd, &args->frames, "Frames of a --path");
+  AddFpsOption(cmd, &args->fps, "Frame rate of path.mp4");
+  AddThreadsOption(cmd, &args->threads);
   cmd->callback([args] { RunRender(*args); });
 }
 

@@ -121,5 +121,18 @@ TEST_F(RenderCliTest, BadInputGivesOneLine) {
                               "grid point");
 }
 
+// --fps 0 printed OpenCV's and GStreamer's lines and left the frames behind; a billion frames
+// ran on without end.
+TEST_F(RenderCliTest, PathFramesAndRateAreCheckedBeforeAnythingIsWritten) {
+  const std::string out = JoinPath(dir_, "path");
+  testing::ExpectOneLineError("render " + field_ + " --path orbit --fps 0 -o " + out,
+                              "--fps: 0 must be a frame rate in (0, 1000]");
+  testing::ExpectOneLineError("render " + field_ + " --path orbit --fps nan -o " + out,
+                              "--fps: nan must be a frame rate in (0, 1000]");
+  testing::ExpectOneLineError("render " + field_ + " --path orbit --frames 1000000000 -o " + out,
+                              "--frames: Value 1000000000 not in range 1 to 10000");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 }  // namespace
 }  // namespace rayset::cli

@@ -51,19 +51,8 @@ struct FieldArgs : SceneArgs {
   bool outward = false;
 };
 
-// "WxH" → {W, H}, both positive.
-std::array<int, 2> ParseSize(const std::string& text, const char* what) {
-  int a = 0, b = 0;
-  char x = 0, rest = 0;
-  const int n = std::sscanf(text.c_str(), "%d%c%d%c", &a, &x, &b, &rest);
-  CheckInput(n == 3 && (x == 'x' || x == 'X') && a > 0 && b > 0,
-             "{} '{}' must look like 4x4 (two positive integers)", what, text);
-  return {a, b};
-}
-
 scene::SceneSetup LoadSceneArg(const SceneArgs& args) {
   CheckInput(args.mesh_up.size() == 1, "--mesh-up '{}' must be x, y or z", args.mesh_up);
-  CheckInput(args.supersampling >= 1, "--supersampling {} must be at least 1", args.supersampling);
   SetNumThreads(args.threads);
   return scene::LoadScene(args.scene, args.mesh_up[0]);
 }
@@ -115,12 +104,14 @@ scene::ShadingOptions Shading(const SceneArgs& args) {
 }
 
 void RunRender(const RenderArgs& args) {
-  std::vector<std::string> inputs = InputsOf(args);
-  inputs.push_back(args.cameras);
-  PrepareOutputDir(args.output_dir, inputs);
   const CameraSet cameras = ReadTransforms(args.cameras);
   CheckInput(!cameras.frames.empty(), "{}: no frames", args.cameras);
   const scene::SceneSetup setup = LoadSceneArg(args);
+  // The images the cameras' file names are inputs too: rendering into their folder must not
+  // replace them.
+  std::vector<std::string> inputs = InputsOf(args);
+  for (const std::string& file : CameraSetFiles(args.cameras, cameras)) inputs.push_back(file);
+  PrepareOutputDir(args.output_dir, inputs);
   const scene::ShadingOptions shading = Shading(args);
   Progress progress("scene render", std::int64_t(cameras.frames.size()));
   for (std::size_t i = 0; i < cameras.frames.size(); ++i) {
@@ -134,7 +125,7 @@ void RunRender(const RenderArgs& args) {
 
 void RunField(const FieldArgs& args) {
   const std::vector<std::string> inputs = InputsOf(args);
-  const auto [cols, rows] = ParseSize(args.grid, "--grid");
+  const auto [cols, rows] = ParseGrid(args.grid, "--grid");
   const auto [width, height] = ParseSize(args.size, "--size");
   CheckInput(!(args.outward && !args.cylinder), "--outward needs --cylinder");
   PrepareOutputDir(args.output_dir, inputs);
@@ -220,9 +211,9 @@ void AddSceneOptions(CLI::App* cmd, SceneArgs* args) {
   cmd->add_option("--supersampling", args->supersampling,
                   "Colour of a pixel: the mean of NxN rays over it (1: one ray through its "
                   "centre); depth and masks come from the centre ray")
+      ->check(CLI::Range(1, scene::kMaxSupersampling))
       ->capture_default_str();
-  cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")
-      ->capture_default_str();
+  AddThreadsOption(cmd, &args->threads);
 }
 
 }  // namespace

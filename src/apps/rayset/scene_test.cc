@@ -134,5 +134,62 @@ TEST(SceneCliTest, BadInputIsOneLineAndExitCodeTwo) {
                      "transforms.json");
 }
 
+// Each of these exited 1 ("internal error: std::bad_alloc"), aborted on an Embree assertion,
+// ran on without end, or wrapped round (--size 4294967297x1 rendered 1 x 1).
+TEST(SceneCliTest, SizesCountsAndCoordinatesAreCheckedAgainstStatedLimits) {
+  const std::string dir = FreshTempDir("scene_limits");
+  const std::string out = " -o " + dir + "/out";
+  ExpectOneLineError(RunRayset("scene field --grid 1x1 --size 4294967297x1" + out),
+                     "--size '4294967297x1': 4294967297 is too large");
+  ExpectOneLineError(RunRayset("scene field --grid 1x1 --size 20000x20000" + out),
+                     "--size: size 20000x20000 exceeds the limit of 268435456 pixels");
+  ExpectOneLineError(RunRayset("scene field --grid 1x1 --size 64x-48" + out),
+                     "--size '64x-48' must look like 640x480");
+  ExpectOneLineError(RunRayset("scene field --size 16x12 --grid 1000x1000" + out),
+                     "--grid '1000x1000' exceeds the limit of 65536 cameras");
+  ExpectOneLineError(RunRayset("scene field --grid 1x1 --size 16x12 --supersampling 100000" + out),
+                     "--supersampling: Value 100000 not in range 1 to 16");
+  ExpectOneLineError(RunRayset("scene field --grid 2x1 --size 16x12 --spacing 1e308" + out),
+                     "lies beyond the limit of ±1e+06 m");
+  ExpectOneLineError(RunRayset("scene field --grid 1x1 --size 16x12 --threads 100000" + out),
+                     "--threads: Value 100000 not in range 0 to 1024");
+
+  ASSERT_EQ(RunRayset("scene field -o " + dir + "/f --grid 1x1 --size 16x12").exit_code, 0);
+  std::ofstream(dir + "/far.json")
+      << R"({"objects": [{"type": "sphere", "center": [1e308, 0, 0], "radius": 1}]})";
+  ExpectOneLineError(
+      RunRayset("scene render " + dir + "/far.json --cameras " + dir + "/f/transforms.json" + out),
+      "objects[0].center: 1e+308 lies beyond the limit of ±1e+06");
+  // A camera 1e308 m away, a size that wraps an int, a number beyond double's range.
+  const std::string matrix = "[[1,0,0,1e308],[0,1,0,0],[0,0,1,0],[0,0,0,1]]";
+  std::ofstream(dir + "/far_camera.json")
+      << R"({"w": 16, "h": 12, "fl_x": 10, "frames": [{"transform_matrix": )" << matrix << "}]}";
+  ExpectOneLineError(RunRayset("scene render default --cameras " + dir + "/far_camera.json" + out),
+                     "camera: centre (1e+308, 0, 0) lies beyond the limit of ±1e+06 m");
+  const std::string identity = "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]";
+  std::ofstream(dir + "/wide.json") << R"({"w": 4294967297, "h": 12, "fl_x": 10, "frames": [)"
+                                    << R"({"transform_matrix": )" << identity << "}]}";
+  ExpectOneLineError(RunRayset("scene render default --cameras " + dir + "/wide.json" + out),
+                     "'w' must be a whole number of pixels in [1, 65536]");
+  std::ofstream(dir + "/overflow.json") << R"({"w": 16, "h": 12, "fl_x": 1e999, "frames": [)"
+                                        << R"({"transform_matrix": )" << identity << "}]}";
+  ExpectOneLineError(RunRayset("scene render default --cameras " + dir + "/overflow.json" + out),
+                     "overflow.json: malformed JSON");
+  // None of these failures left the output folder behind (it was made before the input was
+  // checked).
+  EXPECT_FALSE(fs::exists(dir + "/out"));
+}
+
+// Rendering into the folder of the cameras' file overwrote the images that file names.
+TEST(SceneCliTest, RefusesToRenderOverTheImagesOfItsCameras) {
+  const std::string dir = FreshTempDir("scene_over_inputs");
+  ASSERT_EQ(RunRayset("scene field -o " + dir + " --grid 2x1 --size 16x12").exit_code, 0);
+  const auto before = fs::last_write_time(dir + "/0000.png");
+  ExpectOneLineError(
+      RunRayset("scene render default --cameras " + dir + "/transforms.json -o " + dir),
+      "0000.png: output path is an input; refusing to overwrite it");
+  EXPECT_EQ(fs::last_write_time(dir + "/0000.png"), before);
+}
+
 }  // namespace
 }  // namespace rayset::cli

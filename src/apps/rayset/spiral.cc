@@ -1,6 +1,7 @@
 // rayset spiral: spiral texture mapping (4.2): build spiral textures of a mesh or a scene's mesh
 // object from photos (given or ray traced around it), render them from new cameras, compare
 // held-out views with the ray-traced truth, and describe a .spiral file.
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -15,6 +16,7 @@
 #include "rayset/core/error.h"
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/io/transforms.h"
+#include "rayset/core/limits.h"
 #include "rayset/core/parallel.h"
 #include "rayset/core/progress.h"
 #include "rayset/render/spiral/spiral_build.h"
@@ -26,6 +28,9 @@
 
 namespace rayset::cli {
 namespace {
+
+// The most photos `spiral build` ray traces.
+constexpr int kMaxPhotos = 1000;
 
 struct BuildArgs {
   std::string mesh;
@@ -126,6 +131,10 @@ void RunBuild(const BuildArgs& args) {
   if (!args.photos.empty()) inputs.push_back(args.photos);
   if (!args.rects.empty()) inputs.push_back(args.rects);
   CheckNotAnInput(args.output, inputs);
+  // The ray-traced photos are held in memory together.
+  CheckInput(std::int64_t{args.photo_count} * args.photo_size * args.photo_size <= kMaxImagePixels,
+             "--photo-count {} photos of {}x{} px exceed the limit of {} pixels in all",
+             args.photo_count, args.photo_size, args.photo_size, kMaxImagePixels);
   const scene::Scene scene = LoadObject(args.mesh, args.object, args.mesh_up, args.glossy);
   std::vector<spiral::SupportRect> rects =
       args.rects.empty() ? spiral::BoxSupportRects(scene.bounds(), 0.02, args.pixels_per_m)
@@ -163,7 +172,14 @@ void RunRender(const RenderArgs& args) {
   const spiral::SpiralObject object = spiral::ReadSpiralFile(args.input);
   const CameraSet cameras = ReadTransforms(args.cameras);
   CheckInput(!cameras.frames.empty(), "{}: no cameras", args.cameras);
-  PrepareOutputDir(args.output_dir, {args.input, args.cameras});
+  std::vector<std::string> inputs = CameraSetFiles(args.cameras, cameras);
+  inputs.push_back(args.input);
+  std::vector<std::string> outputs;
+  for (std::size_t i = 0; i < cameras.frames.size(); ++i) {
+    outputs.push_back(JoinPath(args.output_dir, fmt::format("{:04d}.png", i)));
+    CheckNotAnInput(outputs.back(), inputs);
+  }
+  PrepareOutputDir(args.output_dir, inputs);
   const spiral::SpiralRenderer renderer(object);
   spiral::SpiralRenderOptions options;
   options.view_dependent = !args.vi_only;
@@ -171,7 +187,7 @@ void RunRender(const RenderArgs& args) {
   for (std::size_t i = 0; i < cameras.frames.size(); ++i) {
     ImageU8 rgb;
     renderer.Render(cameras.frames[i].camera, options, &rgb);
-    WriteImage(JoinPath(args.output_dir, fmt::format("{:04d}.png", i)), rgb);
+    WriteImage(outputs[i], rgb);
     progress.Advance();
   }
 }
@@ -269,7 +285,7 @@ void AddSpiral(CLI::App& app) {
   build->add_option("-o,--output", build_args->output, "Output .spiral file")->required();
   build->add_option("--photos", build_args->photos,
                     "transforms.json of calibrated photos (default: ray traced around the mesh)");
-  build->add_option("--k", build_args->k, "Spiral density k in (0, 1/4] (Eq. 4-4)")
+  build->add_option("--k", build_args->k, "Spiral density k in [1/256, 1/4] (Eq. 4-4)")
       ->capture_default_str();
   build->add_option("--rects", build_args->rects,
                     "Support rectangles JSON (default: the faces of a box around the mesh)");
@@ -281,8 +297,10 @@ void AddSpiral(CLI::App& app) {
                     "Perspective layered depth images: centres of projection this many metres in "
                     "front of each rectangle's centre (default: parallel projection)");
   build->add_option("--photo-count", build_args->photo_count, "Ray-traced photos")
+      ->check(CLI::Range(1, kMaxPhotos))
       ->capture_default_str();
   build->add_option("--photo-size", build_args->photo_size, "Side of a ray-traced photo (px)")
+      ->check(CLI::Range(1, kMaxImageSide))
       ->capture_default_str();
   build->add_option("--max-layers", build_args->max_layers, "Layers per depth-image pixel")
       ->capture_default_str();
@@ -292,7 +310,7 @@ void AddSpiral(CLI::App& app) {
       ->capture_default_str();
   build->add_option("--mesh-up", build_args->mesh_up, "The mesh's up axis: x, y or z")
       ->capture_default_str();
-  build->add_option("--threads", build_args->threads, "Worker threads (0: one per core)");
+  AddThreadsOption(build, &build_args->threads);
   build->callback([build_args] { RunBuild(*build_args); });
 
   auto render_args = std::make_shared<RenderArgs>();
@@ -307,7 +325,7 @@ void AddSpiral(CLI::App& app) {
   render->add_option("-o,--output", render_args->output_dir, "Output folder")->required();
   render->add_flag("--vi-only", render_args->vi_only,
                    "Render the view-independent component alone (the first step of 4.2.5)");
-  render->add_option("--threads", render_args->threads, "Worker threads (0: one per core)");
+  AddThreadsOption(render, &render_args->threads);
   render->callback([render_args] { RunRender(*render_args); });
 
   auto eval_args = std::make_shared<EvalArgs>();
@@ -328,7 +346,7 @@ void AddSpiral(CLI::App& app) {
   eval->add_option("--views", eval_args->views, "Held-out views from random directions")
       ->capture_default_str();
   eval->add_option("--size", eval_args->size, "Side of a view (px)")->capture_default_str();
-  eval->add_option("--threads", eval_args->threads, "Worker threads (0: one per core)");
+  AddThreadsOption(eval, &eval_args->threads);
   eval->callback([eval_args] { RunEval(*eval_args); });
 
   auto info_path = std::make_shared<std::string>();

@@ -140,7 +140,11 @@ TEST(SpiralCliTest, RejectsKOutsideRange) {
       "k = 0.3");
   ExpectOneLineError(
       RunRayset(std::string("spiral build ") + kBunny + " -o " + dir + "/x.spiral --k 0"),
-      "(0, 1/4]");
+      "[1/256, 1/4]");
+  // A k so small that its directions would not fit in memory is refused before any is made.
+  ExpectOneLineError(
+      RunRayset(std::string("spiral build ") + kBunny + " -o " + dir + "/x.spiral --k 1/1000000"),
+      "k = 1e-06 must lie in [1/256, 1/4]");
   ExpectOneLineError(
       RunRayset(std::string("spiral build ") + kBunny + " -o " + dir + "/x.spiral --k abc"), "--k");
 }
@@ -184,6 +188,23 @@ TEST(SpiralCliTest, RejectsCorruptFilesAndNeverOverwritesInputs) {
                                "/cams.json -o " + dir + "/out"),
                      "truncated");
   ExpectOneLineError(RunRayset(std::string("spiral build ") + kBunny + " -o " + kBunny), "input");
+}
+
+// These ran on without end, or exited 1 (bad_alloc, "cannot create std::vector larger than
+// max_size()") after all the photos had been traced.
+TEST(SpiralCliTest, PhotosAndTextureSizesAreCheckedAgainstStatedLimits) {
+  const std::string dir = FreshTempDir("spiral_limits");
+  const std::string build = std::string("spiral build ") + kBunny + " -o " + dir + "/x.spiral";
+  ExpectOneLineError(RunRayset(build + " --photo-count 1000000000"),
+                     "--photo-count: Value 1000000000 not in range 1 to 1000");
+  ExpectOneLineError(RunRayset(build + " --photo-size 1000000"),
+                     "--photo-size: Value 1000000 not in range 1 to 65536");
+  ExpectOneLineError(RunRayset(build + " --photo-count 1000 --photo-size 4096"),
+                     "--photo-count 1000 photos of 4096x4096 px exceed the limit of 268435456 "
+                     "pixels in all");
+  ExpectOneLineError(RunRayset(build + " --pixels-per-m 1e9"),
+                     "beyond the limit of 8192 px a side");
+  EXPECT_FALSE(fs::exists(dir + "/x.spiral"));
 }
 
 }  // namespace

@@ -96,8 +96,7 @@ void AddStereo(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--reliability", args->reliability,
                   "Also write the approximate reliability R' of each value (PFM)");
-  cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")
-      ->capture_default_str();
+  AddThreadsOption(cmd, &args->threads);
   AddMatchingOptions(cmd, u);
   const stereo::RelaxationSchedule thesis = stereo::UnambiguousMatchingOptions().schedule;
   cmd->get_option("--lambdas")

@@ -1,4 +1,5 @@
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <string>
 #include <utility>
@@ -56,6 +57,21 @@ TEST_F(StereoEvalCliTest, RegionStartsAtMinX) {
       testing::RunRayset("stereo-eval " + disp_ + " " + gt_ + " --gt-scale 4 --min-x 2");
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_NE(result.output.find("known pixels: 3"), std::string::npos) << result.output;
+}
+
+// A header announcing 65536 x 65536 made stereo-eval allocate without bound (7.8 GB after 8 s).
+TEST_F(StereoEvalCliTest, PfmHeadersAreCheckedAgainstTheLimitAndTheFileLength) {
+  const auto pfm = [&](const std::string& name, const std::string& header) {
+    const std::string path = JoinPath(dir_, name);
+    std::ofstream(path, std::ios::binary) << header << std::string(100, '\0');
+    return path;
+  };
+  testing::ExpectOneLineError("stereo-eval " + pfm("huge.pfm", "Pf\n65536 65536\n-1\n") + " " + gt_,
+                              "huge.pfm: size 65536x65536 exceeds the limit of 268435456 pixels");
+  testing::ExpectOneLineError(
+      "stereo-eval " + pfm("short.pfm", "Pf\n8000 8000\n-1\n") + " " + gt_,
+      "short.pfm: truncated PFM data (8000x8000x1 floats need 256000000 bytes, the file holds "
+      "100)");
 }
 
 TEST_F(StereoEvalCliTest, BadInputIsOneLineAndExitCodeTwo) {

@@ -1,5 +1,7 @@
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 #include <utility>
@@ -127,6 +129,40 @@ TEST_F(StereoCliTest, BadInputIsOneLineAndExitCodeTwo) {
     testing::ExpectOneLineError(args, needle);
   }
   EXPECT_EQ(ReadImageRgb(left_).width(), 64);  // the input survived
+}
+
+// 100000 threads crashed the OpenMP runtime (SIGSEGV), 50000 made it print its own line.
+TEST_F(StereoCliTest, ThreadCountIsBounded) {
+  const std::string out = " -o " + JoinPath(dir_, "disp.pfm");
+  for (const std::string threads : {"100000", "50000", "-1"})
+    testing::ExpectOneLineError("stereo " + Pair() + out + " --threads " + threads,
+                                "--threads: Value " + threads + " not in range 0 to 1024");
+  EXPECT_FALSE(std::filesystem::exists(JoinPath(dir_, "disp.pfm")));
+}
+
+// A cut or damaged PNG made libpng print "libpng error: Read Error" before our line, and a cut
+// JPEG was decoded without a word (libjpeg printing "Premature end of JPEG file").
+TEST_F(StereoCliTest, DamagedImagesAreOneLineOfOurs) {
+  const auto copy = [&](const std::string& from, const std::string& name, auto&& damage) {
+    std::ifstream in(from, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    damage(bytes);
+    const std::string path = JoinPath(dir_, name);
+    std::ofstream(path, std::ios::binary) << bytes;
+    return path;
+  };
+  const std::string jpeg = JoinPath(dir_, "left.jpg");
+  WriteImage(jpeg, ReadImageRgb(left_));
+  const auto halve = [](std::string& bytes) { bytes.resize(bytes.size() / 2); };
+  const std::string out = " -o " + JoinPath(dir_, "disp.pfm");
+  testing::ExpectOneLineError("stereo " + copy(left_, "cut.png", halve) + " " + right_ + out,
+                              "cut.png: truncated PNG");
+  testing::ExpectOneLineError(
+      "stereo " + copy(left_, "flipped.png", [](std::string& bytes) { bytes[100] ^= 0x10; }) + " " +
+          right_ + out,
+      "flipped.png: corrupt PNG (chunk 'IDAT' fails its CRC)");
+  testing::ExpectOneLineError("stereo " + copy(jpeg, "cut.jpg", halve) + " " + right_ + out,
+                              "cut.jpg: truncated JPEG");
 }
 
 }  // namespace

@@ -11,6 +11,8 @@ rayset_library(core
     io/image_io.cc
     io/transforms.cc
     io/pfm.cc
+    io/atomic_file.cc
+    io/image_integrity.cc
   PUBLIC_DEPS
     Eigen3::Eigen
     ${OpenCV_LIBS}
@@ -26,5 +28,7 @@ rayset_library(core
     progress_test.cc
     io/image_io_test.cc
     io/pfm_test.cc
+    io/atomic_file_test.cc
+    io/image_integrity_test.cc
     io/transforms_test.cc
 )

@@ -4,11 +4,12 @@
 #include <string>
 
 #include "rayset/core/error.h"
+#include "rayset/core/limits.h"
 
 namespace rayset {
 
 void Intrinsics::Check() const {
-  CheckInput(width > 0 && height > 0, "camera size {}x{} must be positive", width, height);
+  CheckImageSize(width, height, "camera");
   CheckInput(std::isfinite(fx) && std::isfinite(fy) && fx > 0 && fy > 0,
              "focal lengths fx={} fy={} must be positive", fx, fy);
   CheckInput(std::isfinite(cx) && std::isfinite(cy), "principal point ({}, {}) must be finite", cx,
@@ -38,6 +39,10 @@ PinholeCamera::PinholeCamera(const Intrinsics& intrinsics, const Isometry3& worl
     : intrinsics_(intrinsics) {
   intrinsics_.Check();
   world_from_cam_ = RigidFromMatrix(world_from_cam.matrix(), "camera");
+  const Vec3 centre = world_from_cam_.translation();
+  CheckInput(centre.cwiseAbs().maxCoeff() <= kMaxSceneNumber,
+             "camera: centre ({}, {}, {}) lies beyond the limit of ±{:g} m", centre.x(), centre.y(),
+             centre.z(), kMaxSceneNumber);
   cam_from_world_ = world_from_cam_.inverse();
 }
 

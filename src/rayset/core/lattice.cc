@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rayset/core/error.h"
+#include "rayset/core/limits.h"
 
 namespace rayset {
 
@@ -21,6 +22,10 @@ Lattice::Lattice(std::vector<LatticeAxis> axes) : axes_(std::move(axes)) {
     CheckInput(axis.count > 0, "lattice axis '{}' has {} samples", axis.name, axis.count);
     CheckInput(std::isfinite(axis.first) && std::isfinite(axis.step) && axis.step != 0,
                "lattice axis '{}' has first {} and step {}", axis.name, axis.first, axis.step);
+    // Checked before multiplying: the product must not overflow.
+    CheckInput(size_ <= kMaxLatticeSamples / axis.count,
+               "a lattice with axis '{}' of {} samples exceeds the limit of 2^40 samples",
+               axis.name, axis.count);
     size_ *= axis.count;
   }
 }

@@ -4,7 +4,8 @@
 
 namespace rayset {
 
-// Sets the number of worker threads of ParallelFor (0: one per core).
+// Sets the number of worker threads of ParallelFor (0: one per core); throws InputError beyond
+// [0, kMaxThreads] (core/limits.h).
 void SetNumThreads(int threads);
 int NumThreads();
 

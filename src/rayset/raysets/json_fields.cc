@@ -6,15 +6,9 @@
 #include <nlohmann/json.hpp>
 
 #include "rayset/core/error.h"
+#include "rayset/core/limits.h"
 
 namespace rayset::raysets {
-namespace {
-
-// A bound on the samples of a lattice read from a file, far beyond any real rayset, so that a
-// corrupt count is an error and not an overflow.
-constexpr double kMaxLatticeSamples = double(std::int64_t(1) << 40);
-
-}  // namespace
 
 nlohmann::json Vec3ToJson(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
 
@@ -87,8 +81,8 @@ Lattice ReadLattice(const nlohmann::json& json, int dimension, const std::string
     axes.push_back(axis);
     num_samples *= double(count);
   }
-  CheckInput(num_samples <= kMaxLatticeSamples, "{}: lattice has {:.4g} samples, more than 2^40",
-             what, num_samples);
+  CheckInput(num_samples <= double(kMaxLatticeSamples),
+             "{}: lattice has {:.4g} samples, more than 2^40", what, num_samples);
   return Lattice(std::move(axes));
 }
 

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rayset/core/error.h"
+#include "rayset/core/io/atomic_file.h"
 #include "rayset/core/parallel.h"
 
 namespace rayset::raysets {
@@ -549,8 +550,8 @@ void WriteOccm(const std::string& path, const Occm& occm) {
   std::string trailer;
   PutU64(trailer, checksum.value());
 
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  CheckInput(bool(out), "cannot write '{}'", path);
+  AtomicFile file(path);
+  std::ofstream& out = file.OpenStream();
   out.write(preamble.data(), std::streamsize(preamble.size()));
   out.write(header_text.data(), std::streamsize(header_text.size()));
   out.write(reinterpret_cast<const char*>(occm.color_bytes().data()),
@@ -559,8 +560,7 @@ void WriteOccm(const std::string& path, const Occm& occm) {
   out.write(reinterpret_cast<const char*>(occm.coverage_bytes().data()),
             std::streamsize(occm.coverage_bytes().size()));
   out.write(trailer.data(), std::streamsize(trailer.size()));
-  out.close();
-  CheckInput(bool(out), "writing '{}' failed", path);
+  file.Commit();
 }
 
 bool HasOccmMagic(const std::string& path) {

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rayset/core/error.h"
+#include "rayset/core/io/atomic_file.h"
 #include "rayset/raysets/factory.h"
 
 namespace rayset::raysets {
@@ -215,13 +216,12 @@ void WriteRaysetFile(const std::string& path, const Rayset& rayset,
   std::string preamble(kMagic.begin(), kMagic.end());
   AppendLittleEndian<std::uint32_t>(kRaysetFileVersion, &preamble);
   AppendLittleEndian<std::uint64_t>(text.size(), &preamble);
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  CheckInput(bool(out), "{}: cannot write", path);
+  AtomicFile file(path);
+  std::ofstream& out = file.OpenStream();
   out.write(preamble.data(), std::streamsize(preamble.size()));
   out.write(text.data(), std::streamsize(text.size()));
   for (const AttributeChannel& c : attributes.channels()) WriteFloats(c.values, out);
-  out.close();
-  CheckInput(bool(out), "{}: cannot write (disk full?)", path);
+  file.Commit();
 }
 
 }  // namespace rayset::raysets

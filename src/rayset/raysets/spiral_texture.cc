@@ -88,8 +88,8 @@ double EllipticE(double phi_rad, double m) {
 }
 
 void CheckSpiralK(double k) {
-  CheckInput(std::isfinite(k) && k > 0 && k <= kMaxSpiralK,
-             "spiral density k = {} must lie in (0, 1/4]", k);
+  CheckInput(std::isfinite(k) && k >= kMinSpiralK && k <= kMaxSpiralK,
+             "spiral density k = {} must lie in [1/256, 1/4]", k);
 }
 
 int SpiralSampleCount(double k) {
@@ -247,8 +247,10 @@ SpiralTexture::SpiralTexture(const ParametricPlane& rectangle, int width_px, int
   CheckInput(std::abs(rectangle_.a_axis.dot(rectangle_.b_axis)) <= 1e-9 * ua * ub,
              "spiral texture rectangle: edges must be orthogonal (cosine {})",
              rectangle_.a_axis.dot(rectangle_.b_axis) / (ua * ub));
-  CheckInput(width_px > 0 && height_px > 0, "spiral texture resolution {}x{} must be positive",
-             width_px, height_px);
+  CheckInput(width_px > 0 && height_px > 0 && width_px <= kMaxSpiralTextureSide &&
+                 height_px <= kMaxSpiralTextureSide,
+             "spiral texture resolution {}x{} must lie in [1, {}]", width_px, height_px,
+             kMaxSpiralTextureSide);
   world_from_local_.col(0) = rectangle_.a_axis / ua;
   world_from_local_.col(1) = rectangle_.b_axis / ub;
   world_from_local_.col(2) = rectangle_.normal();

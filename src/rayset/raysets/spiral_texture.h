@@ -25,10 +25,16 @@ double EllipticE(double phi_rad, double m);
 double CarlsonRF(double x, double y, double z);
 double CarlsonRD(double x, double y, double z);
 
-// The spiral's density parameter k lies in (0, kMaxSpiralK]: at k = 1/4 one turn covers the
-// hemisphere; the thesis uses 1/32 to 1/16.
+// The spiral's density parameter k lies in [kMinSpiralK, kMaxSpiralK]: at k = 1/4 one turn
+// covers the hemisphere; the thesis uses 1/32 to 1/16. The directions grow as about 1/(2πk²)
+// (Eq. 4-7), each with images of its own: k = 1/256 gives 10,431 of them, the most a texture
+// may ask for.
+inline constexpr double kMinSpiralK = 1.0 / 256;
 inline constexpr double kMaxSpiralK = 0.25;
-// Throws InputError naming the value and the bound unless 0 < k <= kMaxSpiralK.
+// A spiral texture's rectangle is at most this many pixels a side (each direction's image is at
+// most as large again in each dimension).
+inline constexpr int kMaxSpiralTextureSide = 8192;
+// Throws InputError naming the value and the bounds unless kMinSpiralK <= k <= kMaxSpiralK.
 void CheckSpiralK(double k);
 
 // Eq. 4-7: n(k) = floor(E(π/2, −1/k²) / (2kπ)) + 1 directions sample the hemisphere.
@@ -40,7 +46,7 @@ int SpiralSampleCount(double k);
 class SpiralDirections {
  public:
   // Tabulates the spiral parameter of every sample (Eq. 4-8). Throws InputError for k outside
-  // (0, 1/4].
+  // [1/256, 1/4].
   explicit SpiralDirections(double k);
 
   // Eq. 4-4: the point of the spiral with parameter α.
@@ -128,7 +134,7 @@ class SpiralTexture final : public Rayset {
   static constexpr const char* kType = "spiral_texture";
 
   // Throws InputError when the axes are not finite, orthogonal and non-zero, the resolution is
-  // not positive, or k lies outside (0, 1/4].
+  // not in [1, kMaxSpiralTextureSide], or k lies outside [1/256, 1/4].
   SpiralTexture(const ParametricPlane& rectangle, int width_px, int height_px, double k);
   static SpiralTexture FromJson(const nlohmann::json& json);
   // Fig. 3-1: a 3D continuous rayset, reconstructed by texture mapping.

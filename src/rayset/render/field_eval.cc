@@ -12,6 +12,7 @@
 
 #include "rayset/core/error.h"
 #include "rayset/core/image_psnr.h"
+#include "rayset/core/io/atomic_file.h"
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/io/transforms.h"
 #include "rayset/core/progress.h"
@@ -64,7 +65,8 @@ Scored ScoreOnce(const CameraField& field, const HeldOutView& view,
 
 void FieldEvalOptions::Check() const {
   render.Check();
-  CheckInput(drlf_focal_levels >= 1, "DRLF focal levels {} must be at least 1", drlf_focal_levels);
+  CheckInput(drlf_focal_levels >= 1 && drlf_focal_levels <= kMaxDrlfFocalLevels,
+             "DRLF focal levels {} must lie in [1, {}]", drlf_focal_levels, kMaxDrlfFocalLevels);
 }
 
 std::vector<HeldOutView> LoadHeldOutViews(const std::string& cams_path, const CameraField& field) {
@@ -248,7 +250,9 @@ std::vector<PinholeCamera> FieldOrbitPath(const CameraField& field, int frames,
 
 void WriteMp4(const std::string& path, const std::vector<ImageU8>& frames, double fps) {
   CheckInput(!frames.empty(), "{}: no frames to write", path);
-  cv::VideoWriter writer(path, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps,
+  CheckInput(std::isfinite(fps) && fps > 0, "{}: frame rate {} must be positive", path, fps);
+  AtomicFile file(path);
+  cv::VideoWriter writer(file.temp_path(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps,
                          cv::Size(frames[0].width(), frames[0].height()));
   CheckInput(writer.isOpened(), "{}: cannot open for writing an MP4", path);
   cv::Mat bgr;
@@ -256,6 +260,8 @@ void WriteMp4(const std::string& path, const std::vector<ImageU8>& frames, doubl
     cv::cvtColor(ToMat(frame), bgr, cv::COLOR_RGB2BGR);
     writer.write(bgr);
   }
+  writer.release();
+  file.Commit();
 }
 
 }  // namespace rayset

@@ -24,11 +24,15 @@ struct HeldOutView {
 // size is not its camera's.
 std::vector<HeldOutView> LoadHeldOutViews(const std::string& cams_path, const CameraField& field);
 
+// The most focal depths a DRLF is scored at (each one a rendering of every held-out view).
+inline constexpr int kMaxDrlfFocalLevels = 256;
+
 struct FieldEvalOptions {
   // Options of every method (threshold, disparity range, sweep window, DRLF aperture).
   FieldRenderOptions render;
   // DRLF is scored at this many focal depths, their disparities spread evenly over the search
-  // range, and the best is reported (the best-focused DRLF of 6.4.3, an oracle in its favour).
+  // range, and the best is reported (the best-focused DRLF of 6.4.3, an oracle in its favour);
+  // at most kMaxDrlfFocalLevels.
   int drlf_focal_levels = 16;
   // The methods to score; those that need disparity maps are skipped on a field without them.
   std::vector<FieldMethod> methods = AllFieldMethods();

@@ -1,9 +1,11 @@
 #include "rayset/render/light_slab_layout.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "rayset/core/camera.h"
 #include "rayset/core/error.h"
+#include "rayset/core/limits.h"
 
 namespace rayset {
 namespace {
@@ -30,6 +32,11 @@ void LightSlabLayout::Check() const {
              "light slab layout: plane distance {} m must be > 0", distance_m);
   CheckInput(std::isfinite(uv_size_m) && uv_size_m > 0 && std::isfinite(st_size_m) && st_size_m > 0,
              "light slab layout: plane sizes {} m and {} m must be > 0", uv_size_m, st_size_m);
+  CheckInput(std::max({distance_m, uv_size_m, st_size_m, focal_center.cwiseAbs().maxCoeff()}) <=
+                 kMaxSceneNumber,
+             "light slab layout: plane distance {} m, sizes {} m and {} m and centre must lie "
+             "within the limit of {:g} m",
+             distance_m, uv_size_m, st_size_m, kMaxSceneNumber);
   CheckInput(uv_samples >= 1 && st_samples >= 1,
              "light slab layout: {} camera-plane and {} focal-plane samples, need >= 1 each",
              uv_samples, st_samples);

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "rayset/core/error.h"
+#include "rayset/core/limits.h"
 #include "rayset/core/parallel.h"
 #include "rayset/core/progress.h"
 
@@ -26,7 +27,8 @@ template <typename PixelRay>
 RenderedView RenderRows(const Scene& scene, int width, int height, const ShadingOptions& shading,
                         const char* progress_label, int supersampling, const PixelRay& pixel_ray) {
   shading.Check();
-  CheckInput(supersampling >= 1, "supersampling {} must be at least 1", supersampling);
+  CheckInput(supersampling >= 1 && supersampling <= kMaxSupersampling,
+             "supersampling {} must lie in [1, {}]", supersampling, kMaxSupersampling);
   const int n = supersampling;
   // For odd n the middle sub-pixel's ray is the centre ray; for even n it is traced apart.
   const int centre = n % 2 == 1 ? (n / 2) * n + n / 2 : -1;
@@ -70,7 +72,7 @@ RenderedView RenderRows(const Scene& scene, int width, int height, const Shading
 }  // namespace
 
 void ParallelCamera::Check() const {
-  CheckInput(width > 0 && height > 0, "parallel camera size {}x{} must be positive", width, height);
+  CheckImageSize(width, height, "parallel camera");
   CheckInput(std::isfinite(pixel_size_m) && pixel_size_m > 0,
              "parallel camera pixel size {} must be positive", pixel_size_m);
   CheckInput(std::isfinite(cx) && std::isfinite(cy), "principal point must be finite");

@@ -40,11 +40,15 @@ struct RenderedView {
   Image<std::int32_t> object_id;
 };
 
+// The largest supersampling n: n² = 256 rays a pixel.
+inline constexpr int kMaxSupersampling = 16;
+
 // Ray traces the scene through a pinhole camera (its distortion included), in parallel over
 // rows; deterministic. Shows progress (core/progress.h) labelled `progress_label` when non-empty.
-// `supersampling` n >= 1: the colour of a pixel is the mean of n × n rays through the centres of
-// an n × n grid of sub-pixels, as a real sensor integrates over the pixel's area (one ray per
-// pixel aliases fine textures differently in every view); the centre ray is one of them for odd n.
+// `supersampling` n in [1, kMaxSupersampling]: the colour of a pixel is the mean of n × n rays
+// through the centres of an n × n grid of sub-pixels, as a real sensor integrates over the pixel's
+// area (one ray per pixel aliases fine textures differently in every view); the centre ray is one
+// of them for odd n.
 RenderedView RenderPinhole(const Scene& scene, const PinholeCamera& camera,
                            const ShadingOptions& shading, const char* progress_label = "",
                            int supersampling = 1);

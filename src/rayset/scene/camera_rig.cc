@@ -1,17 +1,21 @@
 #include "rayset/scene/camera_rig.h"
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "rayset/core/error.h"
+#include "rayset/core/limits.h"
 
 namespace rayset::scene {
 
 void CameraRigOptions::Check() const {
   CheckInput(cols >= 1 && rows >= 1, "camera grid {}x{} must have at least one camera", cols, rows);
+  CheckInput(std::int64_t{cols} * rows <= kMaxCameras,
+             "camera grid {}x{} exceeds the limit of {} cameras", cols, rows, kMaxCameras);
   CheckInput(std::isfinite(spacing_m) && spacing_m > 0, "camera spacing {} must be positive",
              spacing_m);
-  CheckInput(width > 0 && height > 0, "image size {}x{} must be positive", width, height);
+  CheckImageSize(width, height, "camera rig");
   CheckInput(std::isfinite(focal_px) && focal_px > 0, "focal length {} px must be positive",
              focal_px);
   CheckInput(std::isfinite(distance_m) && distance_m > 0, "camera distance {} must be positive",

@@ -4,6 +4,7 @@
 #include <limits>
 #include <memory>
 
+#include "rayset/core/limits.h"
 #include "rayset/core/parallel.h"
 #include "rayset/core/progress.h"
 
@@ -14,6 +15,9 @@ AttributeStore SampleRayset(const Scene& scene, const Rayset& rayset, const Shad
   shading.Check();
   const Lattice& lattice = rayset.lattice();
   const std::int64_t count = lattice.size();
+  CheckInput(count <= kMaxTracedSamples,
+             "{} rays to trace exceed the limit of {} (2^27) samples held in memory", count,
+             kMaxTracedSamples);
   AttributeStore store(count);
   store.Add(channel::kColor, 3, 0.f);
   store.Add(channel::kDepth, 1, std::numeric_limits<float>::infinity());

@@ -103,6 +103,15 @@ std::optional<Vec3> IntersectTriangle(const Vec3& p0, const Vec3& p1, const Vec3
   return Vec3(e2.dot(q) * inverse, s.dot(p) * inverse, ray.direction.dot(q) * inverse);
 }
 
+// Whether Embree may be handed the ray: it asserts (and aborts the process) on a ray whose
+// origin or direction is not finite in single precision. Inputs are bounded where they are
+// read (core/limits.h); this keeps a ray that escapes those bounds a miss, not a crash.
+bool EmbreeCanTrace(const Vec3& origin, const Vec3& direction, double distance) {
+  constexpr double kLargest = 1e18;  // well inside float's range, as Embree wants
+  return origin.cwiseAbs().maxCoeff() < kLargest && direction.cwiseAbs().maxCoeff() < kLargest &&
+         direction.cwiseAbs().maxCoeff() > 0 && !std::isnan(distance) && distance >= 0;
+}
+
 }  // namespace
 
 void ShadingOptions::Check() const {
@@ -333,6 +342,7 @@ Bounds3 Scene::bounds() const { return impl_->bounds; }
 
 SurfaceHit Scene::Intersect(const Ray& ray, double max_distance) const {
   if (!committed()) throw Error("Scene::Intersect before Commit()");
+  if (!EmbreeCanTrace(ray.origin, ray.direction, max_distance)) return {};
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rayhit;
@@ -357,6 +367,7 @@ SurfaceHit Scene::Intersect(const Ray& ray, double max_distance) const {
 
 bool Scene::Occluded(const Vec3& origin, const Vec3& direction, double distance) const {
   if (!committed()) throw Error("Scene::Occluded before Commit()");
+  if (!EmbreeCanTrace(origin, direction, distance)) return false;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRay ray;

@@ -1,5 +1,6 @@
 #include "rayset/scene/scene_json.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -8,6 +9,7 @@
 
 #include "rayset/core/error.h"
 #include "rayset/core/io/image_io.h"
+#include "rayset/core/limits.h"
 #include "rayset/scene/mesh_io.h"
 #include "rayset/scene/mesh_placement.h"
 
@@ -40,7 +42,7 @@ class Node {
   }
   double Number() const {
     Expect(value_.is_number(), "a number");
-    return value_.get<double>();
+    return Bounded(value_.get<double>());
   }
   std::string String() const {
     Expect(value_.is_string(), "a string");
@@ -50,7 +52,8 @@ class Node {
     Expect(value_.is_array() && value_.size() == 3 && value_[0].is_number() &&
                value_[1].is_number() && value_[2].is_number(),
            "an array of 3 numbers");
-    return {value_[0].get<double>(), value_[1].get<double>(), value_[2].get<double>()};
+    return {Bounded(value_[0].get<double>()), Bounded(value_[1].get<double>()),
+            Bounded(value_[2].get<double>())};
   }
   // A colour: three numbers, or one number for grey.
   Vec3 Color() const { return value_.is_number() ? Vec3::Constant(Number()) : Vector(); }
@@ -65,6 +68,12 @@ class Node {
  private:
   void Expect(bool ok, const char* what) const {
     CheckInput(ok, "scene {}: {}: expected {}", file_, path_, what);
+  }
+  double Bounded(double number) const {
+    CheckInput(std::abs(number) <= kMaxSceneNumber,
+               "scene {}: {}: {} lies beyond the limit of ±{:g}", file_, path_, number,
+               kMaxSceneNumber);
+    return number;
   }
 
   const json& value_;

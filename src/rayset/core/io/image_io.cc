@@ -2,17 +2,35 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <vector>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "rayset/core/io/atomic_file.h"
+#include "rayset/core/io/image_integrity.h"
 
 namespace rayset {
 namespace {
 
 cv::Mat ReadMat(const std::string& path, int flags) {
   CheckInput(std::filesystem::is_regular_file(path), "{}: no such file", path);
-  cv::Mat mat = cv::imread(path, flags);
+  std::ifstream file(path, std::ios::binary);
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(file)),
+                                        std::istreambuf_iterator<char>());
+  CheckInput(!file.bad(), "{}: cannot read", path);
+  // Checked here, so that the codec is handed only whole files of a bounded size.
+  CheckImageFile(bytes, path);
+  cv::Mat mat;
+  try {
+    mat = cv::imdecode(bytes, flags);
+  } catch (const cv::Exception& e) {
+    throw InputError(path + ": not a readable image (" + e.err + ")");
+  }
   CheckInput(!mat.empty(), "{}: not a readable image", path);
   return mat;
 }
@@ -29,13 +47,15 @@ void WriteMat(const std::string& path, const Image<T>& image) {
     cv::cvtColor(mat, bgr, cv::COLOR_RGB2BGR);
     mat = bgr;
   }
+  AtomicFile output(path);
   bool written = false;
   try {
-    written = cv::imwrite(path, mat);
+    written = cv::imwrite(output.temp_path(), mat);
   } catch (const cv::Exception& e) {
     throw InputError(path + ": " + e.err);
   }
   CheckInput(written, "{}: cannot write image", path);
+  output.Commit();
 }
 
 float SrgbToLinear(float v) {

@@ -62,5 +62,30 @@ TEST(PfmTest, RejectsMissingTruncatedAndForeignFiles) {
   EXPECT_THROW(ReadPfm(foreign), InputError);
 }
 
+// The header's size is checked against the limits and the file's length before anything is
+// allocated: a 65536 x 65536 header is refused by the pixel limit, a smaller one that the file
+// does not fill by the length.
+TEST(PfmTest, RejectsHeadersAnnouncingMoreThanTheFileOrTheLimit) {
+  const auto expect_error = [](const std::string& header, const std::string& needle) {
+    const std::string path = TempPath("announces.pfm");
+    {
+      std::ofstream file(path, std::ios::binary);
+      file << header << std::string(64, '\0');
+    }
+    try {
+      ReadPfm(path);
+      ADD_FAILURE() << header << ": accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  expect_error("Pf\n65536 65536\n-1\n", "exceeds the limit of 268435456 pixels");
+  expect_error("PF\n70000 1\n-1\n", "exceeds the limit of 65536 px a side");
+  expect_error("Pf\n4096 4096\n-1\n", "need 67108864 bytes, the file holds 64");
+  expect_error("Pf\n99999999999999999999 1\n-1\n", "not a PFM file");
+  expect_error("Pf\n-4 4\n-1\n", "must be positive");
+  expect_error("Pf\n4 4\n0\n", "bad PFM scale 0");
+}
+
 }  // namespace
 }  // namespace rayset

@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "rayset/core/error.h"
+#include "rayset/core/io/atomic_file.h"
+#include "rayset/core/limits.h"
 
 namespace rayset {
 namespace fs = std::filesystem;
@@ -21,8 +23,16 @@ Intrinsics ReadIntrinsics(const json& node, Intrinsics base, const std::string& 
     CheckInput(node[key].is_number(), "{}: '{}' must be a number", where, key);
     value = node[key].get<std::remove_reference_t<decltype(value)>>();
   };
-  number("w", base.width);
-  number("h", base.height);
+  // Read as a double first: a size too large for an int is reported, not wrapped.
+  auto side = [&](const char* key, int& value) {
+    if (!node.contains(key)) return;
+    const double side = node[key].is_number() ? node[key].get<double>() : 0;
+    CheckInput(side >= 1 && side <= kMaxImageSide && side == std::floor(side),
+               "{}: '{}' must be a whole number of pixels in [1, {}]", where, key, kMaxImageSide);
+    value = int(side);
+  };
+  side("w", base.width);
+  side("h", base.height);
   const bool has_cx = node.contains("cx"), has_cy = node.contains("cy");
   number("fl_x", base.fx);
   number("fl_y", base.fy);
@@ -136,6 +146,8 @@ CameraSet ReadTransforms(const std::string& path, const Intrinsics* fallback) {
     root = json::parse(file);
   } catch (const json::parse_error& e) {
     throw InputError(fmt::format("{}: malformed JSON (byte {})", path, e.byte));
+  } catch (const json::exception& e) {  // a number beyond double's range ("1e999")
+    throw InputError(fmt::format("{}: malformed JSON ({})", path, e.what()));
   }
   CheckInput(root.is_object(), "{}: top level must be an object", path);
   CheckInput(root.contains("frames") && root["frames"].is_array() && !root["frames"].empty(),
@@ -237,10 +249,7 @@ void WriteTransforms(const std::string& path, const CameraSet& set) {
     frames.push_back(node);
   }
   root["frames"] = frames;
-  std::ofstream file(path);
-  CheckInput(bool(file), "{}: cannot write", path);
-  file << root.dump(2) << '\n';
-  CheckInput(bool(file), "{}: write failed", path);
+  WriteFileAtomically(path, root.dump(2) + '\n');
 }
 
 }  // namespace rayset

@@ -12,6 +12,7 @@
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/parallel.h"
 #include "rayset/core/progress.h"
+#include "rayset/raysets/spiral_texture.h"
 #include "rayset/scene/camera_render.h"
 #include "rayset/scene/mesh_io.h"
 #include "rayset/scene/mesh_placement.h"
@@ -428,8 +429,13 @@ std::vector<SupportRect> BoxSupportRects(const Bounds3& bounds, double margin,
       edge_b[side == 0 ? b : a] = size[side == 0 ? b : a];
       SupportRect rect;
       rect.rectangle = {origin, edge_a, edge_b};
-      rect.width_px = std::max(1, int(std::lround(edge_a.norm() * pixels_per_m)));
-      rect.height_px = std::max(1, int(std::lround(edge_b.norm() * pixels_per_m)));
+      const double width_px = edge_a.norm() * pixels_per_m,
+                   height_px = edge_b.norm() * pixels_per_m;
+      CheckInput(std::max(width_px, height_px) <= raysets::kMaxSpiralTextureSide,
+                 "{} px/m makes a {:.0f} x {:.0f} px rectangle, beyond the limit of {} px a side",
+                 pixels_per_m, width_px, height_px, raysets::kMaxSpiralTextureSide);
+      rect.width_px = std::max(1, int(std::lround(width_px)));
+      rect.height_px = std::max(1, int(std::lround(height_px)));
       rects.push_back(rect);
     }
   }

@@ -71,14 +71,14 @@ std::vector<PinholeCamera> CamerasAround(const scene::Bounds3& bounds,
                                          const PhotoRigOptions& options);
 
 struct BuildOptions {
-  // Spiral density k of Eq. 4-4 (the thesis: 1/16 or 1/24), in (0, 1/4].
+  // Spiral density k of Eq. 4-4 (the thesis: 1/16 or 1/24), in [1/256, 1/4].
   double k = 1.0 / 24;
   // Most front-facing intersections kept per layered-depth-image pixel (the thesis: 1 or 2).
   int max_layers = 4;
   // The zero-difference colour (4.2.4); negative: half the mean diffuse colour of the object,
   // per channel ("depends on the average brightness of the object's diffuse colors").
   int zero_level = -1;
-  // Throws InputError for k outside (0, 1/4], max_layers < 1 or zero_level > 255.
+  // Throws InputError for k outside [1/256, 1/4], max_layers < 1 or zero_level > 255.
   void Check() const;
 };
 

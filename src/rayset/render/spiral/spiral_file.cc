@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rayset/core/error.h"
+#include "rayset/core/io/atomic_file.h"
 #include "rayset/render/spiral/spiral_compress.h"
 
 namespace rayset::spiral {
@@ -97,10 +98,10 @@ void WriteSpiralFile(const std::string& path, const SpiralObject& object) {
   Append<std::uint64_t>(&file, payload.size());
   file.insert(file.end(), payload.begin(), payload.end());
   Append<std::uint64_t>(&file, Fnv1a(payload));
-  std::ofstream out(path, std::ios::binary);
-  CheckInput(out.good(), "{}: cannot write", path);
-  out.write(reinterpret_cast<const char*>(file.data()), std::streamsize(file.size()));
-  CheckInput(out.good(), "{}: writing failed", path);
+  AtomicFile output(path);
+  output.OpenStream().write(reinterpret_cast<const char*>(file.data()),
+                            std::streamsize(file.size()));
+  output.Commit();
 }
 
 SpiralObject ReadSpiralFile(const std::string& path) {
