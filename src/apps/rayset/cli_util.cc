@@ -28,9 +28,7 @@ bool SamePath(const std::string& a, const std::string& b) {
   if (fs::exists(a, error) && fs::exists(b, error)) return fs::equivalent(a, b, error);
   return fs::weakly_canonical(a, error) == fs::weakly_canonical(b, error);
 }
-}  // namespace
 
-namespace {
 // "WxH" of two positive decimal integers, each read into 64 bits: a side too large for an int
 // is reported, never wrapped as %d wraps it.
 std::array<std::int64_t, 2> ParseTwoIntegers(const std::string& text, const std::string& option) {

@@ -73,7 +73,9 @@ Outcome InterruptSlabBuild(const std::string& name, int signal_number) {
   for (const fs::directory_entry& entry : fs::directory_iterator(dir))
     outcome.files.push_back(entry.path().filename().string());
   // Under its own name the output is whole or absent.
-  if (fs::exists(dir + "/x.slab")) EXPECT_NO_THROW(raysets::ReadRaysetFile(dir + "/x.slab"));
+  if (fs::exists(dir + "/x.slab")) {
+    EXPECT_NO_THROW(raysets::ReadRaysetFile(dir + "/x.slab"));
+  }
   return outcome;
 }
 

@@ -61,7 +61,9 @@ TEST(SceneCliTest, FieldWritesViewsDepthDisparityAndHeldOutCameras) {
   int diffuse = 0, other = 0;
   for (int y = 0; y < 48; ++y)
     for (int x = 0; x < 64; ++x) {
-      if (!std::isfinite(heldout_depth.at(x, y))) EXPECT_EQ(mask.at(x, y), 0);
+      if (!std::isfinite(heldout_depth.at(x, y))) {
+        EXPECT_EQ(mask.at(x, y), 0);
+      }
       (mask.at(x, y) == 255 ? diffuse : other) += 1;
     }
   EXPECT_GT(diffuse, 64 * 48 / 10);

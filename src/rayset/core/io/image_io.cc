@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
+#include <system_error>
 #include <vector>
 
 #include <opencv2/imgcodecs.hpp>
@@ -19,10 +19,11 @@ namespace {
 
 cv::Mat ReadMat(const std::string& path, int flags) {
   CheckInput(std::filesystem::is_regular_file(path), "{}: no such file", path);
+  std::error_code error;
+  std::vector<std::uint8_t> bytes(std::filesystem::file_size(path, error));
   std::ifstream file(path, std::ios::binary);
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(file)),
-                                        std::istreambuf_iterator<char>());
-  CheckInput(!file.bad(), "{}: cannot read", path);
+  file.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(bytes.size()));
+  CheckInput(!error && file.gcount() == std::streamsize(bytes.size()), "{}: cannot read", path);
   // Checked here, so that the codec is handed only whole files of a bounded size.
   CheckImageFile(bytes, path);
   cv::Mat mat;
