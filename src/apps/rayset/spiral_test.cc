@@ -169,7 +169,7 @@ TEST(SpiralCliTest, RejectsPhotosWithoutCameras) {
       << R"({"w": 32, "h": 32, "fl_x": 30, "fl_y": 30, "frames": [{"file_path": "a.png"}]})";
   ExpectOneLineError(std::string("spiral build ") + kBunny + " -o " + dir + "/x.spiral --photos " +
                          dir + "/photos2.json",
-                     "");
+                     "no 'transform_matrix'");
 }
 
 TEST(SpiralCliTest, RejectsCorruptFilesAndNeverOverwritesInputs) {

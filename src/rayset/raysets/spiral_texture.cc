@@ -92,8 +92,29 @@ void CheckSpiralK(double k) {
              "spiral density k = {} must lie in [1/256, 1/4]", k);
 }
 
-int SpiralSampleCount(double k) {
+namespace {
+
+// A texture's k, checked before its direction table is made: each direction holds images.
+double TextureSpiralK(double k) {
   CheckSpiralK(k);
+  return k;
+}
+
+}  // namespace
+
+namespace {
+
+// The closed forms and the direction table take any k down to 1e-4 (where n(k) still fits an
+// int, and the table stays under 1 GB); only what builds textures is held to kMinSpiralK.
+void CheckClosedFormK(double k) {
+  CheckInput(std::isfinite(k) && k >= 1e-4 && k <= kMaxSpiralK,
+             "spiral density k = {} must lie in [1e-4, 1/4]", k);
+}
+
+}  // namespace
+
+int SpiralSampleCount(double k) {
+  CheckClosedFormK(k);
   // Eq. 4-7.
   return int(std::floor(EllipticE(kPi / 2, -1 / (k * k)) / (2 * k * kPi))) + 1;
 }
@@ -220,20 +241,20 @@ AdaptiveScale AdaptiveScaleFor(const Vec3& direction) {
 }
 
 double SpiralTextureSampleCountClosedForm(double k, double m_px, double n_px) {
-  CheckSpiralK(k);
+  CheckClosedFormK(k);
   // Eq. 4-11.
   const double root = std::sqrt(1 + k * k);
   return m_px * n_px * root / (4 * k * k * kPi) + m_px * n_px / (4 * kPi) * std::atanh(1 / root);
 }
 
 double TwoPlaneSampleCount(double k, double m_px, double n_px) {
-  CheckSpiralK(k);
+  CheckClosedFormK(k);
   // Eq. 4-12.
   return m_px * n_px / (4 * k * k);
 }
 
 double SampleRatioClosedForm(double k) {
-  CheckSpiralK(k);
+  CheckClosedFormK(k);
   // Eq. 4-13.
   const double root = std::sqrt(1 + k * k);
   return kPi / (root + k * k * std::atanh(1 / root));
@@ -241,7 +262,10 @@ double SampleRatioClosedForm(double k) {
 
 SpiralTexture::SpiralTexture(const ParametricPlane& rectangle, int width_px, int height_px,
                              double k)
-    : rectangle_(rectangle), width_px_(width_px), height_px_(height_px), directions_(k) {
+    : rectangle_(rectangle),
+      width_px_(width_px),
+      height_px_(height_px),
+      directions_(TextureSpiralK(k)) {
   rectangle_.Check("spiral texture rectangle");
   const double ua = rectangle_.a_axis.norm(), ub = rectangle_.b_axis.norm();
   CheckInput(std::abs(rectangle_.a_axis.dot(rectangle_.b_axis)) <= 1e-9 * ua * ub,

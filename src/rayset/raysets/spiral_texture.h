@@ -46,7 +46,7 @@ int SpiralSampleCount(double k);
 class SpiralDirections {
  public:
   // Tabulates the spiral parameter of every sample (Eq. 4-8). Throws InputError for k outside
-  // [1/256, 1/4].
+  // [1e-4, 1/4].
   explicit SpiralDirections(double k);
 
   // Eq. 4-4: the point of the spiral with parameter α.
