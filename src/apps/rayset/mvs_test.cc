@@ -161,7 +161,7 @@ TEST_F(MvsCliTest, BadInputIsOneLineAndExitCodeTwo) {
   // Each bad command and what its message must name.
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"mvs " + off_grid + " -o " + out, "grid"},             // a centre off the grid
-      {"mvs " + turned + " -o " + out, "rotated"},                  // a camera turned
+      {"mvs " + turned + " -o " + out, "rotated"},            // a camera turned
       {"mvs " + wrong_cell + " -o " + out, "cell"},           // a grid cell against its centre
       {"mvs " + missing + " -o " + out, "nowhere.png"},       // an image missing
       {"mvs " + mixed + " -o " + out, "small.png"},           // images of mixed sizes
