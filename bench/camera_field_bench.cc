@@ -24,34 +24,35 @@ Intrinsics Vga() {
 }
 
 // Disparity f·b/z: 480 · 0.3125 / 5 = 30 px for the nearest layer, 12.5 px for the background.
-const CameraField& Field() {
-  static const CameraField field = MakeSyntheticField(SyntheticFieldScene::Layers(),
-                                                      PlanarGridCameras(4, 4, 0.3125, Vga()), true);
+const render::CameraField& Field() {
+  static const render::CameraField field = render::MakeSyntheticField(
+      render::SyntheticFieldScene::Layers(), render::PlanarGridCameras(4, 4, 0.3125, Vga()), true);
   return field;
 }
 
-void BM_CameraFieldRender(benchmark::State& state, FieldMethod method) {
+void BM_CameraFieldRender(benchmark::State& state, render::FieldMethod method) {
   SetNumThreads(2);
-  const CameraField& field = Field();
+  const render::CameraField& field = Field();
   const PinholeCamera camera = field.Rayset().IdealCamera(1.5, 1.5);
-  FieldRenderOptions options;
+  render::FieldRenderOptions options;
   options.method = method;
-  for (auto _ : state) benchmark::DoNotOptimize(RenderCameraField(field, camera, options));
+  for (auto _ : state) benchmark::DoNotOptimize(render::RenderCameraField(field, camera, options));
   state.counters["max_disparity_px"] = field.max_disparity_px();
 }
-BENCHMARK_CAPTURE(BM_CameraFieldRender, 640x480_4x4 / combined, FieldMethod::kCombined)
+BENCHMARK_CAPTURE(BM_CameraFieldRender, 640x480_4x4 / combined, render::FieldMethod::kCombined)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
-BENCHMARK_CAPTURE(BM_CameraFieldRender, 640x480_4x4 / disparity, FieldMethod::kDisparitySearch)
+BENCHMARK_CAPTURE(BM_CameraFieldRender, 640x480_4x4 / disparity,
+                  render::FieldMethod::kDisparitySearch)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
-BENCHMARK_CAPTURE(BM_CameraFieldRender, 640x480_4x4 / color, FieldMethod::kColorMatching)
+BENCHMARK_CAPTURE(BM_CameraFieldRender, 640x480_4x4 / color, render::FieldMethod::kColorMatching)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
-BENCHMARK_CAPTURE(BM_CameraFieldRender, 640x480_4x4 / linear, FieldMethod::kLinear)
+BENCHMARK_CAPTURE(BM_CameraFieldRender, 640x480_4x4 / linear, render::FieldMethod::kLinear)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
@@ -60,8 +61,8 @@ void BM_CameraFieldLoad(benchmark::State& state) {
   SetNumThreads(2);
   const std::string dir =
       (std::filesystem::temp_directory_path() / "rayset_camera_field_bench").string();
-  const std::string path = WriteCameraField(Field(), dir);
-  for (auto _ : state) benchmark::DoNotOptimize(LoadCameraField(path));
+  const std::string path = render::WriteCameraField(Field(), dir);
+  for (auto _ : state) benchmark::DoNotOptimize(render::LoadCameraField(path));
   std::filesystem::remove_all(dir);
 }
 BENCHMARK(BM_CameraFieldLoad)

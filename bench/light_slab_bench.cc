@@ -21,10 +21,10 @@ namespace rayset {
 namespace {
 
 struct SlabFixture {
-  LightSlabLayout layout;
+  render::LightSlabLayout layout;
   std::unique_ptr<raysets::LightSlab> slab;
   AttributeStore store;
-  std::unique_ptr<LightSlabRenderer> renderer;
+  std::unique_ptr<render::LightSlabRenderer> renderer;
   PinholeCamera camera;
 
   SlabFixture() {
@@ -32,7 +32,7 @@ struct SlabFixture {
     layout.st_samples = 256;
     layout.uv_size_m = 0.5;
     layout.st_size_m = 3;
-    slab = std::make_unique<raysets::LightSlab>(MakeLightSlab(layout));
+    slab = std::make_unique<raysets::LightSlab>(render::MakeLightSlab(layout));
     const Lattice& lattice = slab->lattice();
     // Procedural attributes (the cost of a lookup does not depend on them): a checker on the
     // focal plane, tinted by the camera.
@@ -51,9 +51,9 @@ struct SlabFixture {
         depth.at(i)[0] = 4.0f + 0.1f * std::sin(0.1f * s);
       }
     });
-    renderer = std::make_unique<LightSlabRenderer>(*slab, store);
+    renderer = std::make_unique<render::LightSlabRenderer>(*slab, store);
     // Between camera samples, so that every interpolation has work to do.
-    const PinholeCamera centre = SlabCentreCamera(*slab, 640, 480);
+    const PinholeCamera centre = render::SlabCentreCamera(*slab, 640, 480);
     Isometry3 pose = centre.world_from_cam();
     pose.translation() += Vec3(0.3 * lattice.axis(0).step, 0, 0.6 * lattice.axis(1).step);
     camera = PinholeCamera(centre.intrinsics(), pose);
@@ -115,16 +115,17 @@ std::map<std::string, Median>& Medians() {
   return medians;
 }
 
-void BM_LightSlabRender(benchmark::State& state, SlabInterpolation interpolation, bool filter) {
+void BM_LightSlabRender(benchmark::State& state, render::SlabInterpolation interpolation,
+                        bool filter) {
   SlabFixture& fixture = Fixture();
   SetNumThreads(int(state.range(0)));
-  LightSlabRenderOptions options;
+  render::LightSlabRenderOptions options;
   options.interpolation = interpolation;
   if (filter)
     options.filter =
         std::make_shared<edit::RippleFilter>(edit::RippleFilter::Horizontal(0.05, 0.04));
   for (auto _ : state) {
-    BackwardRendering image = fixture.renderer->Render(fixture.camera, options);
+    render::BackwardRendering image = fixture.renderer->Render(fixture.camera, options);
     benchmark::DoNotOptimize(image.color.row(0));
   }
   state.SetItemsProcessed(state.iterations() * 640 * 480);
@@ -133,11 +134,11 @@ void BM_LightSlabRender(benchmark::State& state, SlabInterpolation interpolation
 void BM_LightSlabDrlf(benchmark::State& state) {
   SlabFixture& fixture = Fixture();
   SetNumThreads(int(state.range(0)));
-  DrlfOptions drlf;
+  render::DrlfOptions drlf;
   drlf.focal_depth = 4;
   drlf.aperture = 2;
   for (auto _ : state) {
-    BackwardRendering image = fixture.renderer->RenderDrlf(fixture.camera, drlf, {});
+    render::BackwardRendering image = fixture.renderer->RenderDrlf(fixture.camera, drlf, {});
     benchmark::DoNotOptimize(image.color.row(0));
   }
   state.SetItemsProcessed(state.iterations() * 640 * 480);
@@ -181,17 +182,18 @@ int main(int argc, char** argv) {
   using rayset::SlabInterpolation;
   const std::string size = "/640x480_32x32x256x256";
   rayset::Register("BM_LightSlabReference" + size + "_quadrilinear", rayset::BM_LightSlabReference);
-  for (const auto& [name, mode] : {std::pair{"nearest", SlabInterpolation::kNearest},
-                                   std::pair{"bilinear_st", SlabInterpolation::kBilinearSt},
-                                   std::pair{"quadrilinear", SlabInterpolation::kQuadrilinear},
-                                   std::pair{"depth", SlabInterpolation::kDepthCorrected}})
+  for (const auto& [name, mode] :
+       {std::pair{"nearest", render::SlabInterpolation::kNearest},
+        std::pair{"bilinear_st", render::SlabInterpolation::kBilinearSt},
+        std::pair{"quadrilinear", render::SlabInterpolation::kQuadrilinear},
+        std::pair{"depth", render::SlabInterpolation::kDepthCorrected}})
     rayset::Register(
         "BM_LightSlabRender" + size + "_" + name,
         [mode = mode](benchmark::State& state) { rayset::BM_LightSlabRender(state, mode, false); });
-  rayset::Register("BM_LightSlabRender" + size + "_quadrilinear_ripple_h",
-                   [](benchmark::State& state) {
-                     rayset::BM_LightSlabRender(state, SlabInterpolation::kQuadrilinear, true);
-                   });
+  rayset::Register(
+      "BM_LightSlabRender" + size + "_quadrilinear_ripple_h", [](benchmark::State& state) {
+        rayset::BM_LightSlabRender(state, render::SlabInterpolation::kQuadrilinear, true);
+      });
   rayset::Register("BM_LightSlabDrlf" + size + "_aperture2", rayset::BM_LightSlabDrlf);
   benchmark::Initialize(&argc, argv);
   rayset::RatioReporter reporter;

@@ -11,9 +11,9 @@
 #include <benchmark/benchmark.h>
 
 #include "rayset/core/parallel.h"
-#include "rayset/render/spiral/spiral_build.h"
-#include "rayset/render/spiral/spiral_render.h"
 #include "rayset/scene/camera_render.h"
+#include "rayset/spiral/spiral_build.h"
+#include "rayset/spiral/spiral_render.h"
 
 namespace {
 

@@ -11,10 +11,10 @@
 
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/parallel.h"
-#include "rayset/render/spiral/spiral_build.h"
-#include "rayset/render/spiral/spiral_compress.h"
-#include "rayset/render/spiral/spiral_render.h"
 #include "rayset/scene/camera_render.h"
+#include "rayset/spiral/spiral_build.h"
+#include "rayset/spiral/spiral_compress.h"
+#include "rayset/spiral/spiral_render.h"
 
 using namespace rayset;
 

@@ -20,12 +20,12 @@ namespace {
 struct FieldArgs {
   std::string field, cameras, output;
   std::vector<std::string> methods;
-  FieldEvalOptions options;
+  render::FieldEvalOptions options;
   int threads = 0;
 };
 
 void RunInfo(const FieldArgs& args) {
-  const CameraField field = LoadCameraField(args.field);
+  const render::CameraField field = render::LoadCameraField(args.field);
   std::printf("%s: %d x %d views of %dx%d, %s\n", args.field.c_str(), field.columns(), field.rows(),
               field.width(), field.height(),
               field.has_disparities()
@@ -38,27 +38,28 @@ void RunInfo(const FieldArgs& args) {
 
 void RunEval(const FieldArgs& args) {
   SetNumThreads(args.threads);
-  FieldEvalOptions options = args.options;
+  render::FieldEvalOptions options = args.options;
   if (!args.methods.empty()) {
     options.methods.clear();
-    for (const std::string& name : args.methods) options.methods.push_back(ParseFieldMethod(name));
+    for (const std::string& name : args.methods)
+      options.methods.push_back(render::ParseFieldMethod(name));
   }
   options.Check();
-  const CameraField field = LoadCameraField(args.field);
-  const std::vector<HeldOutView> views = LoadHeldOutViews(args.cameras, field);
+  const render::CameraField field = render::LoadCameraField(args.field);
+  const std::vector<render::HeldOutView> views = render::LoadHeldOutViews(args.cameras, field);
   if (!args.output.empty()) PrepareOutputDir(args.output, {args.field, args.cameras});
   for (const std::string& line : field.layout().report)
     std::fprintf(stderr, "%s: %s\n", args.field.c_str(), line.c_str());
-  const FieldEvaluation evaluation = EvaluateCameraField(field, views, options);
+  const render::FieldEvaluation evaluation = render::EvaluateCameraField(field, views, options);
   std::printf("%zu held-out views of %s\n%s", views.size(), args.field.c_str(),
-              FormatFieldEvaluation(evaluation).c_str());
+              render::FormatFieldEvaluation(evaluation).c_str());
   if (args.output.empty()) return;
   for (std::size_t v = 0; v < views.size(); ++v) {
     std::vector<ImageU8> row = {views[v].truth};
     for (const ImageU8& image : evaluation.images[v]) row.push_back(image);
     const std::string path = JoinPath(args.output, fmt::format("view{:04d}.png", v));
     CheckNotAnInput(path, {args.field, args.cameras});
-    WriteImage(path, SideBySide(row));
+    WriteImage(path, render::SideBySide(row));
   }
   std::printf("side-by-side pictures (truth, then the methods in table order) in %s\n",
               args.output.c_str());
@@ -77,7 +78,7 @@ void AddField(CLI::App& app) {
 
   CLI::App* eval = cmd->add_subcommand(
       "eval", "Render held-out cameras with every method; PSNR and SSIM against their images");
-  FieldRenderOptions& o = args->options.render;
+  render::FieldRenderOptions& o = args->options.render;
   eval->add_option("FIELD", args->field, "The camera field's transforms.json")->required();
   eval->add_option("CAMS", args->cameras, "Held-out cameras with their images (transforms.json)")
       ->required();

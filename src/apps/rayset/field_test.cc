@@ -29,9 +29,9 @@ class FieldCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = testing::FreshTempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
-    const CameraField field = MakeSyntheticField(SyntheticFieldScene::Layers(),
-                                                 PlanarGridCameras(2, 2, 0.5, Small()), true);
-    field_ = WriteCameraField(field, JoinPath(dir_, "field"));
+    const render::CameraField field = render::MakeSyntheticField(
+        render::SyntheticFieldScene::Layers(), render::PlanarGridCameras(2, 2, 0.5, Small()), true);
+    field_ = render::WriteCameraField(field, JoinPath(dir_, "field"));
     CameraSet cams;
     cams.intrinsics = Small();
     CameraFrame frame;
@@ -39,9 +39,9 @@ class FieldCliTest : public ::testing::Test {
     pose.translation() = Vec3(0.25, 0.25, 0);
     frame.camera = PinholeCamera(Small(), pose);
     ImageF color, depth;
-    SyntheticFieldScene::Layers().Render(frame.camera, &color, &depth);
+    render::SyntheticFieldScene::Layers().Render(frame.camera, &color, &depth);
     frame.image_path = JoinPath(dir_, "truth.png");
-    WriteImage(frame.image_path, U8FromUnit(color));
+    WriteImage(frame.image_path, render::U8FromUnit(color));
     cams.frames.push_back(frame);
     cams_ = JoinPath(dir_, "cams.json");
     WriteTransforms(cams_, cams);

@@ -59,14 +59,14 @@ AttributeStore KeepChannels(const AttributeStore& all, const std::vector<std::st
 void RunBuild(const BuildArgs& args) {
   const scene::SceneSetup setup = LoadBuildScene(args.scene);
 
-  LightSlabLayout layout;
+  render::LightSlabLayout layout;
   layout.focal_center = setup.view_target;
   layout.distance_m = args.distance_m > 0 ? args.distance_m : setup.view_distance_m;
   layout.uv_size_m = args.uv_size_m;
   layout.st_size_m = args.st_size_m;
   layout.uv_samples = args.uv_samples;
   layout.st_samples = args.st_samples;
-  const raysets::LightSlab slab = MakeLightSlab(layout);
+  const raysets::LightSlab slab = render::MakeLightSlab(layout);
 
   scene::ShadingOptions shading;
   shading.shadows = !args.scene.no_shadows;
@@ -86,9 +86,10 @@ void RunBuild(const BuildArgs& args) {
 void RunRender(const RenderArgs& args) {
   // Everything that can be checked before the (large) slab is read.
   const Edits edits(args.edits);
-  const SlabInterpolation interpolation = ParseSlabInterpolation(args.interpolation);
+  const render::SlabInterpolation interpolation =
+      render::ParseSlabInterpolation(args.interpolation);
   const auto [width, height] = ParseSize(args.views.size, "--size");
-  DrlfOptions drlf;
+  render::DrlfOptions drlf;
   if (args.focal_depth_m > 0) {
     drlf.focal_depth = args.focal_depth_m;
     drlf.aperture = args.aperture;
@@ -99,21 +100,21 @@ void RunRender(const RenderArgs& args) {
 
   raysets::RaysetFile file = ReadRaysetFileOf<raysets::LightSlab>(path, "a light slab");
   const auto& slab = static_cast<const raysets::LightSlab&>(*file.rayset);
-  LightSlabRenderOptions options;
+  render::LightSlabRenderOptions options;
   options.interpolation = interpolation;
   options.filter = edits.Apply(slab, &file.attributes);
-  const LightSlabRenderer renderer(slab, file.attributes);
+  const render::LightSlabRenderer renderer(slab, file.attributes);
   file.attributes = AttributeStore();  // the renderer holds its own copy
-  CheckInput(interpolation != SlabInterpolation::kDepthCorrected || renderer.has_depth(),
+  CheckInput(interpolation != render::SlabInterpolation::kDepthCorrected || renderer.has_depth(),
              "{}: --interpolation depth needs a slab with depth", path);
   const std::vector<PinholeCamera> cameras =
-      ReadViewCameras(args.views, SlabCentreCamera(slab, width, height), &inputs);
+      ReadViewCameras(args.views, render::SlabCentreCamera(slab, width, height), &inputs);
 
   Progress progress("lightfield render", std::int64_t(cameras.size()));
   for (std::size_t i = 0; i < cameras.size(); ++i) {
-    const BackwardRendering image = args.focal_depth_m > 0
-                                        ? renderer.RenderDrlf(cameras[i], drlf, options)
-                                        : renderer.Render(cameras[i], options);
+    const render::BackwardRendering image = args.focal_depth_m > 0
+                                                ? renderer.RenderDrlf(cameras[i], drlf, options)
+                                                : renderer.Render(cameras[i], options);
     CheckInput(image.covered_pixels > 0,
                "camera {} sees nothing of the light slab in {}: its rays miss the sampled "
                "planes",
@@ -124,9 +125,9 @@ void RunRender(const RenderArgs& args) {
   if (args.gallery) {
     const std::string png = JoinPath(args.views.output_dir, "gallery.png");
     CheckNotAnInput(png, inputs);
-    LightSlabRenderOptions base = options;
-    WriteImage(png, ComposeGallery(RenderFilterGallery(renderer, cameras.front(),
-                                                       DefaultGalleryFilters(), base)));
+    render::LightSlabRenderOptions base = options;
+    WriteImage(png, render::ComposeGallery(render::RenderFilterGallery(
+                        renderer, cameras.front(), render::DefaultGalleryFilters(), base)));
   }
   std::printf(
       "%s: %zu view%s of %s (%s%s%s)%s\n", args.views.output_dir.c_str(), cameras.size(),

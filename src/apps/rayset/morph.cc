@@ -16,9 +16,9 @@
 #include "rayset/core/io/atomic_file.h"
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/progress.h"
-#include "rayset/render/morph/cross_dissolve.h"
-#include "rayset/render/morph/feature_morph.h"
-#include "rayset/render/morph/layer_morph.h"
+#include "rayset/morph/cross_dissolve.h"
+#include "rayset/morph/feature_morph.h"
+#include "rayset/morph/layer_morph.h"
 
 namespace rayset::cli {
 namespace {
@@ -34,24 +34,24 @@ struct MorphArgs {
 class Morpher {
  public:
   Morpher(const MorphArgs& args, const ImageU8& a, const ImageU8& b,
-          std::optional<MorphRegions> regions)
+          std::optional<morph::MorphRegions> regions)
       : method_(args.method), a_(a), b_(b), regions_(std::move(regions)) {
-    LayerMorphOptions options;
-    if (args.outline == "vertex-path") options.outline = OutlineBlend::kVertexPath;
+    morph::LayerMorphOptions options;
+    if (args.outline == "vertex-path") options.outline = morph::OutlineBlend::kVertexPath;
     if (method_ == "layer") layer_.emplace(a, b, *regions_, options);
   }
   ImageU8 Render(double t) const {
     if (method_ == "layer") return layer_->Render(t);
-    if (method_ == "feature") return FeatureMorph(a_, b_, *regions_, t);
-    return CrossDissolve(a_, b_, t);
+    if (method_ == "feature") return morph::FeatureMorph(a_, b_, *regions_, t);
+    return morph::CrossDissolve(a_, b_, t);
   }
-  const LayerMorph* layer() const { return layer_ ? &*layer_ : nullptr; }
+  const morph::LayerMorph* layer() const { return layer_ ? &*layer_ : nullptr; }
 
  private:
   std::string method_;
   ImageU8 a_, b_;
-  std::optional<MorphRegions> regions_;
-  std::optional<LayerMorph> layer_;
+  std::optional<morph::MorphRegions> regions_;
+  std::optional<morph::LayerMorph> layer_;
 };
 
 // Writes the frames as an MP4 with the first codec this OpenCV build can encode; returns the
@@ -82,7 +82,7 @@ void RunMorph(const MorphArgs& args) {
   CheckInput(args.method == "dissolve" || !args.regions.empty(),
              "--method {} needs --regions R.json", args.method);
   if (args.frames == 0) {
-    CheckMorphT(args.t);
+    morph::CheckMorphT(args.t);
     CheckNotAnInput(args.output, inputs);
   } else {
     PrepareOutputDir(args.output, inputs);
@@ -95,19 +95,21 @@ void RunMorph(const MorphArgs& args) {
   const ImageU8 b = ReadImageRgb(args.b);
   CheckInput(a.width() == b.width() && a.height() == b.height(), "{} is {}x{} but {} is {}x{}",
              args.a, a.width(), a.height(), args.b, b.width(), b.height());
-  std::optional<MorphRegions> regions;
-  if (!args.regions.empty()) regions = ReadMorphRegions(args.regions);
+  std::optional<morph::MorphRegions> regions;
+  if (!args.regions.empty()) regions = morph::ReadMorphRegions(args.regions);
   const Morpher morpher(args, a, b, std::move(regions));
 
-  if (const LayerMorph* layer = morpher.layer(); layer != nullptr && !args.layers_dir.empty()) {
-    const MorphRegions& r = layer->regions();
+  if (const morph::LayerMorph* layer = morpher.layer();
+      layer != nullptr && !args.layers_dir.empty()) {
+    const morph::MorphRegions& r = layer->regions();
     for (std::size_t n = 0; n < r.layers.size(); ++n) {
       for (auto [side, image] :
            {std::pair{"a", &layer->layered().a}, std::pair{"b", &layer->layered().b}}) {
         const std::string stem = fmt::format("{}_{}_{}", side, n, r.layers[n].name);
-        WriteImage(JoinPath(args.layers_dir, stem + ".png"), U8FromUnitFloat(image->layers[n]));
+        WriteImage(JoinPath(args.layers_dir, stem + ".png"),
+                   morph::U8FromUnitFloat(image->layers[n]));
         WriteImage(JoinPath(args.layers_dir, stem + "_support.png"),
-                   U8FromUnitFloat(image->support[n]));
+                   morph::U8FromUnitFloat(image->support[n]));
       }
     }
   }

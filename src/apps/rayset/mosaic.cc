@@ -42,14 +42,14 @@ void RunBuild(const BuildArgs& args) {
 
   // The circles stand in front of the scene (the module's cameras look along +y), a quarter of
   // the view distance short of the cameras' plane, at the view target's height.
-  ConcentricMosaicLayout layout;
+  render::ConcentricMosaicLayout layout;
   layout.center = setup.view_target - Vec3(0, 0.75 * setup.view_distance_m, 0);
   layout.radius_m = args.radius_m;
   layout.radial_samples = args.radial_samples;
   layout.angular_samples = args.angular_samples;
   layout.vertical_samples = args.vertical_samples;
   layout.vertical_fov_deg = args.fov_deg;
-  const raysets::ConcentricMosaic mosaic = MakeConcentricMosaic(layout);
+  const raysets::ConcentricMosaic mosaic = render::MakeConcentricMosaic(layout);
   scene::ShadingOptions shading;
   shading.shadows = !args.scene.no_shadows;
   AttributeStore all = scene::SampleRayset(setup.scene, mosaic, shading, "mosaic build");
@@ -75,11 +75,11 @@ void RunRender(const RenderArgs& args) {
   raysets::RaysetFile file =
       ReadRaysetFileOf<raysets::ConcentricMosaic>(path, "concentric mosaics");
   const auto* mosaic = static_cast<const raysets::ConcentricMosaic*>(file.rayset.get());
-  MosaicRenderOptions options;
+  render::MosaicRenderOptions options;
   options.nearest = args.nearest;
   if (args.assumed_depth_m > 0) options.assumed_depth_m = args.assumed_depth_m;
   options.filter = edits.Apply(*mosaic, &file.attributes);
-  const ConcentricMosaicRenderer renderer(*mosaic, file.attributes);
+  const render::ConcentricMosaicRenderer renderer(*mosaic, file.attributes);
   file.attributes = AttributeStore();
   const LatticeAxis& r_axis = mosaic->lattice().axis(0);
   const double radius =
@@ -110,7 +110,7 @@ void RunRender(const RenderArgs& args) {
                "camera {} stands {:.3g} m from the mosaics' centre, outside their circle (radius "
                "{:.3g} m)",
                i, distance, radius);
-    const BackwardRendering image = renderer.Render(cameras[i], options);
+    const render::BackwardRendering image = renderer.Render(cameras[i], options);
     WriteImage(ViewPath(args.views, i, inputs), LinearToSrgb8(image.color));
     progress.Advance();
   }

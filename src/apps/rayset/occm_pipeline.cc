@@ -363,7 +363,7 @@ std::vector<std::string> WriteOccmVideo(const Occm& occm, const std::vector<Pinh
     WriteImage(paths.back(), view.color);
     if (!video_name.empty()) frames.push_back(view.color.Clone());
   }
-  if (!video_name.empty()) WriteMp4(JoinPath(dir, video_name), frames, fps);
+  if (!video_name.empty()) render::WriteMp4(JoinPath(dir, video_name), frames, fps);
   return paths;
 }
 

@@ -22,7 +22,7 @@ namespace {
 
 struct RenderArgs {
   std::string field, cameras, path, output, method = "combined";
-  FieldRenderOptions options;
+  render::FieldRenderOptions options;
   bool debug = false;
   int frames = 60;
   double fps = 24;
@@ -34,10 +34,10 @@ void RunRender(const RenderArgs& args) {
              "give exactly one of --cameras CAMS.json and --path (KEYS.json or orbit)");
   args.options.Check();
   SetNumThreads(args.threads);
-  FieldRenderOptions options = args.options;
-  options.method = ParseFieldMethod(args.method);
-  const CameraField field = LoadCameraField(args.field);
-  CheckInput(!NeedsDisparities(options.method) || field.has_disparities(),
+  render::FieldRenderOptions options = args.options;
+  options.method = render::ParseFieldMethod(args.method);
+  const render::CameraField field = render::LoadCameraField(args.field);
+  CheckInput(!render::NeedsDisparities(options.method) || field.has_disparities(),
              "{}: the {} method needs disparity maps and the field's frames name none (compute "
              "them with `rayset mvs {} -o DIR`, then render DIR/transforms.json)",
              args.field, ToString(options.method), args.field);
@@ -56,9 +56,9 @@ void RunRender(const RenderArgs& args) {
   if (!args.cameras.empty())
     cameras = read_cameras(args.cameras);
   else if (args.path == "orbit")
-    cameras = FieldOrbitPath(field, args.frames, intrinsics);
+    cameras = render::FieldOrbitPath(field, args.frames, intrinsics);
   else
-    cameras = InterpolateCameraPath(read_cameras(args.path), args.frames);
+    cameras = render::InterpolateCameraPath(read_cameras(args.path), args.frames);
   PrepareOutputDir(args.output, inputs);
 
   // Every file this run writes, checked before anything is written.
@@ -81,10 +81,10 @@ void RunRender(const RenderArgs& args) {
   std::vector<ImageU8> video;
   std::int64_t holes = 0, no_data = 0, pixels = 0;
   for (std::size_t i = 0; i < cameras.size(); ++i) {
-    const FieldRendering rendering = RenderCameraField(field, cameras[i], options);
-    const ImageU8 color = U8FromUnit(rendering.color);
+    const render::FieldRendering rendering = render::RenderCameraField(field, cameras[i], options);
+    const ImageU8 color = render::U8FromUnit(rendering.color);
     WriteImage(frame_paths[i], color);
-    if (args.debug) WriteImage(debug_paths[i], FieldDebugImage(rendering));
+    if (args.debug) WriteImage(debug_paths[i], render::FieldDebugImage(rendering));
     for (int y = 0; y < color.height(); ++y)
       for (int x = 0; x < color.width(); ++x) {
         holes += rendering.holes.at(x, y);
@@ -94,7 +94,7 @@ void RunRender(const RenderArgs& args) {
     if (!args.path.empty()) video.push_back(color);
     progress.Advance();
   }
-  if (!video.empty()) WriteMp4(video_path, video, args.fps);
+  if (!video.empty()) render::WriteMp4(video_path, video, args.fps);
   std::printf("%s: %zu frames by %s (%.2f%% no data, %.2f%% holes)%s\n", args.output.c_str(),
               cameras.size(), ToString(options.method), 100.0 * double(no_data) / double(pixels),
               100.0 * double(holes) / double(pixels), video.empty() ? "" : ", path.mp4");
@@ -106,7 +106,7 @@ void AddRender(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand(
       "render", "Render new views of a camera field (transforms.json) for wanted cameras");
-  FieldRenderOptions& o = args->options;
+  render::FieldRenderOptions& o = args->options;
   cmd->add_option("FIELD", args->field, "The camera field's transforms.json")->required();
   cmd->add_option("--cameras", args->cameras,
                   "Wanted cameras (a transforms.json; intrinsics default to the field's)");

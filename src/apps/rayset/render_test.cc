@@ -33,9 +33,9 @@ class RenderCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = testing::FreshTempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
-    const CameraField field = MakeSyntheticField(SyntheticFieldScene::Layers(),
-                                                 PlanarGridCameras(3, 3, 0.5, Small()), true);
-    field_ = WriteCameraField(field, JoinPath(dir_, "field"));
+    const render::CameraField field = render::MakeSyntheticField(
+        render::SyntheticFieldScene::Layers(), render::PlanarGridCameras(3, 3, 0.5, Small()), true);
+    field_ = render::WriteCameraField(field, JoinPath(dir_, "field"));
     // Two wanted cameras inside the grid, with their truth.
     CameraSet cams;
     cams.intrinsics = Small();
@@ -45,8 +45,8 @@ class RenderCliTest : public ::testing::Test {
       CameraFrame frame;
       frame.camera = PinholeCamera(Small(), pose);
       ImageF color, depth;
-      SyntheticFieldScene::Layers().Render(frame.camera, &color, &depth);
-      truth_.push_back(U8FromUnit(color));
+      render::SyntheticFieldScene::Layers().Render(frame.camera, &color, &depth);
+      truth_.push_back(render::U8FromUnit(color));
       cams.frames.push_back(frame);
     }
     cams_ = JoinPath(dir_, "cams.json");

@@ -19,12 +19,12 @@
 #include "rayset/core/limits.h"
 #include "rayset/core/parallel.h"
 #include "rayset/core/progress.h"
-#include "rayset/render/spiral/spiral_build.h"
-#include "rayset/render/spiral/spiral_compress.h"
-#include "rayset/render/spiral/spiral_file.h"
-#include "rayset/render/spiral/spiral_render.h"
 #include "rayset/scene/camera_render.h"
 #include "rayset/scene/scene_loader.h"
+#include "rayset/spiral/spiral_build.h"
+#include "rayset/spiral/spiral_compress.h"
+#include "rayset/spiral/spiral_file.h"
+#include "rayset/spiral/spiral_render.h"
 
 namespace rayset::cli {
 namespace {

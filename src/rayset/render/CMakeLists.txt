@@ -39,9 +39,3 @@ rayset_library(render
   TEST_DEPS
     rayset_scene
 )
-
-# Scene morphing (4.3), its own library: it needs only core/.
-add_subdirectory(morph)
-
-# Spiral texture mapping (4.2), its own library: it builds on raysets/ and scene/.
-add_subdirectory(spiral)

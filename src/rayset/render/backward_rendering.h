@@ -4,7 +4,7 @@
 
 #include "rayset/core/image.h"
 
-namespace rayset {
+namespace rayset::render {
 
 // What a backward renderer of a sampled rayset (3.3.1) returns for one wanted camera.
 struct BackwardRendering {
@@ -15,4 +15,4 @@ struct BackwardRendering {
   std::int64_t covered_pixels = 0;
 };
 
-}  // namespace rayset
+}  // namespace rayset::render

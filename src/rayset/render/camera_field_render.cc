@@ -10,7 +10,7 @@
 #include "rayset/render/color_matching.h"
 #include "rayset/render/field_rays.h"
 
-namespace rayset {
+namespace rayset::render {
 
 const char* ToString(FieldMethod method) {
   switch (method) {
@@ -172,4 +172,4 @@ ImageU8 FieldDebugImage(const FieldRendering& rendering) {
   return out;
 }
 
-}  // namespace rayset
+}  // namespace rayset::render

@@ -10,7 +10,7 @@
 #include "rayset/render/drlf.h"
 #include "rayset/render/plane_sweep.h"
 
-namespace rayset {
+namespace rayset::render {
 
 // The camera field renderers of chapter 6 and their baselines.
 enum class FieldMethod {
@@ -68,4 +68,4 @@ FieldRendering RenderCameraField(const CameraField& field, const PinholeCamera& 
 // The picture of Fig. 6-10: the colour as 8-bit RGB with holes in green and no data in black.
 ImageU8 FieldDebugImage(const FieldRendering& rendering);
 
-}  // namespace rayset
+}  // namespace rayset::render

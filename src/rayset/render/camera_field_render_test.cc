@@ -10,7 +10,7 @@
 #include "rayset/core/image_psnr.h"
 #include "rayset/render/synthetic_field.h"
 
-namespace rayset {
+namespace rayset::render {
 namespace {
 
 Intrinsics SmallIntrinsics() {
@@ -189,4 +189,4 @@ TEST(CameraFieldRender, CylindricalInwardFieldOrdering) {
 }
 
 }  // namespace
-}  // namespace rayset
+}  // namespace rayset::render

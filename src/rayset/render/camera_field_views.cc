@@ -12,7 +12,7 @@
 #include "rayset/core/io/pfm.h"
 #include "rayset/core/parallel.h"
 
-namespace rayset {
+namespace rayset::render {
 
 ImageF UnitFromU8(const ImageU8& image) {
   ImageF out(image.width(), image.height(), image.channels());
@@ -171,4 +171,4 @@ std::string WriteCameraField(const CameraField& field, const std::string& dir) {
   return path;
 }
 
-}  // namespace rayset
+}  // namespace rayset::render

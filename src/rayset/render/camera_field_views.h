@@ -12,7 +12,7 @@
 #include "rayset/raysets/camera_field_fit.h"
 #include "rayset/render/tile_max_map.h"
 
-namespace rayset {
+namespace rayset::render {
 
 // One reference view of a sampled camera field: the attribute function A of the rayset at one
 // grid point (colour, and optionally disparity).
@@ -89,4 +89,4 @@ CameraField LoadCameraField(const std::string& transforms_path,
 // the transforms.json. Throws InputError when a file cannot be written.
 std::string WriteCameraField(const CameraField& field, const std::string& dir);
 
-}  // namespace rayset
+}  // namespace rayset::render

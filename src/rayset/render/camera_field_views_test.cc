@@ -10,7 +10,7 @@
 #include "rayset/core/io/image_io.h"
 #include "rayset/render/synthetic_field.h"
 
-namespace rayset {
+namespace rayset::render {
 namespace {
 
 namespace fs = std::filesystem;
@@ -123,4 +123,4 @@ TEST(CameraFieldViews, BadFieldsGiveClearErrors) {
 }
 
 }  // namespace
-}  // namespace rayset
+}  // namespace rayset::render

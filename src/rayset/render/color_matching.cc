@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace rayset {
+namespace rayset::render {
 
 bool ColorMatchRay(const FieldRay& ray, const DisparityRange& range, float* rgb) {
   const double lo = range.min_px / ray.kappa;
@@ -60,4 +60,4 @@ bool ColorMatchRay(const FieldRay& ray, const DisparityRange& range, float* rgb)
   return std::isfinite(best_error);
 }
 
-}  // namespace rayset
+}  // namespace rayset::render

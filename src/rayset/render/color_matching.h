@@ -2,7 +2,7 @@
 
 #include "rayset/render/field_rays.h"
 
-namespace rayset {
+namespace rayset::render {
 
 // Colour-matching interpolation (6.2, Fig. 6-3): with no depth at all, the point of the ray
 // whose projections into the four references agree best in colour.
@@ -16,4 +16,4 @@ namespace rayset {
 // is the colour (Eq. 6-5). Returns false when no step has every weighted reference in view.
 bool ColorMatchRay(const FieldRay& ray, const DisparityRange& range, float* rgb);
 
-}  // namespace rayset
+}  // namespace rayset::render

@@ -9,7 +9,7 @@
 #include "rayset/core/parallel.h"
 #include "rayset/raysets/geometry.h"
 
-namespace rayset {
+namespace rayset::render {
 namespace {
 
 LatticeAxis CentredAxis(const char* name, int n, double size) {
@@ -167,4 +167,4 @@ BackwardRendering ConcentricMosaicRenderer::Render(const PinholeCamera& camera,
   return result;
 }
 
-}  // namespace rayset
+}  // namespace rayset::render

@@ -9,7 +9,7 @@
 #include "rayset/raysets/concentric_mosaic.h"
 #include "rayset/render/backward_rendering.h"
 
-namespace rayset {
+namespace rayset::render {
 
 // Where concentric mosaics (Shum and He 1999) stand and how densely they sample: circles about
 // `center` in its horizontal plane (z up), radii from −R to R (a negative radius is the
@@ -76,4 +76,4 @@ class ConcentricMosaicRenderer {
   std::vector<float> colors_;
 };
 
-}  // namespace rayset
+}  // namespace rayset::render

@@ -9,7 +9,7 @@
 #include "rayset/core/error.h"
 #include "rayset/edit/light_slab_filters.h"
 
-namespace rayset {
+namespace rayset::render {
 namespace {
 
 ConcentricMosaicLayout SmallLayout() {
@@ -148,4 +148,4 @@ TEST(ConcentricMosaicRendererTest, RejectsBadInput) {
 }
 
 }  // namespace
-}  // namespace rayset
+}  // namespace rayset::render

@@ -10,7 +10,7 @@
 
 #include "rayset/core/error.h"
 
-namespace rayset {
+namespace rayset::render {
 
 void DisparitySearchOptions::Check() const {
   CheckInput(std::isfinite(threshold) && threshold > 0,
@@ -378,4 +378,4 @@ void DisparitySearchRow(const FieldRay* rays, int count, const DisparityRange& r
   }
 }
 
-}  // namespace rayset
+}  // namespace rayset::render

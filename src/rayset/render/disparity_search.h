@@ -4,7 +4,7 @@
 
 #include "rayset/render/field_rays.h"
 
-namespace rayset {
+namespace rayset::render {
 
 // Disparity-searching interpolation (6.3.1, Fig. 6-9).
 struct DisparitySearchOptions {
@@ -42,4 +42,4 @@ bool DisparitySearchRay(const FieldRay& ray, const DisparityRange& range,
 void DisparitySearchRow(const FieldRay* rays, int count, const DisparityRange& range,
                         const DisparitySearchOptions& options, float* rgb, std::uint8_t* found);
 
-}  // namespace rayset
+}  // namespace rayset::render

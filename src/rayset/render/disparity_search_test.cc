@@ -8,7 +8,7 @@
 #include "rayset/render/camera_field_render.h"
 #include "rayset/render/synthetic_field.h"
 
-namespace rayset {
+namespace rayset::render {
 namespace {
 
 // The layered synthetic scene seen by a 3 × 3 planar field of 96 × 72 views, with disparities.
@@ -102,4 +102,4 @@ TEST(DisparitySearch, RowFindsWhatEachRayFinds) {
 }
 
 }  // namespace
-}  // namespace rayset
+}  // namespace rayset::render

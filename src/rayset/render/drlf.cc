@@ -7,7 +7,7 @@
 #include "rayset/core/parallel.h"
 #include "rayset/render/field_rays.h"
 
-namespace rayset {
+namespace rayset::render {
 
 void DrlfOptions::Check() const {
   CheckInput(focal_depth > 0 && !std::isnan(focal_depth), "focal depth {} must be positive",
@@ -68,4 +68,4 @@ ImageF RenderDrlf(const CameraField& field, const PinholeCamera& camera, const D
   return out;
 }
 
-}  // namespace rayset
+}  // namespace rayset::render

@@ -6,7 +6,7 @@
 #include "rayset/core/image.h"
 #include "rayset/render/camera_field_views.h"
 
-namespace rayset {
+namespace rayset::render {
 
 // Dynamically reparameterised light field rendering (Isaksen, McMillan and Gortler 2000), the
 // peer of 6.4.3: every output ray is the blend of the reference cameras within an aperture
@@ -38,4 +38,4 @@ inline double DrlfApertureWeight(double du, double dv, double aperture) {
 ImageF RenderDrlf(const CameraField& field, const PinholeCamera& camera, const DrlfOptions& options,
                   ImageU8* no_data = nullptr);
 
-}  // namespace rayset
+}  // namespace rayset::render

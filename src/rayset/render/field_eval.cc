@@ -18,7 +18,7 @@
 #include "rayset/core/progress.h"
 #include "rayset/render/image_metrics.h"
 
-namespace rayset {
+namespace rayset::render {
 
 namespace {
 
@@ -264,4 +264,4 @@ void WriteMp4(const std::string& path, const std::vector<ImageU8>& frames, doubl
   file.Commit();
 }
 
-}  // namespace rayset
+}  // namespace rayset::render

@@ -8,7 +8,7 @@
 #include "rayset/render/camera_field_render.h"
 #include "rayset/render/camera_field_views.h"
 
-namespace rayset {
+namespace rayset::render {
 
 // A camera with its ground-truth image (a held-out view).
 struct HeldOutView {
@@ -99,4 +99,4 @@ std::vector<PinholeCamera> FieldOrbitPath(const CameraField& field, int frames,
 // InputError when the file cannot be opened for writing.
 void WriteMp4(const std::string& path, const std::vector<ImageU8>& frames, double fps);
 
-}  // namespace rayset
+}  // namespace rayset::render

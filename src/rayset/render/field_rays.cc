@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace rayset {
+namespace rayset::render {
 
 namespace {
 
@@ -110,4 +110,4 @@ const FieldRay* FieldRayBuilder::Row(int y) const {
   return rays.data();
 }
 
-}  // namespace rayset
+}  // namespace rayset::render

@@ -7,7 +7,7 @@
 #include "rayset/core/camera.h"
 #include "rayset/render/camera_field_views.h"
 
-namespace rayset {
+namespace rayset::render {
 
 // The geometry that every camera-field renderer needs for one output ray (6.2.2, 6.3.1).
 //
@@ -115,4 +115,4 @@ struct DisparityRange {
   double max_px = 0;
 };
 
-}  // namespace rayset
+}  // namespace rayset::render

@@ -6,7 +6,7 @@
 #include "rayset/core/io/image_io.h"
 #include "rayset/edit/filter_spec.h"
 
-namespace rayset {
+namespace rayset::render {
 
 std::vector<std::string> DefaultGalleryFilters() {
   return {"random", "wide-angle", "ripple-h", "ripple-v", "ripple-circular"};
@@ -60,4 +60,4 @@ ImageU8 ComposeGallery(const std::vector<GalleryTile>& tiles, int columns) {
   return out;
 }
 
-}  // namespace rayset
+}  // namespace rayset::render

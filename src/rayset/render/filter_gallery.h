@@ -7,7 +7,7 @@
 #include "rayset/core/image.h"
 #include "rayset/render/light_slab_renderer.h"
 
-namespace rayset {
+namespace rayset::render {
 
 // One picture of Fig. 3-12: a label and the rendering (linear RGB).
 struct GalleryTile {
@@ -32,4 +32,4 @@ std::vector<GalleryTile> RenderFilterGallery(
 // 8-bit sRGB. Tiles must share one size; throws InputError otherwise or when there are none.
 ImageU8 ComposeGallery(const std::vector<GalleryTile>& tiles, int columns = 3);
 
-}  // namespace rayset
+}  // namespace rayset::render

@@ -5,7 +5,7 @@
 #include "rayset/core/error.h"
 #include "rayset/render/light_slab_layout.h"
 
-namespace rayset {
+namespace rayset::render {
 namespace {
 
 TEST(FilterGalleryTest, RendersPlainThenEachFilterAndTilesThem) {
@@ -44,4 +44,4 @@ TEST(FilterGalleryTest, RendersPlainThenEachFilterAndTilesThem) {
 }
 
 }  // namespace
-}  // namespace rayset
+}  // namespace rayset::render

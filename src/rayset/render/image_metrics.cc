@@ -7,7 +7,7 @@
 
 #include "rayset/core/error.h"
 
-namespace rayset {
+namespace rayset::render {
 
 namespace {
 
@@ -48,4 +48,4 @@ double ImageSsim(const ImageU8& a, const ImageU8& b) {
   return sum / a.channels();
 }
 
-}  // namespace rayset
+}  // namespace rayset::render

@@ -6,7 +6,7 @@
 
 #include "rayset/core/error.h"
 
-namespace rayset {
+namespace rayset::render {
 namespace {
 
 TEST(ImageMetrics, SsimIsOneForIdenticalAndDropsWithStructure) {
@@ -29,4 +29,4 @@ TEST(ImageMetrics, SsimIsOneForIdenticalAndDropsWithStructure) {
 }
 
 }  // namespace
-}  // namespace rayset
+}  // namespace rayset::render

@@ -15,7 +15,7 @@
 #include "rayset/scene/default_scene.h"
 #include "rayset/scene/rayset_sampler.h"
 
-namespace rayset {
+namespace rayset::render {
 namespace {
 
 TEST(LightSlabEvaluationTest, QuadrilinearBeatsNearestAndDepthCorrectionBeatsPlain) {
@@ -80,4 +80,4 @@ TEST(LightSlabEvaluationTest, QuadrilinearBeatsNearestAndDepthCorrectionBeatsPla
 }
 
 }  // namespace
-}  // namespace rayset
+}  // namespace rayset::render

@@ -7,7 +7,7 @@
 #include "rayset/core/error.h"
 #include "rayset/core/limits.h"
 
-namespace rayset {
+namespace rayset::render {
 namespace {
 
 // Cell-centred samples: n samples over a side of `size`, centred on 0.
@@ -73,4 +73,4 @@ PinholeCamera SlabCentreCamera(const raysets::LightSlab& slab, int width, int he
   return PinholeCamera(intrinsics, LookAt(eye, target, up));
 }
 
-}  // namespace rayset
+}  // namespace rayset::render

@@ -3,7 +3,7 @@
 #include "rayset/core/camera.h"
 #include "rayset/raysets/light_slab.h"
 
-namespace rayset {
+namespace rayset::render {
 
 // Where a light slab stands and how densely it samples (Levoy–Hanrahan's two planes): a square
 // camera (UV) plane facing a parallel square focal (ST) plane `distance_m` in front of it. Both
@@ -40,4 +40,4 @@ raysets::LightSlab MakeLightSlab(const LightSlabLayout& layout);
 // plane. Throws InputError for sizes below 1.
 PinholeCamera SlabCentreCamera(const raysets::LightSlab& slab, int width, int height);
 
-}  // namespace rayset
+}  // namespace rayset::render

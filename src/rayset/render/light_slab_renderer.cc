@@ -9,7 +9,7 @@
 #include "rayset/core/error.h"
 #include "rayset/core/parallel.h"
 
-namespace rayset {
+namespace rayset::render {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -358,4 +358,4 @@ float LightSlabRenderer::HeightNearest(int i, int j, double si, double ti) const
                   NearestIndex(si, ns)];
 }
 
-}  // namespace rayset
+}  // namespace rayset::render

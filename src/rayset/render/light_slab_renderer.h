@@ -12,7 +12,7 @@
 #include "rayset/render/backward_rendering.h"
 #include "rayset/render/drlf.h"
 
-namespace rayset {
+namespace rayset::render {
 
 // How a light slab's samples are interpolated for a wanted ray (u, v, s, t) (3.3.1, Levoy and
 // Hanrahan 1996; Gortler et al. 1996):
@@ -122,4 +122,4 @@ class LightSlabRenderer {
   std::vector<float> heights_;
 };
 
-}  // namespace rayset
+}  // namespace rayset::render

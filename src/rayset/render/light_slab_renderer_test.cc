@@ -9,7 +9,7 @@
 #include "rayset/edit/light_slab_filters.h"
 #include "rayset/render/light_slab_layout.h"
 
-namespace rayset {
+namespace rayset::render {
 namespace {
 
 // A small slab: 5×5 cameras over 0.4 m, 48×48 focal-plane samples over 2 m, 2 m apart.
@@ -229,4 +229,4 @@ TEST(LightSlabRendererTest, RejectsBadInput) {
 }
 
 }  // namespace
-}  // namespace rayset
+}  // namespace rayset::render

@@ -9,7 +9,7 @@
 #include "rayset/core/error.h"
 #include "rayset/core/parallel.h"
 
-namespace rayset {
+namespace rayset::render {
 
 void PlaneSweepOptions::Check() const {
   CheckInput(window_radius >= 0, "plane-sweep window radius {} must be non-negative",
@@ -105,4 +105,4 @@ ImageF RenderPlaneSweep(const CameraField& field, const PinholeCamera& camera,
   return out;
 }
 
-}  // namespace rayset
+}  // namespace rayset::render

@@ -5,7 +5,7 @@
 #include "rayset/render/camera_field_views.h"
 #include "rayset/render/field_rays.h"
 
-namespace rayset {
+namespace rayset::render {
 
 // The plane-sweep baseline (after Collins 1996, ref. [33]): what a user would write instead of
 // the thesis's searches. The scene is swept with surfaces of constant disparity D (fronto-
@@ -25,4 +25,4 @@ ImageF RenderPlaneSweep(const CameraField& field, const PinholeCamera& camera,
                         const DisparityRange& range, const PlaneSweepOptions& options,
                         ImageU8* no_data = nullptr);
 
-}  // namespace rayset
+}  // namespace rayset::render

@@ -7,7 +7,7 @@
 #include "rayset/core/error.h"
 #include "rayset/core/parallel.h"
 
-namespace rayset {
+namespace rayset::render {
 
 namespace {
 
@@ -149,4 +149,4 @@ CameraField MakeSyntheticField(const SyntheticFieldScene& scene,
   return CameraField(cameras, std::move(colors), std::move(depths), std::nullopt, grid);
 }
 
-}  // namespace rayset
+}  // namespace rayset::render

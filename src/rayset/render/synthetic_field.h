@@ -6,7 +6,7 @@
 #include "rayset/core/image.h"
 #include "rayset/render/camera_field_views.h"
 
-namespace rayset {
+namespace rayset::render {
 
 // A small analytic scene for tests and benchmarks of the camera-field renderers, independent
 // of the ray tracer: textured rectangles and spheres with smooth procedural textures, rendered
@@ -63,4 +63,4 @@ std::vector<PinholeCamera> CylinderGridCameras(int columns, int rows, double rad
 CameraField MakeSyntheticField(const SyntheticFieldScene& scene,
                                const std::vector<PinholeCamera>& cameras, bool with_disparities);
 
-}  // namespace rayset
+}  // namespace rayset::render

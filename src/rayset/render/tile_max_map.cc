@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <limits>
 
-namespace rayset {
+namespace rayset::render {
 
 TileMaxMap::TileMaxMap(const ImageF& map) {
   const int tiles_x = (map.width() + kTileSize - 1) / kTileSize;
@@ -31,4 +31,4 @@ TileMaxMap::TileMaxMap(const ImageF& map) {
     }
 }
 
-}  // namespace rayset
+}  // namespace rayset::render

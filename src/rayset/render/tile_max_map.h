@@ -4,7 +4,7 @@
 
 #include "rayset/core/image.h"
 
-namespace rayset {
+namespace rayset::render {
 
 // An upper bound on a one-channel map near any pixel: the maximum over square tiles of
 // kTileSize pixels, widened by one tile each way. It lets a search along a line skip
@@ -32,4 +32,4 @@ class TileMaxMap {
   std::vector<float> maxima_;
 };
 
-}  // namespace rayset
+}  // namespace rayset::render

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-namespace rayset {
+namespace rayset::render {
 namespace {
 
 TEST(TileMaxMap, BoundsEveryValueWithinATileOfEveryPixel) {
@@ -40,4 +40,4 @@ TEST(TileMaxMap, AllNanTilesGiveMinusInfinity) {
 }
 
 }  // namespace
-}  // namespace rayset
+}  // namespace rayset::render
