@@ -179,21 +179,20 @@ class RatioReporter : public benchmark::ConsoleReporter {
 }  // namespace rayset
 
 int main(int argc, char** argv) {
-  using rayset::SlabInterpolation;
+  using rayset::render::SlabInterpolation;
   const std::string size = "/640x480_32x32x256x256";
   rayset::Register("BM_LightSlabReference" + size + "_quadrilinear", rayset::BM_LightSlabReference);
-  for (const auto& [name, mode] :
-       {std::pair{"nearest", render::SlabInterpolation::kNearest},
-        std::pair{"bilinear_st", render::SlabInterpolation::kBilinearSt},
-        std::pair{"quadrilinear", render::SlabInterpolation::kQuadrilinear},
-        std::pair{"depth", render::SlabInterpolation::kDepthCorrected}})
+  for (const auto& [name, mode] : {std::pair{"nearest", SlabInterpolation::kNearest},
+                                   std::pair{"bilinear_st", SlabInterpolation::kBilinearSt},
+                                   std::pair{"quadrilinear", SlabInterpolation::kQuadrilinear},
+                                   std::pair{"depth", SlabInterpolation::kDepthCorrected}})
     rayset::Register(
         "BM_LightSlabRender" + size + "_" + name,
         [mode = mode](benchmark::State& state) { rayset::BM_LightSlabRender(state, mode, false); });
-  rayset::Register(
-      "BM_LightSlabRender" + size + "_quadrilinear_ripple_h", [](benchmark::State& state) {
-        rayset::BM_LightSlabRender(state, render::SlabInterpolation::kQuadrilinear, true);
-      });
+  rayset::Register("BM_LightSlabRender" + size + "_quadrilinear_ripple_h",
+                   [](benchmark::State& state) {
+                     rayset::BM_LightSlabRender(state, SlabInterpolation::kQuadrilinear, true);
+                   });
   rayset::Register("BM_LightSlabDrlf" + size + "_aperture2", rayset::BM_LightSlabDrlf);
   benchmark::Initialize(&argc, argv);
   rayset::RatioReporter reporter;
