@@ -14,7 +14,6 @@ add_executable(rayset
   scene.cc
   spiral.cc
   occm.cc
-  occm_pipeline.cc
   cli_util.cc
   stereo.cc
   stereo_eval.cc
@@ -30,6 +29,7 @@ target_link_libraries(rayset PRIVATE rayset_raysets)
 target_link_libraries(rayset PRIVATE rayset_spiral)
 target_link_libraries(rayset PRIVATE rayset_render)
 target_link_libraries(rayset PRIVATE rayset_capture)
+target_link_libraries(rayset PRIVATE rayset_occm)
 set_target_properties(rayset PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 if(RAYSET_BUILD_TESTS)
@@ -43,8 +43,6 @@ if(RAYSET_BUILD_TESTS)
     scene_test.cc
     spiral_test.cc
     occm_test.cc
-    occm_pipeline_test.cc
-    occm_pipeline.cc
     cli_util_test.cc
     main_test.cc
     stereo_test.cc

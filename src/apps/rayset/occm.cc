@@ -9,14 +9,18 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/rayset/cli_util.h"
-#include "apps/rayset/occm_pipeline.h"
 #include "apps/rayset/subcommands.h"
 #include "rayset/core/error.h"
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/io/transforms.h"
 #include "rayset/core/parallel.h"
 #include "rayset/core/progress.h"
+#include "rayset/occm/occm_build.h"
+#include "rayset/occm/occm_orbit.h"
+#include "rayset/render/field_eval.h"
+#include "rayset/render/occm_renderer.h"
 #include "rayset/scene/scene_loader.h"
+#include "rayset/scene/scene_objects.h"
 
 namespace rayset::cli {
 namespace {
@@ -50,20 +54,41 @@ struct RenderArgs {
   int threads = 0;
 };
 
+// Renders `cameras` and writes DIR/frame_0000.png … and, when `video_name` is non-empty,
+// DIR/video_name (MP4, `fps` frames a second). Returns the paths of the PNG frames.
+std::vector<std::string> WriteOccmVideo(const raysets::Occm& occm,
+                                        const std::vector<PinholeCamera>& cameras,
+                                        const std::string& dir, const std::string& video_name,
+                                        double fps) {
+  render::OccmRenderer renderer(occm);
+  std::vector<std::string> paths;
+  std::vector<ImageU8> frames;
+  render::OccmView view;
+  for (std::size_t f = 0; f < cameras.size(); ++f) {
+    renderer.Render(cameras[f], &view);
+    paths.push_back(JoinPath(dir, fmt::format("frame_{:04d}.png", f)));
+    WriteImage(paths.back(), view.color);
+    if (!video_name.empty()) frames.push_back(view.color.Clone());
+  }
+  if (!video_name.empty()) render::WriteMp4(JoinPath(dir, video_name), frames, fps);
+  return paths;
+}
+
 void RunBuild(const BuildArgs& args) {
   SetNumThreads(args.threads);
   const std::vector<std::string> inputs = {args.scene};
   CheckNotAnInput(args.output, inputs);
   CheckInput(args.mesh_up.size() == 1, "--mesh-up '{}' must be x, y or z", args.mesh_up);
   const scene::SceneSetup setup = scene::LoadScene(args.scene, args.mesh_up[0]);
-  const int object = FindOccmObject(setup.scene, args.object);
-  const int open_edges = CountBoundaryEdges(setup.scene, object);
+  const int object = scene::FindObject(setup.scene, args.object);
+  const int open_edges = scene::CountBoundaryEdges(
+      scene::ObjectMesh(setup.scene, object, "an OCCM is built around a mesh object"));
   CheckInput(open_edges == 0 || args.allow_open,
              "{}: the mesh '{}' is open ({} boundary edges): rays through its holes see its "
              "inside; pass --allow-open to build anyway",
              args.scene, setup.scene.objects()[object].name, open_edges);
 
-  OccmBuildOptions options;
+  occm::OccmBuildOptions options;
   options.sampling.mosaics = args.mosaics;
   options.sampling.angles = args.angles;
   options.sampling.rows = args.rows;
@@ -72,10 +97,11 @@ void RunBuild(const BuildArgs& args) {
   options.coverage_rays = args.coverage_rays;
   options.shading.background = Vec3::Zero();
   options.progress_label = "occm build";
-  const raysets::OccmRayset rayset = OccmRaysetForObject(setup.scene, object, options);
-  const raysets::Occm occm = args.from_parallel_images
-                                 ? BuildOccmFromDepthParallelImages(setup.scene, rayset, options)
-                                 : BuildOccmFromScene(setup.scene, rayset, options);
+  const raysets::OccmRayset rayset = occm::OccmRaysetForObject(setup.scene, object, options);
+  const raysets::Occm occm =
+      args.from_parallel_images
+          ? occm::BuildOccmFromDepthParallelImages(setup.scene, rayset, options)
+          : occm::BuildOccmFromScene(setup.scene, rayset, options);
   raysets::WriteOccm(args.output, occm);
   const raysets::OccmSize& size = rayset.size();
   std::printf(
@@ -102,14 +128,15 @@ void RunRender(const RenderArgs& args) {
 
   if (!args.path.empty()) {
     CheckInput(args.path == "orbit", "--path '{}': the one path is 'orbit'", args.path);
-    OrbitOptions orbit;
+    occm::OrbitOptions orbit;
     orbit.frames = args.frames;
     const auto [width, height] = ParseSize(args.size, "--size");
     orbit.width_px = width;
     orbit.height_px = height;
     orbit.distance_radii = args.distance_radii;
     orbit.height_fraction = args.height_fraction;
-    const std::vector<PinholeCamera> orbit_cameras = OrbitCameras(occm.rayset().cylinder(), orbit);
+    const std::vector<PinholeCamera> orbit_cameras =
+        occm::OrbitCameras(occm.rayset().cylinder(), orbit);
     PrepareOutputDir(args.output_dir, inputs);
     CheckNotAnInput(JoinPath(args.output_dir, "orbit.mp4"), inputs);
     for (int f = 0; f < args.frames; ++f)

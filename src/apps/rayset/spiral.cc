@@ -11,7 +11,6 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/rayset/cli_util.h"
-#include "apps/rayset/occm_pipeline.h"
 #include "apps/rayset/subcommands.h"
 #include "rayset/core/error.h"
 #include "rayset/core/io/image_io.h"
@@ -21,6 +20,7 @@
 #include "rayset/core/progress.h"
 #include "rayset/scene/camera_render.h"
 #include "rayset/scene/scene_loader.h"
+#include "rayset/scene/scene_objects.h"
 #include "rayset/spiral/spiral_build.h"
 #include "rayset/spiral/spiral_compress.h"
 #include "rayset/spiral/spiral_file.h"
@@ -99,8 +99,9 @@ scene::Scene LoadObject(const std::string& spec, const std::string& object,
   }
   const scene::SceneSetup setup = scene::LoadScene(spec, mesh_up[0]);
   const scene::Material shiny = spiral::ShinyMaterial();
-  return spiral::IsolateMeshObject(setup.scene, FindOccmObject(setup.scene, object),
-                                   glossy ? &shiny : nullptr);
+  return scene::IsolateMeshObject(setup.scene, scene::FindObject(setup.scene, object),
+                                  "spiral textures are built of a mesh object",
+                                  glossy ? &shiny : nullptr);
 }
 
 std::vector<spiral::Photo> LoadPhotos(const std::string& path) {
@@ -238,23 +239,19 @@ void RunInfo(const std::string& path) {
   for (std::size_t t = 0; t < object.textures.size(); ++t) {
     const spiral::SpiralTextureData& texture = object.textures[t];
     const raysets::SpiralTexture& g = texture.geometry;
-    int min_w = 1 << 30, min_h = 1 << 30;
-    for (int q = 0; q < g.directions().count(); ++q) {
-      min_w = std::min(min_w, g.ImageWidth(q));
-      min_h = std::min(min_h, g.ImageHeight(q));
-    }
+    const spiral::SpiralTextureStats stats = spiral::TextureStats(g);
     const Vec3 n = g.rectangle().normal();
     std::printf(
         "texture %zu: normal (%.3f, %.3f, %.3f), %.4g x %.4g m, %dx%d px, k = %.5g, %d "
         "directions, images %dx%d .. %dx%d, %lld view-dependent samples, %d layers (depth range "
         "%.4g m), view-dependent %s %.1f KB\n",
         t, n.x(), n.y(), n.z(), g.rectangle().a_axis.norm(), g.rectangle().b_axis.norm(),
-        g.width_px(), g.height_px(), g.directions().k(), g.directions().count(), min_w, min_h,
-        g.width_px(), g.height_px(), static_cast<long long>(g.SampleCount()),
-        texture.ldi.num_layers(), texture.ldi.max_depth_m, spiral::ToString(texture.code.encoding),
-        texture.code.bytes() / 1e3);
-    samples += g.SampleCount();
-    two_plane += raysets::TwoPlaneSampleCount(g.directions().k(), g.width_px(), g.height_px());
+        g.width_px(), g.height_px(), g.directions().k(), g.directions().count(),
+        stats.min_image_width_px, stats.min_image_height_px, g.width_px(), g.height_px(),
+        static_cast<long long>(stats.samples), texture.ldi.num_layers(), texture.ldi.max_depth_m,
+        spiral::ToString(texture.code.encoding), texture.code.bytes() / 1e3);
+    samples += stats.samples;
+    two_plane += stats.two_plane_samples;
   }
   std::printf(
       "total: view-independent %.1f KB, view-dependent %.1f KB; %lld view-dependent "

@@ -11,6 +11,7 @@ rayset_library(scene
     scene.cc
     scene_json.cc
     scene_loader.cc
+    scene_objects.cc
     shapes.cc
     texture.cc
     triangle_mesh.cc
@@ -27,6 +28,7 @@ rayset_library(scene
     mesh_io_test.cc
     rayset_sampler_test.cc
     scene_json_test.cc
+    scene_objects_test.cc
     scene_test.cc
     texture_test.cc
 )

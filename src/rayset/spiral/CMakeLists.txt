@@ -15,5 +15,6 @@ rayset_library(spiral
     spiral_build_test.cc
     spiral_compress_test.cc
     spiral_file_test.cc
+    spiral_object_test.cc
     spiral_render_test.cc
 )

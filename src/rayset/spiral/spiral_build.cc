@@ -594,22 +594,6 @@ std::vector<PinholeCamera> HeldOutCameras(const Bounds3& bounds, int count, int 
   return cameras;
 }
 
-scene::Scene IsolateMeshObject(const scene::Scene& scene, int object_id,
-                               const scene::Material* material) {
-  CheckInput(object_id >= 0 && object_id < int(scene.objects().size()),
-             "object {} is not in the scene", object_id);
-  const scene::Scene::Object& object = scene.objects()[object_id];
-  CheckInput(object.kind == scene::Scene::ObjectKind::kMesh,
-             "object '{}' is not a mesh: spiral textures are built of a mesh object", object.name);
-  scene::Scene isolated;
-  isolated.AddMesh(scene.meshes()[object.index], material ? *material : object.material,
-                   object.name);
-  for (const scene::Light& light : scene.lights()) isolated.AddLight(light);
-  isolated.SetAmbient(scene.ambient());
-  isolated.Commit();
-  return isolated;
-}
-
 void BuildOptions::Check() const {
   raysets::CheckSpiralK(k);
   CheckInput(max_layers >= 1 && max_layers <= 255, "max_layers {} must lie in [1, 255]",

@@ -101,12 +101,6 @@ SpiralObject BuildSpiralObject(const scene::Scene& scene, const std::vector<Supp
 std::vector<PinholeCamera> HeldOutCameras(const scene::Bounds3& bounds, int count, int size_px,
                                           unsigned seed = 2003);
 
-// The object `object_id` of a scene on its own, with the scene's lights and ambient light: spiral
-// textures represent one object. `material` replaces its own when given. Throws InputError
-// unless it is a mesh.
-scene::Scene IsolateMeshObject(const scene::Scene& scene, int object_id,
-                               const scene::Material* material = nullptr);
-
 // The glossy material of MakeShinyObjectScene: a noise albedo between two tones and white
 // Blinn-Phong highlights of exponent 60.
 scene::Material ShinyMaterial();

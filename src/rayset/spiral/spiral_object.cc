@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "rayset/core/error.h"
 
@@ -63,6 +64,20 @@ std::int64_t SpiralObject::ViewDependentBytes() const {
   std::int64_t total = 0;
   for (const SpiralTextureData& texture : textures) total += texture.code.bytes();
   return total;
+}
+
+SpiralTextureStats TextureStats(const raysets::SpiralTexture& geometry) {
+  SpiralTextureStats stats;
+  stats.min_image_width_px = std::numeric_limits<int>::max();
+  stats.min_image_height_px = std::numeric_limits<int>::max();
+  for (int q = 0; q < geometry.directions().count(); ++q) {
+    stats.min_image_width_px = std::min(stats.min_image_width_px, geometry.ImageWidth(q));
+    stats.min_image_height_px = std::min(stats.min_image_height_px, geometry.ImageHeight(q));
+  }
+  stats.samples = geometry.SampleCount();
+  stats.two_plane_samples = raysets::TwoPlaneSampleCount(geometry.directions().k(),
+                                                         geometry.width_px(), geometry.height_px());
+  return stats;
 }
 
 VdCode EncodeRaw(const std::vector<ImageU8>& images) {

@@ -83,6 +83,17 @@ struct SpiralObject {
   std::int64_t ViewDependentBytes() const;
 };
 
+// What `rayset spiral info` reports of one texture beside its geometry: the smallest of its
+// view-dependent images, its view-dependent samples (Eq. 4-10), and the samples a two-plane light
+// slab of the same density would need (Eq. 4-12).
+struct SpiralTextureStats {
+  int min_image_width_px = 0;
+  int min_image_height_px = 0;
+  std::int64_t samples = 0;
+  double two_plane_samples = 0;
+};
+SpiralTextureStats TextureStats(const raysets::SpiralTexture& geometry);
+
 // The stored form of raw images (kRaw), to start from before compression.
 VdCode EncodeRaw(const std::vector<ImageU8>& images);
 

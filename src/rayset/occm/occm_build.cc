@@ -1,0 +1,193 @@
+#include "rayset/occm/occm_build.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "rayset/core/error.h"
+#include "rayset/core/parallel.h"
+#include "rayset/core/progress.h"
+#include "rayset/scene/scene_objects.h"
+
+namespace rayset::occm {
+namespace {
+
+using raysets::Occm;
+using raysets::OccmCylinder;
+using raysets::OccmRayset;
+
+const scene::TriangleMesh& ObjectMesh(const scene::Scene& scene, int object_id) {
+  return scene::ObjectMesh(scene, object_id, "an OCCM is built around a mesh object");
+}
+
+}  // namespace
+
+void OccmBuildOptions::Check() const {
+  sampling.Check();
+  CheckInput(depth_bits == 8 || depth_bits == 16, "depth bits {} must be 8 or 16", depth_bits);
+  CheckInput(coverage_rays >= 1 && coverage_rays <= 16, "coverage rays {} must lie in [1, 16]",
+             coverage_rays);
+  CheckInput(std::isfinite(margin) && margin >= 0 && margin < 1,
+             "cylinder margin {} must lie in [0, 1)", margin);
+  shading.Check();
+}
+
+OccmRayset OccmRaysetForObject(const scene::Scene& scene, int object_id,
+                               const OccmBuildOptions& options) {
+  options.Check();
+  const scene::TriangleMesh& mesh = ObjectMesh(scene, object_id);
+  OccmCylinder cylinder = raysets::BoundingCylinder(mesh.vertices, Vec3::UnitZ(), options.margin);
+  const raysets::OccmSize size = raysets::DeriveOccmSize(cylinder, options.sampling);
+  // Square cells: grow the radius or the height to the larger of the two spacings.
+  const double cell = std::max(2 * cylinder.radius_m / size.mosaics, cylinder.height_m / size.rows);
+  cylinder.radius_m = cell * size.mosaics / 2;
+  cylinder.height_m = cell * size.rows;
+  return OccmRayset(cylinder, size);
+}
+
+Occm BuildOccmFromScene(const scene::Scene& scene, const OccmRayset& rayset,
+                        const OccmBuildOptions& options) {
+  options.Check();
+  const raysets::OccmSize& size = rayset.size();
+  const int rows = size.rows, n = options.coverage_rays;
+  Occm occm(rayset, options.depth_bits);
+  std::unique_ptr<Progress> progress;
+  if (!options.progress_label.empty()) {
+    progress = std::make_unique<Progress>(options.progress_label, std::int64_t(size.angles));
+  }
+  ParallelFor(0, size.angles, [&](std::int64_t j) {
+    // The ray through (r, α_j, v) and, when it hits inside the cylinder, its colour (linear) and
+    // its depth from the start of the ray at r_i (the lines of one angle are parallel: a point
+    // of the line at r is √(R² − r²) past its start before the axis's perpendicular).
+    Params u(3);
+    u[1] = rayset.Angle(int(j));
+    const double radius = rayset.cylinder().radius_m;
+    auto trace = [&](double r, double v, double r_i, Vec3* color, double* depth) {
+      u[0] = r;
+      u[2] = v;
+      const Ray ray = rayset.Support(u);
+      const double half_chord = rayset.ChordLength(r) / 2;
+      // Only what lies inside the cylinder belongs to the object's rays.
+      const scene::SurfaceHit hit = scene.Intersect(ray, 2 * half_chord);
+      if (hit.object_id < 0) return false;
+      *color = scene.Shade(ray, hit, options.shading);
+      *depth = hit.distance - half_chord + std::sqrt(std::max(0.0, radius * radius - r_i * r_i));
+      return true;
+    };
+    auto store = [&](int i, int k, const Vec3& color, double depth) {
+      std::uint8_t* rgb = occm.color_column(i, int(j)) + 3 * k;
+      for (int ch = 0; ch < 3; ++ch) rgb[ch] = raysets::LinearToSrgbCode(float(color[ch]));
+      const double chord = rayset.ChordLength(rayset.Radius(i));
+      occm.set_depth_code(
+          i, int(j), k,
+          raysets::QuantizeDepth(std::clamp(depth, 0.0, chord), chord, options.depth_bits));
+    };
+    std::vector<std::uint8_t> hits(std::size_t(size.mosaics) * rows, 0);
+    for (int i = 0; i < size.mosaics; ++i) {
+      const double r_i = rayset.Radius(i);
+      for (int k = 0; k < rows; ++k) {
+        Vec3 color;
+        double depth;
+        if (!trace(r_i, rayset.Height(k), r_i, &color, &depth)) continue;
+        hits[std::size_t(i) * rows + k] = 1;
+        store(i, k, color, depth);
+      }
+    }
+    if (n == 1) {
+      if (progress) progress->Advance();
+      return;
+    }
+    // The silhouette samples' cells, n × n rays each, evenly spread.
+    auto hit_at = [&](int i, int k) {
+      return i >= 0 && i < size.mosaics && k >= 0 && k < rows && hits[std::size_t(i) * rows + k];
+    };
+    const double radius_step = rayset.radius_step_m(), row_step = rayset.row_step_m();
+    for (int i = 0; i < size.mosaics; ++i) {
+      const double r_i = rayset.Radius(i);
+      for (int k = 0; k < rows; ++k) {
+        const bool centre = hit_at(i, k);
+        bool silhouette = false;
+        for (int di = -1; di <= 1 && !silhouette; ++di)
+          for (int dk = -1; dk <= 1 && !silhouette; ++dk)
+            silhouette = hit_at(i + di, k + dk) != centre;
+        if (!silhouette) continue;
+        Vec3 sum = Vec3::Zero();
+        double depth_sum = 0;
+        int count = 0;
+        for (int a = 0; a < n; ++a) {
+          for (int b = 0; b < n; ++b) {
+            Vec3 color;
+            double depth;
+            const double dr = ((a + 0.5) / n - 0.5) * radius_step;
+            const double dv = ((b + 0.5) / n - 0.5) * row_step;
+            if (!trace(r_i + dr, rayset.Height(k) + dv, r_i, &color, &depth)) continue;
+            sum += color;
+            depth_sum += depth;
+            ++count;
+          }
+        }
+        // A centre ray's hit between the cell's rays keeps the least coverage there is.
+        if (count > 0) store(i, k, sum / count, depth_sum / count);
+        if (count > 0 || centre) {
+          occm.set_coverage(i, int(j), k,
+                            std::uint8_t(std::lround(255.0 * std::max(count, 1) / (n * n))));
+        }
+      }
+    }
+    if (progress) progress->Advance();
+  });
+  return occm;
+}
+
+scene::ParallelCamera DepthParallelCamera(const OccmRayset& rayset, int j, double plane_distance_m,
+                                          int pixels_per_cell) {
+  CheckInput(pixels_per_cell >= 1, "{} pixels a cell is below 1", pixels_per_cell);
+  const raysets::OccmSize& size = rayset.size();
+  const OccmCylinder& cylinder = rayset.cylinder();
+  // The scanner for angle α_j: looking along θ = α_j − π/2, image x = −(cos α_j, sin α_j),
+  // image y down the axis (as DepthParallelRay describes).
+  const double alpha = rayset.Angle(j);
+  const Mat3& frame = cylinder.world_from_cylinder.linear();
+  scene::ParallelCamera camera;
+  camera.width = size.mosaics * pixels_per_cell;
+  camera.height = size.rows * pixels_per_cell;
+  camera.pixel_size_m = rayset.radius_step_m() / pixels_per_cell;
+  camera.cx = camera.width / 2.0;
+  camera.cy = camera.height / 2.0;
+  const Vec3 forward = frame * Vec3(std::sin(alpha), -std::cos(alpha), 0);
+  camera.world_from_cam.linear().col(0) = frame * Vec3(-std::cos(alpha), -std::sin(alpha), 0);
+  camera.world_from_cam.linear().col(1) = -frame.col(2);
+  camera.world_from_cam.linear().col(2) = forward;
+  camera.world_from_cam.translation() =
+      cylinder.world_from_cylinder.translation() - plane_distance_m * forward;
+  return camera;
+}
+
+Occm BuildOccmFromDepthParallelImages(const scene::Scene& scene, const OccmRayset& rayset,
+                                      const OccmBuildOptions& options) {
+  options.Check();
+  const raysets::OccmSize& size = rayset.size();
+  const OccmCylinder& cylinder = rayset.cylinder();
+  const double cell = rayset.radius_step_m();
+  CheckInput(std::abs(cell - rayset.row_step_m()) <= 1e-9 * cell,
+             "depth parallel images need square cells: radial spacing {} m, vertical {} m", cell,
+             rayset.row_step_m());
+  const double plane_distance = 1.01 * cylinder.radius_m;
+  std::vector<raysets::DepthParallelImage> images(size.angles);
+  std::unique_ptr<Progress> progress;
+  if (!options.progress_label.empty()) {
+    progress = std::make_unique<Progress>(options.progress_label, std::int64_t(size.angles));
+  }
+  for (int j = 0; j < size.angles; ++j) {
+    const scene::RenderedView view = scene::RenderParallel(
+        scene, DepthParallelCamera(rayset, j, plane_distance), options.shading);
+    images[j].color = view.color;
+    images[j].depth = view.depth_z;
+    images[j].plane_distance_m = plane_distance;
+    if (progress) progress->Advance();
+  }
+  return raysets::OccmFromDepthParallelImages(rayset, images, options.depth_bits);
+}
+
+}  // namespace rayset::occm
