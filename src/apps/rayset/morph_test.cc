@@ -8,7 +8,7 @@
 
 #include "apps/rayset/cli_test_util.h"
 #include "apps/rayset/cli_util.h"
-#include "rayset/core/image_psnr.h"
+#include "rayset/core/image_metrics.h"
 #include "rayset/core/io/image_io.h"
 
 namespace rayset::cli {

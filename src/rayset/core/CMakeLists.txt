@@ -2,7 +2,7 @@ rayset_library(core
   SRCS
     attributes.cc
     camera.cc
-    image_psnr.cc
+    image_metrics.cc
     lattice.cc
     parallel.cc
     progress.cc
@@ -22,7 +22,7 @@ rayset_library(core
   TESTS
     attributes_test.cc
     camera_test.cc
-    image_psnr_test.cc
+    image_metrics_test.cc
     image_test.cc
     lattice_test.cc
     progress_test.cc

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "rayset/core/image_psnr.h"
+#include "rayset/core/image_metrics.h"
 #include "rayset/morph/morph_synthetic_scene.h"
 
 namespace rayset::morph {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "rayset/core/image_psnr.h"
+#include "rayset/core/image_metrics.h"
 #include "rayset/morph/cross_dissolve.h"
 #include "rayset/morph/feature_morph.h"
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "rayset/core/error.h"
-#include "rayset/core/image_psnr.h"
+#include "rayset/core/image_metrics.h"
 #include "rayset/core/io/image_io.h"
 
 namespace rayset::occm {

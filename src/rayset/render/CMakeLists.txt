@@ -1,4 +1,4 @@
-# Reconstruction by rendering (DESIGN.md, 3.3).
+# Reconstruction by rendering (3.3): the renderers of the rayset representations (docs/conventions.md).
 rayset_library(render
   SRCS
     # Camera field rendering (6.2-6.4) and its baselines.
@@ -9,7 +9,6 @@ rayset_library(render
     drlf.cc
     field_eval.cc
     field_rays.cc
-    image_metrics.cc
     plane_sweep.cc
     synthetic_field.cc
     tile_max_map.cc
@@ -30,7 +29,6 @@ rayset_library(render
     disparity_search_test.cc
     field_rays_test.cc
     tile_max_map_test.cc
-    image_metrics_test.cc
     light_slab_renderer_test.cc
     light_slab_evaluation_test.cc
     concentric_mosaic_renderer_test.cc

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "rayset/core/error.h"
-#include "rayset/core/image_psnr.h"
+#include "rayset/core/image_metrics.h"
 #include "rayset/render/synthetic_field.h"
 
 namespace rayset::render {

@@ -11,12 +11,11 @@
 #include <opencv2/videoio.hpp>
 
 #include "rayset/core/error.h"
-#include "rayset/core/image_psnr.h"
+#include "rayset/core/image_metrics.h"
 #include "rayset/core/io/atomic_file.h"
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/io/transforms.h"
 #include "rayset/core/progress.h"
-#include "rayset/render/image_metrics.h"
 
 namespace rayset::render {
 

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "rayset/core/image_psnr.h"
+#include "rayset/core/image_metrics.h"
 #include "rayset/core/io/image_io.h"
 #include "rayset/render/light_slab_layout.h"
 #include "rayset/render/light_slab_renderer.h"

@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "rayset/core/error.h"
-#include "rayset/core/image_psnr.h"
+#include "rayset/core/image_metrics.h"
 #include "rayset/core/parallel.h"
 
 namespace rayset::spiral {
