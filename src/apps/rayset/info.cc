@@ -18,7 +18,7 @@
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/io/transforms.h"
 #include "rayset/core/taxonomy.h"
-#include "rayset/raysets/occm.h"
+#include "rayset/raysets/occm_file.h"
 #include "rayset/raysets/perspective.h"
 #include "rayset/raysets/rayset_file.h"
 

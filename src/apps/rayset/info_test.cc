@@ -9,7 +9,7 @@
 #include "rayset/core/image.h"
 #include "rayset/core/io/image_io.h"
 #include "rayset/raysets/light_slab.h"
-#include "rayset/raysets/occm.h"
+#include "rayset/raysets/occm_file.h"
 #include "rayset/raysets/rayset_file.h"
 
 namespace rayset::cli {

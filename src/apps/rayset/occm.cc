@@ -17,6 +17,7 @@
 #include "rayset/core/progress.h"
 #include "rayset/occm/occm_build.h"
 #include "rayset/occm/occm_orbit.h"
+#include "rayset/raysets/occm_file.h"
 #include "rayset/render/field_eval.h"
 #include "rayset/render/occm_renderer.h"
 #include "rayset/scene/scene_loader.h"

@@ -13,7 +13,7 @@
 #include "apps/rayset/cli_util.h"
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/io/transforms.h"
-#include "rayset/raysets/occm.h"
+#include "rayset/raysets/occm_file.h"
 #include "rayset/scene/triangle_mesh.h"
 
 namespace rayset::cli {

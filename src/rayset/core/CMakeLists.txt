@@ -8,6 +8,7 @@ rayset_library(core
     progress.cc
     rayset.cc
     taxonomy.cc
+    io/binary_container.cc
     io/image_io.cc
     io/transforms.cc
     io/pfm.cc
@@ -26,6 +27,7 @@ rayset_library(core
     image_test.cc
     lattice_test.cc
     progress_test.cc
+    io/binary_container_test.cc
     io/image_io_test.cc
     io/pfm_test.cc
     io/atomic_file_test.cc

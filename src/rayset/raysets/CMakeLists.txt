@@ -9,6 +9,7 @@ rayset_library(raysets
     light_slab.cc
     object_image.cc
     occm.cc
+    occm_file.cc
     panorama.cc
     parallel.cc
     perspective.cc
@@ -26,6 +27,7 @@ rayset_library(raysets
     geometry_test.cc
     light_slab_test.cc
     object_image_test.cc
+    occm_file_test.cc
     occm_test.cc
     panorama_test.cc
     parallel_test.cc

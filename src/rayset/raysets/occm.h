@@ -244,12 +244,4 @@ Ray DepthParallelRay(const OccmRayset& rayset, int j, int c, int k, double plane
 Occm OccmFromDepthParallelImages(const OccmRayset& rayset,
                                  const std::vector<DepthParallelImage>& images, int depth_bits);
 
-// The `.occm` file (docs/formats.md, "OCCM file"). Write throws InputError when the file cannot
-// be written; Read throws InputError naming the file when it is missing, foreign, of an
-// unsupported version, truncated, or corrupt.
-void WriteOccm(const std::string& path, const Occm& occm);
-Occm ReadOccm(const std::string& path);
-// Whether the file at `path` starts with the .occm magic (false when it cannot be read).
-bool HasOccmMagic(const std::string& path);
-
 }  // namespace rayset::raysets

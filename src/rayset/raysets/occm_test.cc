@@ -1,8 +1,6 @@
 #include "rayset/raysets/occm.h"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <random>
 #include <string>
@@ -27,10 +25,6 @@ OccmCylinder TiltedCylinder() {
   cylinder.radius_m = 0.8;
   cylinder.height_m = 1.5;
   return cylinder;
-}
-
-std::string TempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("rayset_occm_" + name)).string();
 }
 
 TEST(OccmRaysetTest, SupportStartsOnTheCylinderTangentToTheCircleOfRadiusR) {
@@ -274,23 +268,6 @@ TEST(OccmCreationTest, DepthParallelImagesGiveTheMosaicsOfDirectSampling) {
   EXPECT_THROW(OccmFromDepthParallelImages(rayset, images, 8), InputError);
 }
 
-Occm SmallOccm(int depth_bits) {
-  const OccmRayset rayset(TiltedCylinder(), {5, 12, 7});
-  Occm occm(rayset, depth_bits);
-  std::mt19937 rng(1);
-  for (std::uint8_t& byte : occm.color_bytes()) byte = std::uint8_t(rng());
-  for (int j = 0; j < 12; ++j)
-    for (int i = 0; i < 5; ++i)
-      for (int k = 0; k < 7; ++k)
-        occm.set_depth_code(i, j, k, std::uint16_t(rng() % (depth_bits == 8 ? 256 : 65536)));
-  for (int j = 0; j < 12; ++j)
-    for (int i = 0; i < 5; ++i)
-      for (int k = 0; k < 7; ++k)
-        if (occm.depth_code(i, j, k) != 0)
-          occm.set_coverage(i, j, k, std::uint8_t(1 + rng() % 255));
-  return occm;
-}
-
 TEST(OccmCoverageTest, FollowsTheDepthCode) {
   Occm occm(OccmRayset(TiltedCylinder(), {3, 4, 5}), 8);
   EXPECT_EQ(occm.coverage(1, 2, 3), 0);
@@ -302,128 +279,6 @@ TEST(OccmCoverageTest, FollowsTheDepthCode) {
   EXPECT_THROW(occm.set_coverage(1, 2, 4, 9), InputError);
   occm.set_depth_code(1, 2, 3, 0);
   EXPECT_EQ(occm.coverage(1, 2, 3), 0);
-}
-
-TEST(OccmFileTest, RoundTripsBothDepthWidths) {
-  for (int bits : {8, 16}) {
-    const Occm occm = SmallOccm(bits);
-    const std::string path = TempPath("roundtrip.occm");
-    WriteOccm(path, occm);
-    const Occm back = ReadOccm(path);
-    EXPECT_EQ(back.depth_bits(), bits);
-    EXPECT_EQ(back.rayset().ToJson(), occm.rayset().ToJson());
-    EXPECT_EQ(back.color_bytes(), occm.color_bytes());
-    EXPECT_EQ(back.depth8_bytes(), occm.depth8_bytes());
-    EXPECT_EQ(back.depth16_values(), occm.depth16_values());
-    EXPECT_EQ(back.coverage_bytes(), occm.coverage_bytes());
-  }
-}
-
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-void WriteAll(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
-}
-
-// Expects ReadOccm to throw InputError whose message names the file and contains `words`.
-void ExpectLoadError(const std::string& path, const std::string& words) {
-  try {
-    ReadOccm(path);
-    ADD_FAILURE() << "no error for " << path;
-  } catch (const InputError& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find(path), std::string::npos) << message;
-    EXPECT_NE(message.find(words), std::string::npos) << message;
-  }
-}
-
-// The 64-bit FNV-1a of docs/formats.md: each part of the file in turn (preamble, header,
-// colours, depth codes, coverages), over its 8-byte little-endian words, then its tail bytes.
-std::uint64_t FormatChecksum(const std::string& bytes, const std::vector<std::size_t>& parts) {
-  std::uint64_t hash = 0xcbf29ce484222325ull;
-  std::size_t begin = 0;
-  for (const std::size_t part : parts) {
-    std::size_t n = begin;
-    for (; n + 8 <= begin + part; n += 8) {
-      std::uint64_t word = 0;
-      for (int b = 7; b >= 0; --b) word = (word << 8) | std::uint8_t(bytes[n + b]);
-      hash = (hash ^ word) * 0x100000001b3ull;
-    }
-    for (; n < begin + part; ++n) hash = (hash ^ std::uint8_t(bytes[n])) * 0x100000001b3ull;
-    begin += part;
-  }
-  return hash;
-}
-
-// `bytes` (a file without its checksum) with the checksum appended.
-std::string WithChecksum(std::string bytes, const std::vector<std::size_t>& parts) {
-  const std::uint64_t hash = FormatChecksum(bytes, parts);
-  for (int b = 0; b < 8; ++b) bytes.push_back(char((hash >> (8 * b)) & 0xff));
-  return bytes;
-}
-
-TEST(OccmFileTest, ReadsVersion1AsPointSamples) {
-  // A version 1 file is a version 2 file without the coverage block (the header's keys for it
-  // are ignored): its hits read back with coverage 255.
-  const Occm occm = SmallOccm(8);
-  const std::string path = TempPath("version1.occm");
-  WriteOccm(path, occm);
-  const std::string bytes = ReadAll(path);
-  const std::size_t samples = std::size_t(occm.size().samples());
-  std::size_t header = 0;
-  for (int b = 7; b >= 0; --b) header = (header << 8) | std::uint8_t(bytes[16 + b]);
-  std::string version1 = bytes.substr(0, bytes.size() - 8 - samples);
-  version1[8] = 1;
-  WriteAll(path, WithChecksum(version1, {24, header, 3 * samples, samples}));
-  const Occm back = ReadOccm(path);
-  EXPECT_EQ(back.depth8_bytes(), occm.depth8_bytes());
-  for (std::size_t n = 0; n < samples; ++n)
-    ASSERT_EQ(back.coverage_bytes()[n], occm.depth8_bytes()[n] == 0 ? 0 : 255);
-
-  // A version 2 file whose coverage disagrees with its depth codes is refused.
-  std::string inconsistent = bytes.substr(0, bytes.size() - 8);
-  std::size_t miss = 0;
-  while (occm.depth8_bytes()[miss] != 0) ++miss;
-  inconsistent[inconsistent.size() - samples + miss] = 7;
-  WriteAll(path, WithChecksum(inconsistent, {24, header, 3 * samples, samples, samples}));
-  ExpectLoadError(path, "coverage 7 on a miss");
-}
-
-TEST(OccmFileTest, RejectsMissingForeignTruncatedAndCorruptFiles) {
-  const std::string good = TempPath("good.occm");
-  WriteOccm(good, SmallOccm(8));
-  const std::string bytes = ReadAll(good);
-
-  ExpectLoadError(TempPath("missing.occm"), "no such file");
-  const std::string foreign = TempPath("foreign.occm");
-  WriteAll(foreign, "P6\n4 4\n255\n" + std::string(48, 'x'));
-  ExpectLoadError(foreign, "not an .occm file");
-  WriteAll(foreign, "");
-  ExpectLoadError(foreign, "not an .occm file");
-
-  const std::string truncated = TempPath("truncated.occm");
-  for (std::size_t keep : {std::size_t(12), std::size_t(30), bytes.size() / 2, bytes.size() - 1}) {
-    WriteAll(truncated, bytes.substr(0, keep));
-    ExpectLoadError(truncated, "truncated");
-  }
-  const std::string corrupt = TempPath("corrupt.occm");
-  std::string flipped = bytes;
-  flipped[bytes.size() - 100] ^= 0x10;
-  WriteAll(corrupt, flipped);
-  ExpectLoadError(corrupt, "checksum");
-  std::string version = bytes;
-  version[8] = 9;
-  WriteAll(corrupt, version);
-  ExpectLoadError(corrupt, "version 9");
-  std::string header = bytes;
-  header[24] = '#';
-  WriteAll(corrupt, header);
-  ExpectLoadError(corrupt, "corrupt header");
-  WriteAll(corrupt, bytes + "extra");
-  ExpectLoadError(corrupt, "trailing");
 }
 
 }  // namespace

@@ -1,39 +1,19 @@
 #include "rayset/raysets/rayset_file.h"
 
-#include <array>
 #include <bit>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <limits>
 #include <set>
 
 #include <nlohmann/json.hpp>
 
 #include "rayset/core/error.h"
-#include "rayset/core/io/atomic_file.h"
+#include "rayset/core/io/binary_container.h"
 #include "rayset/raysets/factory.h"
 
 namespace rayset::raysets {
 namespace {
 
-constexpr std::array<char, 8> kMagic = {'\x89', 'R', 'A', 'Y', 'S', 'E', 'T', '\n'};
-// Magic, version and header length.
-constexpr std::uint64_t kPreambleBytes = 8 + 4 + 8;
-// A bound on the JSON header, far beyond any real one, so that a corrupt length is an error.
-constexpr std::uint64_t kMaxHeaderBytes = std::uint64_t(1) << 26;
-
-template <typename T>
-T FromLittleEndian(const unsigned char* bytes) {
-  T value = 0;
-  for (std::size_t i = 0; i < sizeof(T); ++i) value |= T(bytes[i]) << (8 * i);
-  return value;
-}
-
-template <typename T>
-void AppendLittleEndian(T value, std::string* out) {
-  for (std::size_t i = 0; i < sizeof(T); ++i) out->push_back(char((value >> (8 * i)) & 0xff));
-}
+constexpr ContainerKind kRaysetKind = {{'\x89', 'R', 'A', 'Y', 'S', 'E', 'T', '\n'},
+                                       "a rayset container"};
 
 // float32 arrays are stored little-endian: swap on a big-endian host.
 void SwapBytes(std::vector<float>* values) {
@@ -44,23 +24,14 @@ void SwapBytes(std::vector<float>* values) {
   }
 }
 
-void WriteFloats(const std::vector<float>& values, std::ofstream& out) {
+void WriteFloats(const std::vector<float>& values, ContainerWriter& out) {
   if constexpr (std::endian::native == std::endian::big) {
     std::vector<float> swapped = values;
     SwapBytes(&swapped);
-    out.write(reinterpret_cast<const char*>(swapped.data()),
-              std::streamsize(swapped.size() * sizeof(float)));
+    out.Write(swapped.data(), swapped.size() * sizeof(float));
   } else {
-    out.write(reinterpret_cast<const char*>(values.data()),
-              std::streamsize(values.size() * sizeof(float)));
+    out.Write(values.data(), values.size() * sizeof(float));
   }
-}
-
-std::string ChannelList(const std::vector<RaysetFileChannel>& channels) {
-  std::string list;
-  for (const RaysetFileChannel& c : channels)
-    list += (list.empty() ? "" : ", ") + c.name + " (" + std::to_string(c.components) + ")";
-  return list.empty() ? "none" : list;
 }
 
 // Checks the JSON header and fills `info`'s rayset, sample count and channels.
@@ -105,91 +76,49 @@ void CheckHeader(const std::string& path, const nlohmann::json& header, RaysetFi
   }
 }
 
-// Parses and checks the header; `file_bytes` is the file's size.
-RaysetFileInfo ParseHeader(const std::string& path, std::ifstream& in, std::uint64_t file_bytes) {
-  CheckInput(file_bytes >= kPreambleBytes, "{}: truncated rayset container ({} bytes)", path,
-             file_bytes);
-  std::array<unsigned char, kPreambleBytes> preamble;
-  in.read(reinterpret_cast<char*>(preamble.data()), preamble.size());
-  CheckInput(bool(in), "{}: cannot read the rayset container's preamble", path);
-  CheckInput(std::memcmp(preamble.data(), kMagic.data(), kMagic.size()) == 0,
-             "{}: not a rayset container (wrong magic bytes)", path);
-  RaysetFileInfo info;
-  info.version = FromLittleEndian<std::uint32_t>(preamble.data() + 8);
-  CheckInput(info.version == kRaysetFileVersion,
-             "{}: rayset container version {} is not supported (this build reads version {})", path,
-             info.version, kRaysetFileVersion);
-  const auto header_bytes = FromLittleEndian<std::uint64_t>(preamble.data() + 12);
-  CheckInput(header_bytes <= kMaxHeaderBytes && kPreambleBytes + header_bytes <= file_bytes,
-             "{}: truncated rayset container (header of {} bytes, file of {})", path, header_bytes,
-             file_bytes);
-  std::string text(header_bytes, '\0');
-  in.read(text.data(), std::streamsize(header_bytes));
-  CheckInput(bool(in), "{}: cannot read the rayset container's header", path);
-
+// Parses and checks the header and the payload's length.
+RaysetFileInfo ParseHeader(const std::string& path, const ContainerReader& in) {
   nlohmann::json header;
   try {
-    header = nlohmann::json::parse(text);
+    header = nlohmann::json::parse(in.header());
   } catch (const nlohmann::json::exception& e) {
     throw InputError(fmt::format("{}: malformed rayset container header: {}", path, e.what()));
   }
+  RaysetFileInfo info;
+  info.version = kRaysetFileVersion;
   CheckHeader(path, header, &info);
-  info.data_offset = kPreambleBytes + header_bytes;
+  info.data_offset = kContainerPreambleBytes + in.header().size();
   // Each product is below 2^52 (ReadLattice bounds the samples, CheckHeader the components);
-  // summing stops once past the file's size, so nothing overflows.
+  // summing stops once past the payload's size, so nothing overflows.
   std::uint64_t data_bytes = 0;
   for (const RaysetFileChannel& channel : info.channels) {
-    if (data_bytes > file_bytes) break;
+    if (data_bytes > in.payload_bytes()) break;
     data_bytes +=
         std::uint64_t(info.num_samples) * std::uint64_t(channel.components) * sizeof(float);
   }
-  const std::uint64_t expected = info.data_offset + data_bytes;
-  CheckInput(file_bytes >= expected,
-             "{}: truncated rayset container: {} bytes, the header announces {} ({} samples of {})",
-             path, file_bytes, expected, info.num_samples, ChannelList(info.channels));
-  CheckInput(file_bytes == expected,
-             "{}: rayset container has {} bytes after its data (the header announces {} bytes)",
-             path, file_bytes - expected, expected);
+  in.ExpectPayloadBytes(data_bytes);
   return info;
-}
-
-std::uint64_t FileBytes(const std::string& path) {
-  std::error_code error;
-  CheckInput(std::filesystem::is_regular_file(path, error), "{}: no such file", path);
-  const std::uintmax_t bytes = std::filesystem::file_size(path, error);
-  CheckInput(!error, "{}: cannot read its size: {}", path, error.message());
-  return bytes;
 }
 
 }  // namespace
 
-bool HasRaysetFileMagic(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::array<char, kMagic.size()> magic{};
-  in.read(magic.data(), magic.size());
-  return bool(in) && magic == kMagic;
-}
+bool HasRaysetFileMagic(const std::string& path) { return HasContainerMagic(path, kRaysetKind); }
 
 RaysetFileInfo ReadRaysetFileInfo(const std::string& path) {
-  const std::uint64_t bytes = FileBytes(path);
-  std::ifstream in(path, std::ios::binary);
-  CheckInput(bool(in), "{}: cannot open", path);
-  return ParseHeader(path, in, bytes);
+  const ContainerReader in(path, kRaysetKind, kRaysetFileVersion);
+  return ParseHeader(path, in);
 }
 
 RaysetFile ReadRaysetFile(const std::string& path) {
-  const std::uint64_t bytes = FileBytes(path);
-  std::ifstream in(path, std::ios::binary);
-  CheckInput(bool(in), "{}: cannot open", path);
-  RaysetFileInfo info = ParseHeader(path, in, bytes);
+  ContainerReader in(path, kRaysetKind, kRaysetFileVersion);
+  RaysetFileInfo info = ParseHeader(path, in);
   RaysetFile file{std::move(info.rayset), AttributeStore(info.num_samples)};
   for (const RaysetFileChannel& channel : info.channels) {
     AttributeChannel& values = file.attributes.Add(channel.name, channel.components);
-    in.read(reinterpret_cast<char*>(values.values.data()),
-            std::streamsize(values.values.size() * sizeof(float)));
-    CheckInput(bool(in), "{}: cannot read channel '{}'", path, channel.name);
+    in.Read(values.values.data(), values.values.size() * sizeof(float));
     if constexpr (std::endian::native == std::endian::big) SwapBytes(&values.values);
   }
+  in.Close();
   return file;
 }
 
@@ -211,17 +140,10 @@ void WriteRaysetFile(const std::string& path, const Rayset& rayset,
                                  {"sample_type", "float32"},
                                  {"byte_order", "little"}};
   std::string text = header.dump();
-  text.append((8 - (kPreambleBytes + text.size()) % 8) % 8, ' ');
-
-  std::string preamble(kMagic.begin(), kMagic.end());
-  AppendLittleEndian<std::uint32_t>(kRaysetFileVersion, &preamble);
-  AppendLittleEndian<std::uint64_t>(text.size(), &preamble);
-  AtomicFile file(path);
-  std::ofstream& out = file.OpenStream();
-  out.write(preamble.data(), std::streamsize(preamble.size()));
-  out.write(text.data(), std::streamsize(text.size()));
+  text.append((8 - (kContainerPreambleBytes + text.size()) % 8) % 8, ' ');
+  ContainerWriter out(path, kRaysetKind, kRaysetFileVersion, text);
   for (const AttributeChannel& c : attributes.channels()) WriteFloats(c.values, out);
-  file.Commit();
+  out.Close();
 }
 
 }  // namespace rayset::raysets

@@ -11,20 +11,16 @@
 namespace rayset::raysets {
 
 // The rayset container (docs/formats.md, "Rayset container"): a built rayset, its support
-// function and lattice (as ToJson), and its sampled attribute function A as an AttributeStore.
+// function and lattice (as ToJson), and its sampled attribute function A as an AttributeStore, in
+// a binary container (core/io/binary_container.h) of version kRaysetFileVersion:
 //
-//   bytes 0–7    magic 0x89 'R' 'A' 'Y' 'S' 'E' 'T' '\n'
-//   bytes 8–11   format version, uint32 little-endian (kRaysetFileVersion)
-//   bytes 12–19  header length H, uint64 little-endian
-//   H bytes      JSON header, UTF-8, padded with spaces so the data starts at a multiple of 8:
-//                {"rayset": {…ToJson…}, "samples": N,
-//                 "channels": [{"name": "color", "components": 3}, …],
-//                 "sample_type": "float32", "byte_order": "little"}
-//   data         each channel in header order: N · components float32 little-endian, sample
-//                by sample (the sample index of the lattice, first axis fastest)
-//
-// The file ends exactly after the last channel.
-inline constexpr std::uint32_t kRaysetFileVersion = 1;
+//   header    {"rayset": {…ToJson…}, "samples": N,
+//              "channels": [{"name": "color", "components": 3}, …],
+//              "sample_type": "float32", "byte_order": "little"}, padded with spaces so that the
+//             data starts at a multiple of 8
+//   payload   each channel in header order: N · components float32 little-endian, sample by
+//             sample (the sample index of the lattice, first axis fastest)
+inline constexpr std::uint32_t kRaysetFileVersion = 2;
 
 struct RaysetFileChannel {
   std::string name;
@@ -38,7 +34,7 @@ struct RaysetFileInfo {
   std::unique_ptr<Rayset> rayset;
   std::int64_t num_samples = 0;
   std::vector<RaysetFileChannel> channels;
-  // Where the channel data starts.
+  // Where the channel data starts in the file.
   std::uint64_t data_offset = 0;
 };
 

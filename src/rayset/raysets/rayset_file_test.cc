@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rayset/core/error.h"
+#include "rayset/core/io/binary_container.h"
 #include "rayset/raysets/light_slab.h"
 
 namespace rayset::raysets {
@@ -47,12 +48,14 @@ void WriteBytes(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
 }
 
-// A container written by hand from docs/formats.md, independently of WriteRaysetFile.
+// A container written by hand from docs/formats.md, independently of WriteRaysetFile: `data_floats`
+// floats 0, 1, 2, … after the header (unpadded: the padding is the writer's choice).
 std::string HandMadeContainer(const nlohmann::json& header, std::uint32_t version,
                               std::size_t data_floats) {
   std::string text = header.dump();
   std::string bytes = "\x89RAYSET\n";
   for (int i = 0; i < 4; ++i) bytes.push_back(char((version >> (8 * i)) & 0xff));
+  bytes.append(4, '\0');
   for (int i = 0; i < 8; ++i) bytes.push_back(char((std::uint64_t(text.size()) >> (8 * i)) & 0xff));
   bytes += text;
   for (std::size_t i = 0; i < data_floats; ++i) {
@@ -61,6 +64,9 @@ std::string HandMadeContainer(const nlohmann::json& header, std::uint32_t versio
     std::memcpy(raw, &value, 4);
     bytes.append(raw, 4);  // the test hosts are little-endian
   }
+  ContainerChecksum checksum;  // checked against its definition in binary_container_test.cc
+  checksum.Add(bytes.data(), bytes.size());
+  for (int i = 0; i < 8; ++i) bytes.push_back(char((checksum.value() >> (8 * i)) & 0xff));
   return bytes;
 }
 
@@ -104,13 +110,13 @@ TEST(RaysetFileTest, RoundTripKeepsRaysetAndEveryValue) {
   EXPECT_EQ(info.version, kRaysetFileVersion);
   EXPECT_EQ(info.num_samples, 120);
   EXPECT_EQ(info.data_offset % 8, 0u);
-  EXPECT_EQ(std::filesystem::file_size(path), info.data_offset + 120 * 4 * sizeof(float));
+  EXPECT_EQ(std::filesystem::file_size(path), info.data_offset + 120 * 4 * sizeof(float) + 8);
   EXPECT_TRUE(HasRaysetFileMagic(path));
 }
 
 TEST(RaysetFileTest, ReadsAHandMadeFileLaidOutAsDocumented) {
   const std::string path = TempPath("hand_made.rayset");
-  WriteBytes(path, HandMadeContainer(ValidHeader(), 1, 120));
+  WriteBytes(path, HandMadeContainer(ValidHeader(), 2, 120));
   const RaysetFile file = ReadRaysetFile(path);
   EXPECT_EQ(file.rayset->type(), "light_slab");
   EXPECT_EQ(file.attributes.Get("depth").values[17], 17.f);
@@ -122,14 +128,27 @@ TEST(RaysetFileTest, MissingAndForeignFilesAreRejected) {
   WriteBytes(foreign, std::string("\x89PNG\r\n\x1a\n") + std::string(64, '\0'));
   ExpectRejected(foreign, "not a rayset container");
   WriteBytes(foreign, "");
+  ExpectRejected(foreign, "not a rayset container");
+  WriteBytes(foreign, "\x89RAYSET\n");
   ExpectRejected(foreign, "truncated");
   EXPECT_FALSE(HasRaysetFileMagic(foreign));
 }
 
 TEST(RaysetFileTest, OtherVersionsAreRejected) {
+  // Version 1 (no checksum) and any later version: the message names both versions.
   const std::string path = TempPath("version.rayset");
-  WriteBytes(path, HandMadeContainer(ValidHeader(), 2, 120));
-  ExpectRejected(path, "version 2");
+  WriteBytes(path, HandMadeContainer(ValidHeader(), 1, 120));
+  ExpectRejected(path, "version 1; this build reads version 2");
+  WriteBytes(path, HandMadeContainer(ValidHeader(), 3, 120));
+  ExpectRejected(path, "version 3");
+}
+
+TEST(RaysetFileTest, AChangedByteIsRejectedByTheChecksum) {
+  const std::string path = TempPath("flipped.rayset");
+  std::string bytes = HandMadeContainer(ValidHeader(), 2, 120);
+  bytes[bytes.size() - 20] ^= 0x01;  // a bit of the last float
+  WriteBytes(path, bytes);
+  ExpectRejected(path, "checksum");
 }
 
 TEST(RaysetFileTest, EveryTruncationIsRejected) {
@@ -144,44 +163,44 @@ TEST(RaysetFileTest, EveryTruncationIsRejected) {
   WriteBytes(cut, bytes.substr(0, bytes.size() - 1));
   ExpectRejected(cut, "truncated");
   WriteBytes(cut, bytes + "extra");
-  ExpectRejected(cut, "after its data");
+  ExpectRejected(cut, "trailing bytes");
 }
 
 TEST(RaysetFileTest, InconsistentHeadersAreRejected) {
   const std::string path = TempPath("inconsistent.rayset");
   nlohmann::json header = ValidHeader();
   header["samples"] = 100;
-  WriteBytes(path, HandMadeContainer(header, 1, 100));
+  WriteBytes(path, HandMadeContainer(header, 2, 100));
   ExpectRejected(path, "lattice has 120");
 
   header = ValidHeader();
   header["channels"].push_back({{"name", "depth"}, {"components", 1}});
-  WriteBytes(path, HandMadeContainer(header, 1, 240));
+  WriteBytes(path, HandMadeContainer(header, 2, 240));
   ExpectRejected(path, "appears twice");
 
   header = ValidHeader();
   header["channels"][0]["components"] = -3;
-  WriteBytes(path, HandMadeContainer(header, 1, 120));
+  WriteBytes(path, HandMadeContainer(header, 2, 120));
   ExpectRejected(path, "components");
 
   header = ValidHeader();
   header["rayset"]["type"] = "hologram";
-  WriteBytes(path, HandMadeContainer(header, 1, 120));
+  WriteBytes(path, HandMadeContainer(header, 2, 120));
   ExpectRejected(path, "unknown rayset type");
 
   header = ValidHeader();
   header["byte_order"] = 7;
-  WriteBytes(path, HandMadeContainer(header, 1, 120));
+  WriteBytes(path, HandMadeContainer(header, 2, 120));
   ExpectRejected(path, "rayset container");
 
-  std::string bytes = HandMadeContainer(ValidHeader(), 1, 120);
-  bytes[20] = 'x';  // the JSON text's opening brace
+  std::string bytes = HandMadeContainer(ValidHeader(), 2, 120);
+  bytes[24] = 'x';  // the JSON text's opening brace
   WriteBytes(path, bytes);
   ExpectRejected(path, "malformed");
 
   // A header length far past the end of the file.
-  bytes = HandMadeContainer(ValidHeader(), 1, 120);
-  bytes[19] = '\x7f';
+  bytes = HandMadeContainer(ValidHeader(), 2, 120);
+  bytes[23] = '\x7f';
   WriteBytes(path, bytes);
   ExpectRejected(path, "truncated");
 }

@@ -1,40 +1,18 @@
 #include "rayset/spiral/spiral_file.h"
 
-#include <cstring>
-#include <fstream>
-#include <iterator>
+#include <cstdint>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "rayset/core/error.h"
-#include "rayset/core/io/atomic_file.h"
+#include "rayset/core/io/binary_container.h"
 #include "rayset/spiral/spiral_compress.h"
 
 namespace rayset::spiral {
 namespace {
 
-constexpr char kMagic[8] = {'R', 'S', 'S', 'P', 'I', 'R', 'A', 'L'};
-
-std::uint64_t Fnv1a(const std::vector<std::uint8_t>& bytes) {
-  std::uint64_t hash = 0xcbf29ce484222325ull;
-  for (std::uint8_t b : bytes) {
-    hash ^= b;
-    hash *= 0x100000001b3ull;
-  }
-  return hash;
-}
-
-template <typename T>
-void Append(std::vector<std::uint8_t>* out, T value) {
-  for (std::size_t i = 0; i < sizeof(T); ++i) out->push_back(std::uint8_t(value >> (8 * i)));
-}
-
-template <typename T>
-T Load(const std::vector<std::uint8_t>& in, std::size_t at) {
-  T value = 0;
-  for (std::size_t i = 0; i < sizeof(T); ++i) value |= T(in[at + i]) << (8 * i);
-  return value;
-}
+constexpr ContainerKind kSpiralKind = {{'R', 'S', 'S', 'P', 'I', 'R', 'A', 'L'}, "a .spiral file"};
 
 VdEncoding EncodingFromString(const std::string& name, const std::string& path) {
   for (VdEncoding e : {VdEncoding::kRaw, VdEncoding::kPalette, VdEncoding::kVq})
@@ -42,25 +20,13 @@ VdEncoding EncodingFromString(const std::string& name, const std::string& path) 
   throw InputError(fmt::format("{}: unknown view-dependent encoding '{}'", path, name));
 }
 
-// Reads consecutive slices of the payload, failing on overrun.
-class PayloadReader {
- public:
-  PayloadReader(const std::vector<std::uint8_t>& payload, const std::string& path)
-      : payload_(payload), path_(path) {}
-  std::vector<std::uint8_t> Take(std::uint64_t count) {
-    CheckInput(count <= payload_.size() - at_, "{}: payload ends early (corrupt file)", path_);
-    std::vector<std::uint8_t> out(payload_.begin() + std::ptrdiff_t(at_),
-                                  payload_.begin() + std::ptrdiff_t(at_ + count));
-    at_ += count;
-    return out;
-  }
-  bool done() const { return at_ == payload_.size(); }
-
- private:
-  const std::vector<std::uint8_t>& payload_;
-  const std::string& path_;
-  std::size_t at_ = 0;
-};
+// The next `count` bytes of the payload, checked against what is left before allocating.
+std::vector<std::uint8_t> Take(ContainerReader& in, std::uint64_t count, const std::string& path) {
+  CheckInput(count <= in.remaining_bytes(), "{}: payload ends early (corrupt file)", path);
+  std::vector<std::uint8_t> out(count);
+  in.Read(out.data(), out.size());
+  return out;
+}
 
 }  // namespace
 
@@ -69,7 +35,6 @@ void WriteSpiralFile(const std::string& path, const SpiralObject& object) {
                            {"version", kSpiralFileVersion},
                            {"zero_rgb", object.zero_rgb},
                            {"textures", nlohmann::json::array()}};
-  std::vector<std::uint8_t> payload;
   for (const SpiralTextureData& texture : object.textures) {
     const LayeredDepthImage& ldi = texture.ldi;
     nlohmann::json ldi_node = {{"max_depth_m", ldi.max_depth_m}, {"layers", ldi.num_layers()}};
@@ -82,60 +47,32 @@ void WriteSpiralFile(const std::string& path, const SpiralObject& object) {
                                   {"view_dependent",
                                    {{"encoding", ToString(texture.code.encoding)},
                                     {"codebook_bytes", texture.code.codebook.size()}}}});
-    for (std::size_t p = 0; p + 1 < ldi.offsets.size(); ++p)
-      payload.push_back(std::uint8_t(ldi.offsets[p + 1] - ldi.offsets[p]));
-    payload.insert(payload.end(), ldi.depth_code.begin(), ldi.depth_code.end());
-    payload.insert(payload.end(), ldi.rgb.begin(), ldi.rgb.end());
-    payload.insert(payload.end(), texture.code.codebook.begin(), texture.code.codebook.end());
-    for (const std::vector<std::uint8_t>& image : texture.code.data)
-      payload.insert(payload.end(), image.begin(), image.end());
   }
-  const std::string text = header.dump();
-  std::vector<std::uint8_t> file(kMagic, kMagic + 8);
-  Append<std::uint32_t>(&file, kSpiralFileVersion);
-  Append<std::uint64_t>(&file, text.size());
-  file.insert(file.end(), text.begin(), text.end());
-  Append<std::uint64_t>(&file, payload.size());
-  file.insert(file.end(), payload.begin(), payload.end());
-  Append<std::uint64_t>(&file, Fnv1a(payload));
-  AtomicFile output(path);
-  output.OpenStream().write(reinterpret_cast<const char*>(file.data()),
-                            std::streamsize(file.size()));
-  output.Commit();
+  ContainerWriter out(path, kSpiralKind, kSpiralFileVersion, header.dump());
+  for (const SpiralTextureData& texture : object.textures) {
+    const LayeredDepthImage& ldi = texture.ldi;
+    std::vector<std::uint8_t> counts(ldi.offsets.size() - 1);
+    for (std::size_t p = 0; p + 1 < ldi.offsets.size(); ++p)
+      counts[p] = std::uint8_t(ldi.offsets[p + 1] - ldi.offsets[p]);
+    out.Write(counts.data(), counts.size());
+    out.Write(ldi.depth_code.data(), ldi.depth_code.size());
+    out.Write(ldi.rgb.data(), ldi.rgb.size());
+    out.Write(texture.code.codebook.data(), texture.code.codebook.size());
+    for (const std::vector<std::uint8_t>& image : texture.code.data)
+      out.Write(image.data(), image.size());
+  }
+  out.Close();
 }
 
 SpiralObject ReadSpiralFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  CheckInput(in.good(), "{}: cannot open", path);
-  const std::vector<std::uint8_t> file((std::istreambuf_iterator<char>(in)),
-                                       std::istreambuf_iterator<char>());
-  CheckInput(file.size() >= 20 && std::memcmp(file.data(), kMagic, 8) == 0,
-             "{}: not a .spiral file (no RSSPIRAL signature)", path);
-  const std::uint32_t version = Load<std::uint32_t>(file, 8);
-  CheckInput(version == kSpiralFileVersion, "{}: .spiral version {} is not supported (this is {})",
-             path, version, kSpiralFileVersion);
-  const std::uint64_t header_bytes = Load<std::uint64_t>(file, 12);
-  CheckInput(header_bytes <= file.size() - 20 && file.size() - 20 - header_bytes >= 16,
-             "{}: truncated .spiral file (header of {} bytes in a {}-byte file)", path,
-             header_bytes, file.size());
-  const std::size_t payload_at = 20 + header_bytes + 8;
-  const std::uint64_t payload_bytes = Load<std::uint64_t>(file, 20 + header_bytes);
-  CheckInput(payload_bytes == file.size() - payload_at - 8,
-             "{}: truncated or padded .spiral file (payload of {} bytes, {} present)", path,
-             payload_bytes, file.size() - payload_at - 8);
-  const std::vector<std::uint8_t> payload(file.begin() + std::ptrdiff_t(payload_at),
-                                          file.end() - 8);
-  CheckInput(Fnv1a(payload) == Load<std::uint64_t>(file, file.size() - 8),
-             "{}: corrupt .spiral file (checksum mismatch)", path);
+  ContainerReader in(path, kSpiralKind, kSpiralFileVersion);
   nlohmann::json header;
   try {
-    header =
-        nlohmann::json::parse(file.begin() + 20, file.begin() + 20 + std::ptrdiff_t(header_bytes));
+    header = nlohmann::json::parse(in.header());
   } catch (const nlohmann::json::exception& e) {
     throw InputError(fmt::format("{}: corrupt .spiral header: {}", path, e.what()));
   }
   SpiralObject object;
-  PayloadReader reader(payload, path);
   try {
     CheckInput(header.value("format", "") == "rayset.spiral" && header["textures"].is_array(),
                "{}: header is not a rayset.spiral header", path);
@@ -153,18 +90,19 @@ SpiralObject ReadSpiralFile(const std::string& path) {
       }
       const std::int64_t layers = node.at("ldi").at("layers").get<std::int64_t>();
       CheckInput(layers >= 0, "{}: negative layer count", path);
-      const std::vector<std::uint8_t> counts = reader.Take(std::uint64_t(ldi.width) * ldi.height);
+      const std::vector<std::uint8_t> counts =
+          Take(in, std::uint64_t(ldi.width) * ldi.height, path);
       ldi.offsets.assign(counts.size() + 1, 0);
       for (std::size_t p = 0; p < counts.size(); ++p)
         ldi.offsets[p + 1] = ldi.offsets[p] + counts[p];
       CheckInput(ldi.offsets.back() == layers, "{}: layer counts add up to {}, not {}", path,
                  ldi.offsets.back(), layers);
-      ldi.depth_code = reader.Take(layers);
-      ldi.rgb = reader.Take(3 * layers);
+      ldi.depth_code = Take(in, layers, path);
+      ldi.rgb = Take(in, 3 * layers, path);
       ldi.Check();
       const nlohmann::json& vd = node.at("view_dependent");
       texture.code.encoding = EncodingFromString(vd.at("encoding").get<std::string>(), path);
-      texture.code.codebook = reader.Take(vd.at("codebook_bytes").get<std::uint64_t>());
+      texture.code.codebook = Take(in, vd.at("codebook_bytes").get<std::uint64_t>(), path);
       std::vector<int> widths, heights;
       for (int q = 0; q < geometry.directions().count(); ++q) {
         const int w = geometry.ImageWidth(q), h = geometry.ImageHeight(q);
@@ -175,7 +113,7 @@ SpiralObject ReadSpiralFile(const std::string& path) {
                                     : texture.code.encoding == VdEncoding::kPalette
                                         ? std::uint64_t(w) * h
                                         : std::uint64_t((w + 1) / 2) * ((h + 1) / 2);
-        texture.code.data.push_back(reader.Take(bytes));
+        texture.code.data.push_back(Take(in, bytes, path));
       }
       texture.vd = Decode(texture.code, widths, heights);
       object.textures.push_back(std::move(texture));
@@ -183,8 +121,7 @@ SpiralObject ReadSpiralFile(const std::string& path) {
   } catch (const nlohmann::json::exception& e) {
     throw InputError(fmt::format("{}: malformed .spiral header: {}", path, e.what()));
   }
-  CheckInput(reader.done(), "{}: {} bytes of payload left over (corrupt file)", path,
-             payload.size());
+  in.Close();
   CheckInput(!object.textures.empty(), "{}: holds no spiral textures", path);
   return object;
 }

@@ -1,17 +1,18 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "rayset/spiral/spiral_object.h"
 
 namespace rayset::spiral {
 
-// The .spiral file (docs/formats.md, "Spiral texture file"): the magic bytes "RSSPIRAL", a
-// little-endian u32 version (kSpiralFileVersion), a u64 length and a JSON header (each texture's
-// rayset parameters, layered-depth-image size and depth range, view-dependent encoding), a u64
-// length and the binary payload (per texture: layer counts, depth codes, colours, codebook, image
-// codes), then the payload's 64-bit FNV-1a checksum.
-inline constexpr std::uint32_t kSpiralFileVersion = 1;
+// The .spiral file (docs/formats.md, "Spiral texture file"): a binary container
+// (core/io/binary_container.h) with the magic bytes "RSSPIRAL", of version kSpiralFileVersion,
+// whose JSON header holds each texture's rayset parameters, layered-depth-image size and depth
+// range and view-dependent encoding, and whose payload holds per texture its layer counts, depth
+// codes, colours, codebook and image codes.
+inline constexpr std::uint32_t kSpiralFileVersion = 2;
 
 // Throws InputError when the file cannot be written.
 void WriteSpiralFile(const std::string& path, const SpiralObject& object);

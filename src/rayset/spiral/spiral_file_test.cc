@@ -103,9 +103,21 @@ TEST(SpiralFile, RejectsForeignTruncatedAndCorruptFiles) {
   WriteBytes(path, foreign);
   EXPECT_THROW(ReadSpiralFile(path), InputError);
   std::vector<char> newer = good;
-  newer[8] = 2;
+  newer[8] = 3;
   WriteBytes(path, newer);
   EXPECT_THROW(ReadSpiralFile(path), InputError);
+  // Version 1 (its own checksum over the payload alone) is refused with a reason.
+  std::vector<char> older = good;
+  older[8] = 1;
+  WriteBytes(path, older);
+  try {
+    ReadSpiralFile(path);
+    ADD_FAILURE() << "accepted a version 1 file";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("version 1; this build reads version 2"),
+              std::string::npos)
+        << e.what();
+  }
   std::vector<char> flipped = good;
   flipped[good.size() - 20] ^= 0x40;
   WriteBytes(path, flipped);
