@@ -23,7 +23,7 @@ add_executable(rayset
   video.cc
 )
 target_include_directories(rayset PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(rayset PRIVATE rayset_core rayset_scene rayset_stereo CLI11::CLI11 spdlog::spdlog rayset_warnings)
+target_link_libraries(rayset PRIVATE rayset_core rayset_scene rayset_stereo CLI11::CLI11 rayset_warnings)
 target_link_libraries(rayset PRIVATE rayset_morph_traced)
 target_link_libraries(rayset PRIVATE rayset_raysets)
 target_link_libraries(rayset PRIVATE rayset_spiral)

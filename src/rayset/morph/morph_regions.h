@@ -9,7 +9,7 @@
 
 namespace rayset::morph {
 
-// Continuous pixel coordinates (DESIGN.md: pixel (i, j) covers [i, i+1) × [j, j+1)).
+// Continuous pixel coordinates (docs/conventions.md: pixel (i, j) covers [i, i+1) × [j, j+1)).
 using Point2 = Eigen::Vector2d;
 // A closed polygon; the edge from the last vertex back to the first is implied.
 using Polygon2 = std::vector<Point2>;

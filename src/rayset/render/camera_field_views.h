@@ -23,7 +23,7 @@ struct FieldView {
   // RGB, sRGB-encoded values in [0, 1].
   ImageF color;
   // Stereo disparity in pixels towards the camera one column over: d = f_x · b / z, b the
-  // field's column baseline and z the depth along this camera's axis (DESIGN.md's convention,
+  // field's column baseline and z the depth along this camera's axis (docs/conventions.md,
   // as `rayset scene field` and `rayset mvs` write it). Non-finite: no value. Empty when the
   // field has no disparity maps.
   ImageF disparity;
@@ -77,7 +77,7 @@ class CameraField {
 ImageF UnitFromU8(const ImageU8& image);
 ImageU8 U8FromUnit(const ImageF& image);
 
-// Reads a camera field's transforms.json (DESIGN.md, "Formats"), its images, and the disparity
+// Reads a camera field's transforms.json (docs/formats.md), its images, and the disparity
 // maps its frames name (all frames or none). Loads the views in parallel. Throws InputError
 // naming the file for a missing or unreadable image or map, a map of the wrong size, and all
 // the errors of CameraField's constructor.
