@@ -9,11 +9,11 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "rayset/core/image_psnr.h"
+#include "rayset/core/image_metrics.h"
 #include "rayset/render/camera_field_render.h"
 #include "rayset/render/synthetic_field.h"
 
-namespace rayset {
+namespace rayset::render {
 namespace {
 
 Intrinsics SmallIntrinsics() {
@@ -131,4 +131,4 @@ TEST(FieldRays, ACameraClearlyOutsideHasNoData) {
 }
 
 }  // namespace
-}  // namespace rayset
+}  // namespace rayset::render
