@@ -129,9 +129,9 @@ TEST(RaysetFileTest, MissingAndForeignFilesAreRejected) {
   ExpectRejected(foreign, "not a rayset container");
   WriteBytes(foreign, "");
   ExpectRejected(foreign, "not a rayset container");
+  EXPECT_FALSE(HasRaysetFileMagic(foreign));
   WriteBytes(foreign, "\x89RAYSET\n");
   ExpectRejected(foreign, "truncated");
-  EXPECT_FALSE(HasRaysetFileMagic(foreign));
 }
 
 TEST(RaysetFileTest, OtherVersionsAreRejected) {
