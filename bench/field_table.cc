@@ -17,6 +17,7 @@
 #include "rayset/render/field_eval.h"
 
 using namespace rayset;
+using namespace rayset::render;
 
 namespace {
 
