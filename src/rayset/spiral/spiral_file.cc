@@ -22,7 +22,8 @@ VdEncoding EncodingFromString(const std::string& name, const std::string& path) 
 
 // The next `count` bytes of the payload, checked against what is left before allocating.
 std::vector<std::uint8_t> Take(ContainerReader& in, std::uint64_t count, const std::string& path) {
-  CheckInput(count <= in.remaining_bytes(), "{}: payload ends early (corrupt file)", path);
+  CheckInput(count <= in.remaining_bytes(),
+             "{}: truncated or corrupt .spiral file (its payload ends early)", path);
   std::vector<std::uint8_t> out(count);
   in.Read(out.data(), out.size());
   return out;
