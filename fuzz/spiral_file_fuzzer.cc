@@ -1,31 +1,20 @@
-// ReadSpiralFile (render/spiral/spiral_file.h): the .spiral container on arbitrary bytes.
-#include <cstring>
+// ReadSpiralFile (spiral/spiral_file.h): the .spiral container on arbitrary bytes.
 #include <vector>
 
 #include "fuzz_input.h"
-#include "rayset/render/spiral/spiral_file.h"
+#include "rayset/core/io/binary_container.h"
+#include "rayset/spiral/spiral_file.h"
 
 namespace {
 
-std::uint64_t LoadLe64(const std::uint8_t* bytes) {
-  std::uint64_t value = 0;
-  for (int i = 7; i >= 0; --i) value = value << 8 | bytes[i];
-  return value;
-}
-
-// A mutated payload almost never matches the trailing checksum, which the reader checks before
-// it parses the payload. So where the lengths of docs/formats.md are consistent the checksum
-// (FNV-1a, 64-bit, of the payload) is made right, and the mutation reaches the payload's tables.
+// A mutated file almost never matches its trailing checksum, which the reader checks once it has
+// parsed the payload. So the checksum (core/io/binary_container.h) is made right, and a mutation
+// that the tables accept reaches the end of the reader too.
 void FixChecksum(std::vector<std::uint8_t>* file) {
-  const std::size_t size = file->size();
-  if (size < 36) return;
-  const std::uint64_t header_bytes = LoadLe64(file->data() + 12);
-  if (header_bytes > size - 36) return;
-  const std::size_t payload_at = 20 + header_bytes + 8;
-  if (LoadLe64(file->data() + 20 + header_bytes) != size - payload_at - 8) return;
-  std::uint64_t hash = 0xcbf29ce484222325ull;
-  for (std::size_t i = payload_at; i < size - 8; ++i) hash = (hash ^ (*file)[i]) * 0x100000001b3ull;
-  for (int i = 0; i < 8; ++i) (*file)[size - 8 + i] = std::uint8_t(hash >> (8 * i));
+  if (file->size() < rayset::kContainerPreambleBytes + 8) return;
+  rayset::ContainerChecksum checksum;
+  checksum.Add(file->data(), file->size() - 8);
+  rayset::StoreLittleEndian<std::uint64_t>(checksum.value(), file->data() + file->size() - 8);
 }
 
 }  // namespace
