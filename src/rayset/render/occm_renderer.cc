@@ -198,235 +198,342 @@ void OccmRenderer::Render(const PinholeCamera& camera, OccmView* view) {
   PostWarp(camera, g, view);
 }
 
-template <typename DepthCode>
-void OccmRenderer::WarpColumns(const IntermediateGeometry& g, const DepthCode* depth_codes) {
-  const raysets::OccmRayset& rayset = occm_.rayset();
-  const raysets::OccmSize& size = rayset.size();
-  const int rows = size.rows;
-  const double radius = rayset.cylinder().radius_m;
-  const double radius_step = rayset.radius_step_m(), angle_step = rayset.angle_step_rad();
-  const double row_step = rayset.row_step_m();
-  const double levels = double((1 << occm_.depth_bits()) - 1);
-  const double max_step = options_.max_depth_slope * row_step;
-  const double max_riser = options_.max_riser_slope * row_step;
-  const std::uint8_t* bg = options_.background.data();
-  const std::uint32_t background = PackRgba(bg, 0);
-  const std::uint8_t* colors = occm_.color_bytes().data();
-  const std::uint8_t* coverages = occm_.coverage_bytes().data();
-  // The continuous row index of the viewer's height: rows above it are warped top down, rows
-  // below it bottom up, each half towards the viewer's height (occlusion-compatible order).
-  const double eye_row = (rayset.cylinder().height_m / 2 - g.center.z()) / row_step - 0.5;
-  const int last_upper = std::clamp(int(std::floor(eye_row)), -1, rows - 1);
-  const double eye_z = g.center.z(), focal = g.focal_px, y0 = g.y0;
-  const double* heights = height_m_.data();
-  const int height = g.height;
+namespace {
 
-  // Step 2, forward 1D warping of the stored column (i, j) into `column` (colour, alpha 255 where
-  // covered) and `depth` (intermediate depth): each sample, placed in 3D by its depth along the
-  // stored ray, covers the rows between its edges. What hides a point lies between it and the
-  // viewer, so at heights between theirs: drawing from the column's ends towards the viewer's
-  // height is occlusion-compatible. With `depth_test` a sample is drawn only where it is nearer
-  // than what the column holds (the reverse column, drawn behind the near side).
-  auto warp = [&](int i, int j, bool depth_test, std::uint32_t* column, float* depth) {
-    // The stored ray (Eq. 4-1): a point at depth t along it has intermediate depth a + b · t.
-    const double r_i = radius_m_[i], alpha_j = rayset.Angle(j);
-    const double start_angle = alpha_j + std::acos(std::clamp(r_i / radius, -1.0, 1.0));
-    const Vec3 start(radius * std::cos(start_angle), radius * std::sin(start_angle), 0);
-    const Vec3 direction(std::sin(alpha_j), -std::cos(alpha_j), 0);
-    const double a = (start - Vec3(g.center.x(), g.center.y(), 0)).dot(g.forward);
-    const double b = direction.dot(g.forward);
-    const double depth_step = depth_step_m_[i];
-    const std::int64_t offset = (std::int64_t(j) * size.mosaics + i) * rows;
-    const DepthCode* codes = depth_codes + offset;
-    const std::uint8_t* rgb = colors + offset * 3;
-    const std::uint8_t* cover = coverages + offset;
-    auto depth_of = [&](int k) { return (levels - double(codes[k])) * depth_step; };
-    // Intermediate row coordinate of the point at height z and intermediate depth 1 / inverse.
-    auto project = [&](double z, double inverse) { return focal * (eye_z - z) * inverse - y0; };
-    // Each sample's intermediate depth and its inverse, once (the edges share them).
-    thread_local std::vector<double> depths, inverses;
-    depths.resize(rows);
-    inverses.resize(rows);
-    for (int k = 0; k < rows; ++k) {
-      if (codes[k] == 0) continue;
-      depths[k] = a + b * depth_of(k);
-      inverses[k] = 1 / depths[k];
+// Step 1's bilinear blend of the four warped stored columns (`warped`, `height` texels each)
+// into `column`: colours weighted by weight and coverage, the coverage summed.
+void BlendColumns(const std::uint32_t* warped, const float weights[4], int height,
+                  std::uint32_t background, std::uint32_t* column) {
+  for (int y = 0; y < height; ++y) {
+    float sum[3] = {0, 0, 0}, coverage = 0;
+    for (int n = 0; n < 4; ++n) {
+      const std::uint32_t texel = warped[std::size_t(n) * height + y];
+      if ((texel >> 24) == 0) continue;
+      const float weight = weights[n] * float(texel >> 24) * (1 / 255.f);
+      coverage += weight;
+      sum[0] += weight * float(texel & 0xff);
+      sum[1] += weight * float((texel >> 8) & 0xff);
+      sum[2] += weight * float((texel >> 16) & 0xff);
     }
-    auto splat = [&](int k) {
-      if (codes[k] == 0) return;
-      const double t = depth_of(k);
-      const double zc = depths[k], inverse = inverses[k];
-      // The edge shared with neighbour n (k ± 1), and the colour and coverage there: the 3D
-      // midpoint and the mean of both samples when they are one surface, or when their separate
-      // edges would leave a gap (a step whose riser faces the viewer, the grazing surface the
-      // horizontal rays sample sparsely); the sample's own half row at an occlusion edge; and
-      // where n is empty (a silhouette), n's centre, at which the coverage reaches n's 0: the
-      // coverage is interpolated linearly between sample centres, so that its ½ level, the
-      // mask's edge, lies where the cells' coverages put the silhouette.
-      const std::uint8_t* own = rgb + 3 * k;
-      const float own_value[4] = {float(own[0]), float(own[1]), float(own[2]), float(cover[k])};
-      struct Edge {
-        double y;
-        float value[4];
-      };
-      auto edge = [&](int n, double own_z, double open_z) {
-        Edge result{project(own_z, inverse),
-                    {own_value[0], own_value[1], own_value[2], own_value[3]}};
-        if (n < 0 || n >= rows || codes[n] == 0) {
-          result.y = project(open_z, inverse);
-          result.value[3] = 0;
-          return result;
-        }
-        const double tn = depth_of(n);
-        const bool one_surface = std::abs(tn - t) <= max_step;
-        if (!one_surface) {
-          if (std::abs(tn - t) > max_riser) return result;
-          const double other = project(own_z, inverses[n]);
-          if (n < k ? other >= result.y : other <= result.y) return result;
-        }
-        result.y = project((heights[k] + heights[n]) / 2, 2 / (zc + depths[n]));
-        const std::uint8_t* next = rgb + 3 * n;
-        for (int ch = 0; ch < 3; ++ch) result.value[ch] = 0.5f * (own_value[ch] + float(next[ch]));
-        result.value[3] = 0.5f * (own_value[3] + float(cover[n]));
-        return result;
-      };
-      const Edge top = edge(k - 1, heights[k] + row_step / 2, heights[k] + row_step);
-      const Edge bottom = edge(k + 1, heights[k] - row_step / 2, heights[k] - row_step);
-      const int first = std::max(0, int(std::ceil(top.y - 0.5)));
-      const int end = std::min(height, int(std::ceil(bottom.y - 0.5)));
-      if (first >= end) return;
-      // Each half is a linear ramp in y of colour and coverage, from the edge's to the sample's
-      // own at its projection, so that a magnified surface is interpolated, not stepped.
-      const double centre = project(heights[k], inverse);
-      const float z = float(zc);
-      auto ramp = [&](int y_begin, int y_end, const Edge& to) {
-        if (y_begin >= y_end) return;
-        const float span = float(std::max(std::abs(centre - to.y), 1e-6));
-        const float distance = std::abs(float(y_begin + 0.5 - centre));
-        const float sign = y_begin + 0.5 < centre ? -1.f : 1.f;
-        float value[4], step[4];
-        for (int ch = 0; ch < 4; ++ch) {
-          const float delta = (to.value[ch] - own_value[ch]) / span;
-          step[ch] = sign * delta;
-          value[ch] = own_value[ch] + 0.5f + delta * distance;
-        }
-        // Of two samples on one pixel the larger coverage is kept: both sides of one line share
-        // one coverage, so their union is not larger. The colour is the front one's (the later,
-        // as the order is occlusion-compatible, or with the depth test the nearer), laid "over"
-        // the earlier one's within the column (a nearer edge before a farther surface); blending
-        // the reverse column's colour in behind measured worse at the silhouettes.
-        if (own_value[3] == 255 && to.value[3] == 255) {
-          // A fully covered span, as most are: the colour alone.
-          for (int y = y_begin; y < y_end; ++y) {
-            if (!depth_test || depth[y] > z) {
-              column[y] = std::uint32_t(value[0]) | (std::uint32_t(value[1]) << 8) |
-                          (std::uint32_t(value[2]) << 16) | 0xff000000u;
-              depth[y] = z;
-            } else {
-              column[y] |= 0xff000000u;
-            }
-            for (int ch = 0; ch < 3; ++ch) value[ch] += step[ch];
-          }
-          return;
-        }
-        for (int y = y_begin; y < y_end; ++y) {
-          const std::uint32_t alpha = std::uint32_t(value[3]);
-          const std::uint32_t held = column[y] >> 24;
-          if (alpha != 0 && !depth_test && held != 0) {
-            const float front = float(alpha) * (1 / 255.f);
-            const float back = (1 - front) * float(held) * (1 / 255.f);
-            const std::uint32_t behind = column[y];
-            std::uint32_t over = std::max(alpha, held) << 24;
-            for (int ch = 0; ch < 3; ++ch) {
-              // value[] carries the rounding's ½.
-              const float c =
-                  front * (value[ch] - 0.5f) + back * float((behind >> (8 * ch)) & 0xff);
-              over |= std::uint32_t(c / (front + back) + 0.5f) << (8 * ch);
-            }
-            column[y] = over;
-            depth[y] = z;
-          } else if (alpha != 0 && (!depth_test || depth[y] > z)) {
-            column[y] = std::uint32_t(value[0]) | (std::uint32_t(value[1]) << 8) |
-                        (std::uint32_t(value[2]) << 16) | (std::max(alpha, held) << 24);
-            depth[y] = z;
-          } else if (alpha > held) {
-            column[y] = (column[y] & 0xffffffu) | (alpha << 24);
-          }
-          for (int ch = 0; ch < 4; ++ch) value[ch] += step[ch];
-        }
-      };
-      const int middle = std::clamp(int(std::ceil(centre - 0.5)), first, end);
-      ramp(first, middle, top);
-      ramp(middle, end, bottom);
-    };
-    for (int k = 0; k <= last_upper; ++k) splat(k);
-    for (int k = rows - 1; k > last_upper; --k) splat(k);
+    if (coverage <= 0) {
+      column[y] = background;
+      continue;
+    }
+    const float scale = 1 / coverage;
+    const std::uint8_t rgb[3] = {std::uint8_t(sum[0] * scale + 0.5f),
+                                 std::uint8_t(sum[1] * scale + 0.5f),
+                                 std::uint8_t(sum[2] * scale + 0.5f)};
+    column[y] = PackRgba(rgb, std::uint8_t(std::lround(255 * std::min(coverage, 1.f))));
+  }
+}
+
+// An edge of a sample's span in an intermediate column: its row coordinate and the colour and
+// coverage there.
+struct SpanEdge {
+  double y;
+  float value[4];
+};
+
+// One sample as it is splatted: its own colour and coverage, the row its centre projects to
+// and its intermediate depth.
+struct SplatSample {
+  float value[4];
+  double centre;
+  float z;
+};
+
+// Steps 1 and 2 of the renderer for one view: each intermediate column from the four stored
+// columns around its plane of rays, each warped forward into the column.
+template <typename DepthCode>
+class ColumnWarp {
+ public:
+  ColumnWarp(const raysets::Occm& occm, const OccmRenderOptions& options,
+             const IntermediateGeometry& g, const DepthCode* depth_codes,
+             const std::vector<double>& radius_m, const std::vector<double>& height_m,
+             const std::vector<double>& depth_step_m)
+      : rayset_(occm.rayset()),
+        g_(g),
+        depth_codes_(depth_codes),
+        colors_(occm.color_bytes().data()),
+        coverages_(occm.coverage_bytes().data()),
+        radius_m_(radius_m.data()),
+        heights_(height_m.data()),
+        depth_step_m_(depth_step_m.data()),
+        mosaics_(rayset_.size().mosaics),
+        angles_(rayset_.size().angles),
+        rows_(rayset_.size().rows),
+        radius_(rayset_.cylinder().radius_m),
+        radius_step_(rayset_.radius_step_m()),
+        angle_step_(rayset_.angle_step_rad()),
+        row_step_(rayset_.row_step_m()),
+        levels_(double((1 << occm.depth_bits()) - 1)),
+        max_step_(options.max_depth_slope * row_step_),
+        max_riser_(options.max_riser_slope * row_step_),
+        background_(PackRgba(options.background.data(), 0)) {
+    // The continuous row index of the viewer's height: rows above it are warped top down, rows
+    // below it bottom up, each half towards the viewer's height (occlusion-compatible order).
+    const double eye_row = (rayset_.cylinder().height_m / 2 - g.center.z()) / row_step_ - 0.5;
+    last_upper_ = std::clamp(int(std::floor(eye_row)), -1, rows_ - 1);
+  }
+
+  // Intermediate column c (g.height texels).
+  void RenderColumn(std::int64_t c, std::uint32_t* column) const;
+
+ private:
+  // The stored column (i, j) as the forward warp reads it: its samples, and each sample's
+  // intermediate depth and its inverse (computed once: the edges share them).
+  struct StoredColumn {
+    const DepthCode* codes;
+    const std::uint8_t* rgb;
+    const std::uint8_t* cover;
+    double depth_step;
+    const double* depths;
+    const double* inverses;
+    // The depth along the stored ray of sample k.
+    double DepthOf(double levels, int k) const { return (levels - double(codes[k])) * depth_step; }
   };
 
-  ParallelFor(0, g.width, [&](std::int64_t c) {
-    std::uint32_t* column = intermediate_.data() + c * g.height;
-    // Step 1, backward mapping: the column's horizontal direction d' and its (r, α) by Eq. 4-3
-    // (O' = 0: r is the signed distance of the line from the axis).
-    const double slope = (g.x0 + double(c) + 0.5) / g.focal_px;
-    const Vec3 d = (g.forward + slope * g.right).normalized();
-    const double r = d.x() * g.center.y() - d.y() * g.center.x();
-    if (std::abs(r) >= radius) {
-      std::fill(column, column + height, background);
-      return;
-    }
-    const double alpha = std::atan2(d.y(), d.x()) + kPi / 2;
-    // The four stored columns around (r, α), blended bilinearly after warping each, so that
-    // colours and silhouettes move smoothly between mosaics and angles.
-    const double fi = std::clamp((r + radius) / radius_step - 0.5, 0.0, double(size.mosaics - 1));
-    const int i0 = std::min(int(fi), std::max(size.mosaics - 2, 0));
-    const double wi = size.mosaics > 1 ? fi - i0 : 0;
-    const double fj = alpha / angle_step;
-    const double j_floor = std::floor(fj);
-    const double wj = fj - j_floor;
-    const int j0 = int(((std::int64_t(j_floor) % size.angles) + size.angles) % size.angles);
-    const int j1 = (j0 + 1) % size.angles;
-    thread_local std::vector<std::uint32_t> scratch;
-    thread_local std::vector<float> scratch_depth;
-    scratch.resize(std::size_t(4) * height);
-    scratch_depth.resize(std::size_t(4) * height);
-    const int is[4] = {i0, std::min(i0 + 1, size.mosaics - 1), i0,
-                       std::min(i0 + 1, size.mosaics - 1)};
-    const int js[4] = {j0, j0, j1, j1};
-    const float weights[4] = {float((1 - wi) * (1 - wj)), float(wi * (1 - wj)),
-                              float((1 - wi) * wj), float(wi * wj)};
-    for (int n = 0; n < 4; ++n) {
-      std::uint32_t* warped = scratch.data() + std::size_t(n) * height;
-      float* depth = scratch_depth.data() + std::size_t(n) * height;
-      std::fill(warped, warped + height, background);
-      std::fill(depth, depth + height, INFINITY);
-      // Each stored column's lines are also stored in the reverse direction, (−r, α + π): its
-      // rays see the far side, which a viewer above or below a row sees past the near side's
-      // top or bottom. It is warped into the same column behind the near side (depth test).
-      warp(is[n], js[n], false, warped, depth);
-      warp(size.mosaics - 1 - is[n], (js[n] + size.angles / 2) % size.angles, true, warped, depth);
-    }
-    for (int y = 0; y < height; ++y) {
-      float sum[3] = {0, 0, 0}, coverage = 0;
-      for (int n = 0; n < 4; ++n) {
-        const std::uint32_t texel = scratch[std::size_t(n) * height + y];
-        if ((texel >> 24) == 0) continue;
-        const float weight = weights[n] * float(texel >> 24) * (1 / 255.f);
-        coverage += weight;
-        sum[0] += weight * float(texel & 0xff);
-        sum[1] += weight * float((texel >> 8) & 0xff);
-        sum[2] += weight * float((texel >> 16) & 0xff);
+  // Intermediate row coordinate of the point at height z and intermediate depth 1 / inverse.
+  double Project(double z, double inverse) const {
+    return g_.focal_px * (g_.center.z() - z) * inverse - g_.y0;
+  }
+  StoredColumn Prepare(int i, int j) const;
+  void WarpStoredColumn(int i, int j, bool depth_test, std::uint32_t* column, float* depth) const;
+  void Splat(const StoredColumn& stored, int k, bool depth_test, std::uint32_t* column,
+             float* depth) const;
+  SpanEdge Edge(const StoredColumn& stored, int k, int n, const float own_value[4], double own_z,
+                double open_z) const;
+  void Ramp(const SplatSample& sample, int y_begin, int y_end, const SpanEdge& to, bool depth_test,
+            std::uint32_t* column, float* depth) const;
+
+  const raysets::OccmRayset& rayset_;
+  const IntermediateGeometry& g_;
+  const DepthCode* depth_codes_;
+  const std::uint8_t* colors_;
+  const std::uint8_t* coverages_;
+  const double* radius_m_;
+  const double* heights_;
+  const double* depth_step_m_;
+  int mosaics_, angles_, rows_;
+  double radius_, radius_step_, angle_step_, row_step_;
+  double levels_;
+  double max_step_, max_riser_;
+  std::uint32_t background_;
+  int last_upper_ = -1;
+};
+
+template <typename DepthCode>
+typename ColumnWarp<DepthCode>::StoredColumn ColumnWarp<DepthCode>::Prepare(int i, int j) const {
+  // The stored ray (Eq. 4-1): a point at depth t along it has intermediate depth a + b · t.
+  const double r_i = radius_m_[i], alpha_j = rayset_.Angle(j);
+  const double start_angle = alpha_j + std::acos(std::clamp(r_i / radius_, -1.0, 1.0));
+  const Vec3 start(radius_ * std::cos(start_angle), radius_ * std::sin(start_angle), 0);
+  const Vec3 direction(std::sin(alpha_j), -std::cos(alpha_j), 0);
+  const double a = (start - Vec3(g_.center.x(), g_.center.y(), 0)).dot(g_.forward);
+  const double b = direction.dot(g_.forward);
+  const std::int64_t offset = (std::int64_t(j) * mosaics_ + i) * rows_;
+  StoredColumn stored{depth_codes_ + offset,
+                      colors_ + offset * 3,
+                      coverages_ + offset,
+                      depth_step_m_[i],
+                      nullptr,
+                      nullptr};
+  thread_local std::vector<double> depths, inverses;
+  depths.resize(rows_);
+  inverses.resize(rows_);
+  for (int k = 0; k < rows_; ++k) {
+    if (stored.codes[k] == 0) continue;
+    depths[k] = a + b * stored.DepthOf(levels_, k);
+    inverses[k] = 1 / depths[k];
+  }
+  stored.depths = depths.data();
+  stored.inverses = inverses.data();
+  return stored;
+}
+
+// Step 2, forward 1D warping of the stored column (i, j) into `column` (colour, alpha 255 where
+// covered) and `depth` (intermediate depth): each sample, placed in 3D by its depth along the
+// stored ray, covers the rows between its edges. What hides a point lies between it and the
+// viewer, so at heights between theirs: drawing from the column's ends towards the viewer's
+// height is occlusion-compatible. With `depth_test` a sample is drawn only where it is nearer
+// than what the column holds (the reverse column, drawn behind the near side).
+template <typename DepthCode>
+void ColumnWarp<DepthCode>::WarpStoredColumn(int i, int j, bool depth_test, std::uint32_t* column,
+                                             float* depth) const {
+  const StoredColumn stored = Prepare(i, j);
+  for (int k = 0; k <= last_upper_; ++k) Splat(stored, k, depth_test, column, depth);
+  for (int k = rows_ - 1; k > last_upper_; --k) Splat(stored, k, depth_test, column, depth);
+}
+
+// The edge shared with neighbour n (k ± 1), and the colour and coverage there: the 3D midpoint
+// and the mean of both samples when they are one surface, or when their separate edges would
+// leave a gap (a step whose riser faces the viewer, the grazing surface the horizontal rays
+// sample sparsely); the sample's own half row (at height `own_z`) at an occlusion edge; and where
+// n is empty (a silhouette), n's centre (at `open_z`), at which the coverage reaches n's 0: the
+// coverage is interpolated linearly between sample centres, so that its ½ level, the mask's edge,
+// lies where the cells' coverages put the silhouette.
+template <typename DepthCode>
+SpanEdge ColumnWarp<DepthCode>::Edge(const StoredColumn& stored, int k, int n,
+                                     const float own_value[4], double own_z, double open_z) const {
+  const double inverse = stored.inverses[k];
+  SpanEdge result{Project(own_z, inverse),
+                  {own_value[0], own_value[1], own_value[2], own_value[3]}};
+  if (n < 0 || n >= rows_ || stored.codes[n] == 0) {
+    result.y = Project(open_z, inverse);
+    result.value[3] = 0;
+    return result;
+  }
+  const double t = stored.DepthOf(levels_, k), tn = stored.DepthOf(levels_, n);
+  const bool one_surface = std::abs(tn - t) <= max_step_;
+  if (!one_surface) {
+    if (std::abs(tn - t) > max_riser_) return result;
+    const double other = Project(own_z, stored.inverses[n]);
+    if (n < k ? other >= result.y : other <= result.y) return result;
+  }
+  result.y = Project((heights_[k] + heights_[n]) / 2, 2 / (stored.depths[k] + stored.depths[n]));
+  const std::uint8_t* next = stored.rgb + 3 * n;
+  for (int ch = 0; ch < 3; ++ch) result.value[ch] = 0.5f * (own_value[ch] + float(next[ch]));
+  result.value[3] = 0.5f * (own_value[3] + float(stored.cover[n]));
+  return result;
+}
+
+template <typename DepthCode>
+void ColumnWarp<DepthCode>::Splat(const StoredColumn& stored, int k, bool depth_test,
+                                  std::uint32_t* column, float* depth) const {
+  if (stored.codes[k] == 0) return;
+  const std::uint8_t* own = stored.rgb + 3 * k;
+  SplatSample sample{{float(own[0]), float(own[1]), float(own[2]), float(stored.cover[k])},
+                     Project(heights_[k], stored.inverses[k]),
+                     float(stored.depths[k])};
+  const SpanEdge top =
+      Edge(stored, k, k - 1, sample.value, heights_[k] + row_step_ / 2, heights_[k] + row_step_);
+  const SpanEdge bottom =
+      Edge(stored, k, k + 1, sample.value, heights_[k] - row_step_ / 2, heights_[k] - row_step_);
+  const int first = std::max(0, int(std::ceil(top.y - 0.5)));
+  const int end = std::min(g_.height, int(std::ceil(bottom.y - 0.5)));
+  if (first >= end) return;
+  const int middle = std::clamp(int(std::ceil(sample.centre - 0.5)), first, end);
+  Ramp(sample, first, middle, top, depth_test, column, depth);
+  Ramp(sample, middle, end, bottom, depth_test, column, depth);
+}
+
+// One half of a sample's span, rows [y_begin, y_end): a linear ramp in y of colour and coverage
+// from the edge's to the sample's own at its projection, so that a magnified surface is
+// interpolated, not stepped.
+template <typename DepthCode>
+void ColumnWarp<DepthCode>::Ramp(const SplatSample& sample, int y_begin, int y_end,
+                                 const SpanEdge& to, bool depth_test, std::uint32_t* column,
+                                 float* depth) const {
+  if (y_begin >= y_end) return;
+  const float* own_value = sample.value;
+  const float z = sample.z;
+  const float span = float(std::max(std::abs(sample.centre - to.y), 1e-6));
+  const float distance = std::abs(float(y_begin + 0.5 - sample.centre));
+  const float sign = y_begin + 0.5 < sample.centre ? -1.f : 1.f;
+  float value[4], step[4];
+  for (int ch = 0; ch < 4; ++ch) {
+    const float delta = (to.value[ch] - own_value[ch]) / span;
+    step[ch] = sign * delta;
+    value[ch] = own_value[ch] + 0.5f + delta * distance;
+  }
+  // Of two samples on one pixel the larger coverage is kept: both sides of one line share one
+  // coverage, so their union is not larger. The colour is the front one's (the later, as the
+  // order is occlusion-compatible, or with the depth test the nearer), laid "over" the earlier
+  // one's within the column (a nearer edge before a farther surface); blending the reverse
+  // column's colour in behind measured worse at the silhouettes.
+  if (own_value[3] == 255 && to.value[3] == 255) {
+    // A fully covered span, as most are: the colour alone.
+    for (int y = y_begin; y < y_end; ++y) {
+      if (!depth_test || depth[y] > z) {
+        column[y] = std::uint32_t(value[0]) | (std::uint32_t(value[1]) << 8) |
+                    (std::uint32_t(value[2]) << 16) | 0xff000000u;
+        depth[y] = z;
+      } else {
+        column[y] |= 0xff000000u;
       }
-      if (coverage <= 0) {
-        column[y] = background;
-        continue;
-      }
-      const float scale = 1 / coverage;
-      const std::uint8_t rgb[3] = {std::uint8_t(sum[0] * scale + 0.5f),
-                                   std::uint8_t(sum[1] * scale + 0.5f),
-                                   std::uint8_t(sum[2] * scale + 0.5f)};
-      column[y] = PackRgba(rgb, std::uint8_t(std::lround(255 * std::min(coverage, 1.f))));
+      for (int ch = 0; ch < 3; ++ch) value[ch] += step[ch];
     }
-  });
+    return;
+  }
+  for (int y = y_begin; y < y_end; ++y) {
+    const std::uint32_t alpha = std::uint32_t(value[3]);
+    const std::uint32_t held = column[y] >> 24;
+    if (alpha != 0 && !depth_test && held != 0) {
+      const float front = float(alpha) * (1 / 255.f);
+      const float back = (1 - front) * float(held) * (1 / 255.f);
+      const std::uint32_t behind = column[y];
+      std::uint32_t over = std::max(alpha, held) << 24;
+      for (int ch = 0; ch < 3; ++ch) {
+        // value[] carries the rounding's ½.
+        const float c = front * (value[ch] - 0.5f) + back * float((behind >> (8 * ch)) & 0xff);
+        over |= std::uint32_t(c / (front + back) + 0.5f) << (8 * ch);
+      }
+      column[y] = over;
+      depth[y] = z;
+    } else if (alpha != 0 && (!depth_test || depth[y] > z)) {
+      column[y] = std::uint32_t(value[0]) | (std::uint32_t(value[1]) << 8) |
+                  (std::uint32_t(value[2]) << 16) | (std::max(alpha, held) << 24);
+      depth[y] = z;
+    } else if (alpha > held) {
+      column[y] = (column[y] & 0xffffffu) | (alpha << 24);
+    }
+    for (int ch = 0; ch < 4; ++ch) value[ch] += step[ch];
+  }
+}
+
+template <typename DepthCode>
+void ColumnWarp<DepthCode>::RenderColumn(std::int64_t c, std::uint32_t* column) const {
+  const int height = g_.height;
+  // Step 1, backward mapping: the column's horizontal direction d' and its (r, α) by Eq. 4-3
+  // (O' = 0: r is the signed distance of the line from the axis).
+  const double slope = (g_.x0 + double(c) + 0.5) / g_.focal_px;
+  const Vec3 d = (g_.forward + slope * g_.right).normalized();
+  const double r = d.x() * g_.center.y() - d.y() * g_.center.x();
+  if (std::abs(r) >= radius_) {
+    std::fill(column, column + height, background_);
+    return;
+  }
+  const double alpha = std::atan2(d.y(), d.x()) + kPi / 2;
+  // The four stored columns around (r, α), blended bilinearly after warping each, so that
+  // colours and silhouettes move smoothly between mosaics and angles.
+  const double fi = std::clamp((r + radius_) / radius_step_ - 0.5, 0.0, double(mosaics_ - 1));
+  const int i0 = std::min(int(fi), std::max(mosaics_ - 2, 0));
+  const double wi = mosaics_ > 1 ? fi - i0 : 0;
+  const double fj = alpha / angle_step_;
+  const double j_floor = std::floor(fj);
+  const double wj = fj - j_floor;
+  const int j0 = int(((std::int64_t(j_floor) % angles_) + angles_) % angles_);
+  const int j1 = (j0 + 1) % angles_;
+  thread_local std::vector<std::uint32_t> scratch;
+  thread_local std::vector<float> scratch_depth;
+  scratch.resize(std::size_t(4) * height);
+  scratch_depth.resize(std::size_t(4) * height);
+  const int is[4] = {i0, std::min(i0 + 1, mosaics_ - 1), i0, std::min(i0 + 1, mosaics_ - 1)};
+  const int js[4] = {j0, j0, j1, j1};
+  const float weights[4] = {float((1 - wi) * (1 - wj)), float(wi * (1 - wj)), float((1 - wi) * wj),
+                            float(wi * wj)};
+  for (int n = 0; n < 4; ++n) {
+    std::uint32_t* warped = scratch.data() + std::size_t(n) * height;
+    float* depth = scratch_depth.data() + std::size_t(n) * height;
+    std::fill(warped, warped + height, background_);
+    std::fill(depth, depth + height, INFINITY);
+    // Each stored column's lines are also stored in the reverse direction, (−r, α + π): its
+    // rays see the far side, which a viewer above or below a row sees past the near side's
+    // top or bottom. It is warped into the same column behind the near side (depth test).
+    WarpStoredColumn(is[n], js[n], false, warped, depth);
+    WarpStoredColumn(mosaics_ - 1 - is[n], (js[n] + angles_ / 2) % angles_, true, warped, depth);
+  }
+  BlendColumns(scratch.data(), weights, height, background_, column);
+}
+
+}  // namespace
+
+template <typename DepthCode>
+void OccmRenderer::WarpColumns(const IntermediateGeometry& g, const DepthCode* depth_codes) {
+  const ColumnWarp<DepthCode> warp(occm_, options_, g, depth_codes, radius_m_, height_m_,
+                                   depth_step_m_);
+  ParallelFor(0, g.width,
+              [&](std::int64_t c) { warp.RenderColumn(c, intermediate_.data() + c * g.height); });
 }
 
 void OccmRenderer::PostWarp(const PinholeCamera& camera, const IntermediateGeometry& g,
