@@ -54,6 +54,81 @@ struct Box2 {
   bool empty() const { return !(x_min < x_max && y_min < y_max); }
 };
 
+// The intermediate camera of `camera` (Section 4.1.3): same centre, optical axis horizontal
+// towards the cylinder's axis, its image the part of the plane where both the cylinder and the
+// view can appear (empty when they cannot meet), within options.max_intermediate_size.
+IntermediateGeometry IntermediateCamera(const raysets::OccmCylinder& cylinder,
+                                        const PinholeCamera& camera,
+                                        const OccmRenderOptions& options) {
+  const Intrinsics& k = camera.intrinsics();
+  // Every ray that can meet the cylinder from outside has a positive depth along it.
+  IntermediateGeometry g;
+  const Isometry3 cylinder_from_world = cylinder.world_from_cylinder.inverse();
+  g.center = cylinder_from_world * camera.center();
+  const double distance = std::hypot(g.center.x(), g.center.y());
+  g.forward = Vec3(-g.center.x(), -g.center.y(), 0) / distance;
+  g.right = Vec3(g.forward.y(), -g.forward.x(), 0);
+  Mat3 cylinder_from_intermediate;
+  cylinder_from_intermediate.col(0) = g.right;
+  cylinder_from_intermediate.col(1) = -Vec3::UnitZ();
+  cylinder_from_intermediate.col(2) = g.forward;
+  g.intermediate_from_camera = cylinder_from_intermediate.transpose() *
+                               cylinder_from_world.linear() * camera.world_from_cam().linear();
+  const double radius = cylinder.radius_m, half_height = cylinder.height_m / 2;
+  g.focal_px = options.intermediate_scale * std::max(k.fx, k.fy);
+
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    // Where the cylinder can appear: within ±asin(R / distance) of the axis, and between the
+    // projections of its top and bottom rims at the nearest depth, distance − R.
+    Box2 cylinder_box;
+    const double half_width =
+        g.focal_px * radius / std::sqrt(distance * distance - radius * radius);
+    const double nearest = distance - radius;
+    cylinder_box.Add(-half_width, g.focal_px * (g.center.z() - half_height) / nearest);
+    cylinder_box.Add(half_width, g.focal_px * (g.center.z() + half_height) / nearest);
+    // Where the output view looks: the image of its corners (a projective map takes the image
+    // rectangle to a quadrilateral when every corner lies in front; otherwise the region is
+    // unbounded and the cylinder's box alone bounds it). Distortion bends the edges, so it uses
+    // the cylinder's box too.
+    Box2 view_box = cylinder_box;
+    if (!k.has_distortion()) {
+      Box2 corners;
+      bool all_in_front = true;
+      for (const auto& [x, y] :
+           {std::pair{0.0, 0.0}, std::pair{double(k.width), 0.0}, std::pair{0.0, double(k.height)},
+            std::pair{double(k.width), double(k.height)}}) {
+        const Vec3 ray =
+            g.intermediate_from_camera * Vec3((x - k.cx) / k.fx, (y - k.cy) / k.fy, 1.0);
+        if (ray.z() <= 1e-9 * ray.norm()) {
+          all_in_front = false;
+          break;
+        }
+        corners.Add(g.focal_px * ray.x() / ray.z(), g.focal_px * ray.y() / ray.z());
+      }
+      if (all_in_front) view_box = corners;
+    }
+    const Box2 box = cylinder_box.Intersect(view_box);
+    if (box.empty()) {
+      g.width = g.height = 0;
+      break;
+    }
+    g.x0 = std::floor(box.x_min) - 1;
+    g.y0 = std::floor(box.y_min) - 1;
+    const double width = std::ceil(box.x_max) + 1 - g.x0, height = std::ceil(box.y_max) + 1 - g.y0;
+    const double limit = options.max_intermediate_size;
+    if (width <= limit && height <= limit) {
+      g.width = int(width);
+      g.height = int(height);
+      break;
+    }
+    // Too large (a wide-angle view close to the cylinder): lower the intermediate resolution.
+    g.focal_px *= 0.999 * limit / std::max(width, height);
+    g.width = g.height = 0;
+  }
+
+  return g;
+}
+
 }  // namespace
 
 void OccmRenderOptions::Check() const {
@@ -119,72 +194,7 @@ void OccmRenderer::Render(const PinholeCamera& camera, OccmView* view) {
     view->mask = ImageU8(k.width, k.height, 1);
   }
 
-  // The intermediate camera: same centre, optical axis horizontal towards the cylinder's axis.
-  // Every ray that can meet the cylinder from outside has a positive depth along it.
-  IntermediateGeometry g;
-  const Isometry3 cylinder_from_world = cylinder.world_from_cylinder.inverse();
-  g.center = cylinder_from_world * camera.center();
-  const double distance = std::hypot(g.center.x(), g.center.y());
-  g.forward = Vec3(-g.center.x(), -g.center.y(), 0) / distance;
-  g.right = Vec3(g.forward.y(), -g.forward.x(), 0);
-  Mat3 cylinder_from_intermediate;
-  cylinder_from_intermediate.col(0) = g.right;
-  cylinder_from_intermediate.col(1) = -Vec3::UnitZ();
-  cylinder_from_intermediate.col(2) = g.forward;
-  g.intermediate_from_camera = cylinder_from_intermediate.transpose() *
-                               cylinder_from_world.linear() * camera.world_from_cam().linear();
-  const double radius = cylinder.radius_m, half_height = cylinder.height_m / 2;
-  g.focal_px = options_.intermediate_scale * std::max(k.fx, k.fy);
-
-  for (int attempt = 0; attempt < 2; ++attempt) {
-    // Where the cylinder can appear: within ±asin(R / distance) of the axis, and between the
-    // projections of its top and bottom rims at the nearest depth, distance − R.
-    Box2 cylinder_box;
-    const double half_width =
-        g.focal_px * radius / std::sqrt(distance * distance - radius * radius);
-    const double nearest = distance - radius;
-    cylinder_box.Add(-half_width, g.focal_px * (g.center.z() - half_height) / nearest);
-    cylinder_box.Add(half_width, g.focal_px * (g.center.z() + half_height) / nearest);
-    // Where the output view looks: the image of its corners (a projective map takes the image
-    // rectangle to a quadrilateral when every corner lies in front; otherwise the region is
-    // unbounded and the cylinder's box alone bounds it). Distortion bends the edges, so it uses
-    // the cylinder's box too.
-    Box2 view_box = cylinder_box;
-    if (!k.has_distortion()) {
-      Box2 corners;
-      bool all_in_front = true;
-      for (const auto& [x, y] :
-           {std::pair{0.0, 0.0}, std::pair{double(k.width), 0.0}, std::pair{0.0, double(k.height)},
-            std::pair{double(k.width), double(k.height)}}) {
-        const Vec3 ray =
-            g.intermediate_from_camera * Vec3((x - k.cx) / k.fx, (y - k.cy) / k.fy, 1.0);
-        if (ray.z() <= 1e-9 * ray.norm()) {
-          all_in_front = false;
-          break;
-        }
-        corners.Add(g.focal_px * ray.x() / ray.z(), g.focal_px * ray.y() / ray.z());
-      }
-      if (all_in_front) view_box = corners;
-    }
-    const Box2 box = cylinder_box.Intersect(view_box);
-    if (box.empty()) {
-      g.width = g.height = 0;
-      break;
-    }
-    g.x0 = std::floor(box.x_min) - 1;
-    g.y0 = std::floor(box.y_min) - 1;
-    const double width = std::ceil(box.x_max) + 1 - g.x0, height = std::ceil(box.y_max) + 1 - g.y0;
-    const double limit = options_.max_intermediate_size;
-    if (width <= limit && height <= limit) {
-      g.width = int(width);
-      g.height = int(height);
-      break;
-    }
-    // Too large (a wide-angle view close to the cylinder): lower the intermediate resolution.
-    g.focal_px *= 0.999 * limit / std::max(width, height);
-    g.width = g.height = 0;
-  }
-
+  const IntermediateGeometry g = IntermediateCamera(cylinder, camera, options_);
   intermediate_width_ = g.width;
   intermediate_height_ = g.height;
   intermediate_.resize(std::size_t(g.width) * g.height);
