@@ -263,6 +263,78 @@ void SpiralRenderer::Diffuse(const Hit& hit, const Vec3& p, double tolerance_px,
     rgb[c] = total > 0 ? float(sum[c] / total) : float(ldi.rgb[3 * hit.layer + c]);
 }
 
+SpiralRenderer::TextureView SpiralRenderer::ViewOf(int index, const PinholeCamera& camera,
+                                                   double tolerance_px) const {
+  const TextureFrame& frame = frames_[index];
+  const int width = camera.width(), height = camera.height();
+  TextureView view;
+  view.origin = frame.local_from_world * (camera.center() - frame.origin);
+  view.local_from_cam = frame.local_from_world * camera.world_from_cam().linear();
+  if (frame.low > frame.high) return view;
+  const double tolerance_m =
+      tolerance_px * std::max(frame.pitch_x_m, frame.pitch_y_m) + 0.5 * frame.code_m;
+  const double far_m = (frame.high + 0.5) * frame.code_m + tolerance_m;
+  double x_min = kInfinity, x_max = -kInfinity, y_min = kInfinity, y_max = -kInfinity;
+  bool bounded = !camera.intrinsics().has_distortion();
+  for (int corner = 0; corner < 8 && bounded; ++corner) {
+    Vec3 local((corner & 1) * frame.width_m, (corner >> 1 & 1) * frame.height_m, 0.0);
+    if (corner & 4) {
+      // The far face of the LDI's box, or of its frustum from the centre of projection.
+      const std::optional<Vec3>& centre = object_.textures[index].ldi.centre_local;
+      local = centre ? Vec3(*centre + (centre->z() + far_m) / centre->z() * (local - *centre))
+                     : Vec3(local.x(), local.y(), -far_m);
+    }
+    Vec2 pixel;
+    bounded = camera.Project(frame.origin + frame.local_from_world.transpose() * local, &pixel);
+    x_min = std::min(x_min, pixel.x());
+    x_max = std::max(x_max, pixel.x());
+    y_min = std::min(y_min, pixel.y());
+    y_max = std::max(y_max, pixel.y());
+  }
+  view.x_lo = bounded ? std::max(0, int(std::floor(x_min)) - 1) : 0;
+  view.x_hi = bounded ? std::min(width - 1, int(std::ceil(x_max)) + 1) : width - 1;
+  view.y_lo = bounded ? std::max(0, int(std::floor(y_min)) - 1) : 0;
+  view.y_hi = bounded ? std::min(height - 1, int(std::ceil(y_max)) + 1) : height - 1;
+  return view;
+}
+
+int SpiralRenderer::SourceTexture(const std::vector<std::pair<double, int>>& order,
+                                  const std::vector<TextureView>& views,
+                                  const std::vector<Vec3>& directions, double t) const {
+  for (const auto& [cosine, i] : order) {
+    const Vec3 p = views[i].origin + t * directions[i];
+    const double back = p.z() / directions[i].z();
+    const double ex = p.x() - back * directions[i].x(), ey = p.y() - back * directions[i].y();
+    const double slack = 1e-6 * frames_[i].width_m;
+    if (ex >= -slack && ex <= frames_[i].width_m + slack && ey >= -slack &&
+        ey <= frames_[i].height_m + slack)
+      return i;
+  }
+  return order.front().second;
+}
+
+void SpiralRenderer::ViewDependent(int source, const Vec3& p, const Vec3& direction,
+                                   float rgb[3]) const {
+  const TextureFrame& frame = frames_[source];
+  const SpiralTextureData& texture = object_.textures[source];
+  const raysets::SpiralDirections& spiral = texture.geometry.directions();
+  const raysets::SpiralDirections::Neighbours around = spiral.Nearest4(-direction);
+  float vd[3] = {0, 0, 0};
+  for (int n = 0; n < 4; ++n) {
+    if (around.weight[n] == 0) continue;
+    const int q = around.sample[n];
+    // Depth correction: the hit projected along the sample's direction onto the rectangle.
+    const Vec3& d = spiral.direction(q);
+    const double s = -p.z() / std::max(d.z(), 1e-9);
+    const double u = (p.x() + s * d.x()) / frame.pitch_x_m * frame.scale_x[q];
+    const double v = (p.y() + s * d.y()) / frame.pitch_y_m * frame.scale_y[q];
+    float sample[3];
+    texture.vd[q].SampleBilinear(u, v, sample);
+    for (int c = 0; c < 3; ++c) vd[c] += around.weight[n] * sample[c];
+  }
+  for (int c = 0; c < 3; ++c) rgb[c] += vd[c] - object_.zero_rgb[c];
+}
+
 void SpiralRenderer::Render(const PinholeCamera& camera, const SpiralRenderOptions& options,
                             ImageU8* rgb, ImageU8* mask) const {
   options.Check();
@@ -270,49 +342,10 @@ void SpiralRenderer::Render(const PinholeCamera& camera, const SpiralRenderOptio
   *rgb = ImageU8(width, height, 3, 0);
   if (mask) *mask = ImageU8(width, height, 1, 0);
   const int count = int(frames_.size());
-  // Per texture: the camera in the texture's frame and the pixels whose rays can cross the
-  // rectangle or the layers below it (the corners of that box projected, one pixel wider; every
-  // pixel when a corner lies behind the camera or the lens distorts).
-  struct TextureView {
-    Vec3 origin;
-    Mat3 local_from_cam;
-    int x_lo = 0, x_hi = -1, y_lo = 0, y_hi = -1;
-  };
-  std::vector<TextureView> views(count);
+  std::vector<TextureView> views;
   std::vector<DepthWindows> windows;
   for (int i = 0; i < count; ++i) windows.push_back(WindowsFor(i, options.depth_tolerance_px));
-  for (int i = 0; i < count; ++i) {
-    const TextureFrame& frame = frames_[i];
-    TextureView& view = views[i];
-    view.origin = frame.local_from_world * (camera.center() - frame.origin);
-    view.local_from_cam = frame.local_from_world * camera.world_from_cam().linear();
-    if (frame.low > frame.high) continue;
-    const double tolerance_m =
-        options.depth_tolerance_px * std::max(frame.pitch_x_m, frame.pitch_y_m) +
-        0.5 * frame.code_m;
-    const double far_m = (frame.high + 0.5) * frame.code_m + tolerance_m;
-    double x_min = kInfinity, x_max = -kInfinity, y_min = kInfinity, y_max = -kInfinity;
-    bool bounded = !camera.intrinsics().has_distortion();
-    for (int corner = 0; corner < 8 && bounded; ++corner) {
-      Vec3 local((corner & 1) * frame.width_m, (corner >> 1 & 1) * frame.height_m, 0.0);
-      if (corner & 4) {
-        // The far face of the LDI's box, or of its frustum from the centre of projection.
-        const std::optional<Vec3>& centre = object_.textures[i].ldi.centre_local;
-        local = centre ? Vec3(*centre + (centre->z() + far_m) / centre->z() * (local - *centre))
-                       : Vec3(local.x(), local.y(), -far_m);
-      }
-      Vec2 pixel;
-      bounded = camera.Project(frame.origin + frame.local_from_world.transpose() * local, &pixel);
-      x_min = std::min(x_min, pixel.x());
-      x_max = std::max(x_max, pixel.x());
-      y_min = std::min(y_min, pixel.y());
-      y_max = std::max(y_max, pixel.y());
-    }
-    view.x_lo = bounded ? std::max(0, int(std::floor(x_min)) - 1) : 0;
-    view.x_hi = bounded ? std::min(width - 1, int(std::ceil(x_max)) + 1) : width - 1;
-    view.y_lo = bounded ? std::max(0, int(std::floor(y_min)) - 1) : 0;
-    view.y_hi = bounded ? std::min(height - 1, int(std::ceil(y_max)) + 1) : height - 1;
-  }
+  for (int i = 0; i < count; ++i) views.push_back(ViewOf(i, camera, options.depth_tolerance_px));
   ParallelFor(0, height, [&](std::int64_t y) {
     std::vector<std::pair<double, int>> order;
     std::vector<Vec3> directions(count);
@@ -339,37 +372,9 @@ void SpiralRenderer::Render(const PinholeCamera& camera, const SpiralRenderOptio
               options.depth_tolerance_px, colour);
       if (options.view_dependent) {
         // Step 2: the texture whose rectangle the ray enters sampled the hit from this side.
-        int source = order.front().second;
-        for (const auto& [cosine, i] : order) {
-          const Vec3 p = views[i].origin + hit.t * directions[i];
-          const double back = p.z() / directions[i].z();
-          const double ex = p.x() - back * directions[i].x(), ey = p.y() - back * directions[i].y();
-          const double slack = 1e-6 * frames_[i].width_m;
-          if (ex >= -slack && ex <= frames_[i].width_m + slack && ey >= -slack &&
-              ey <= frames_[i].height_m + slack) {
-            source = i;
-            break;
-          }
-        }
-        const TextureFrame& frame = frames_[source];
-        const SpiralTextureData& texture = object_.textures[source];
-        const raysets::SpiralDirections& spiral = texture.geometry.directions();
-        const Vec3 p = views[source].origin + hit.t * directions[source];
-        const raysets::SpiralDirections::Neighbours around = spiral.Nearest4(-directions[source]);
-        float vd[3] = {0, 0, 0};
-        for (int n = 0; n < 4; ++n) {
-          if (around.weight[n] == 0) continue;
-          const int q = around.sample[n];
-          // Depth correction: the hit projected along the sample's direction onto the rectangle.
-          const Vec3& d = spiral.direction(q);
-          const double s = -p.z() / std::max(d.z(), 1e-9);
-          const double u = (p.x() + s * d.x()) / frame.pitch_x_m * frame.scale_x[q];
-          const double v = (p.y() + s * d.y()) / frame.pitch_y_m * frame.scale_y[q];
-          float sample[3];
-          texture.vd[q].SampleBilinear(u, v, sample);
-          for (int c = 0; c < 3; ++c) vd[c] += around.weight[n] * sample[c];
-        }
-        for (int c = 0; c < 3; ++c) colour[c] += vd[c] - object_.zero_rgb[c];
+        const int source = SourceTexture(order, views, directions, hit.t);
+        ViewDependent(source, views[source].origin + hit.t * directions[source], directions[source],
+                      colour);
       }
       std::uint8_t* out = rgb->pixel(x, int(y));
       for (int c = 0; c < 3; ++c)

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <utility>
 #include <vector>
 
 #include "rayset/core/camera.h"
@@ -73,6 +74,25 @@ class SpiralRenderer {
   // bilinearly over the neighbouring pixels' layers of the same surface (within the tolerance of
   // the search in depth): a nearest-pixel lookup would show the layered depth image's pixels.
   void Diffuse(const Hit& hit, const Vec3& p, double tolerance_px, float rgb[3]) const;
+  // Per texture, the camera in the texture's frame and the pixels whose rays can cross the
+  // rectangle or the layers below it (the corners of that box projected, one pixel wider; every
+  // pixel when a corner lies behind the camera or the lens distorts).
+  struct TextureView {
+    Vec3 origin;
+    Mat3 local_from_cam;
+    int x_lo = 0, x_hi = -1, y_lo = 0, y_hi = -1;
+  };
+  TextureView ViewOf(int index, const PinholeCamera& camera, double tolerance_px) const;
+  // Of the textures in `order` (the viewing ray's `directions` in their frames), the first whose
+  // rectangle the ray enters before meeting the hit at t: it sampled the hit from this side.
+  // The most frontal one when the ray enters none.
+  int SourceTexture(const std::vector<std::pair<double, int>>& order,
+                    const std::vector<TextureView>& views, const std::vector<Vec3>& directions,
+                    double t) const;
+  // Adds the view-dependent component of texture `source` at hit point `p` seen along
+  // `direction` (its local frame) to `rgb`: the four spiral directions around it, each with the
+  // depth correction, less the zero-difference colour.
+  void ViewDependent(int source, const Vec3& p, const Vec3& direction, float rgb[3]) const;
 
   const SpiralObject& object_;
   std::vector<TextureFrame> frames_;
