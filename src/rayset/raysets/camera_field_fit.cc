@@ -160,44 +160,117 @@ FieldLayout FitPlane(const std::vector<PinholeCamera>& cameras,
   return layout;
 }
 
-FieldLayout FitCylinder(const std::vector<PinholeCamera>& cameras,
-                        const std::optional<FieldSurfaceSpec>& spec,
-                        const std::vector<std::optional<std::array<int, 2>>>& grid, bool given_grid,
-                        const FieldFitOptions& options) {
-  FieldLayout layout;
+// The axis, radius and facing of a cylindrical field from `spec`, or else inferred: the viewing
+// directions of a cylindrical field are all perpendicular to its axis, and their lines pass
+// through it.
+CylindricalSurface::Params CylinderOfViews(const std::vector<PinholeCamera>& cameras,
+                                           const std::optional<FieldSurfaceSpec>& spec) {
   CylindricalSurface::Params p;
   if (spec) {
     p.axis_point = spec->axis_point;
     p.axis = spec->axis_direction.normalized();
     p.radius = spec->radius;
     p.inward = spec->facing_inward;
-  } else {
-    // The viewing directions of a cylindrical field are all perpendicular to its axis, and
-    // their lines pass through it.
-    Mat3 scatter = Mat3::Zero();
-    for (const PinholeCamera& camera : cameras)
-      scatter += camera.forward() * camera.forward().transpose();
-    const Eigen::SelfAdjointEigenSolver<Mat3> eigen(scatter);
-    p.axis = eigen.eigenvectors().col(0);
-    Mat3 normal_matrix = Mat3::Zero();
-    Vec3 rhs = Vec3::Zero();
-    for (const PinholeCamera& camera : cameras) {
-      const Mat3 off_line = Mat3::Identity() - camera.forward() * camera.forward().transpose();
-      normal_matrix += off_line;
-      rhs += off_line * camera.center();
-    }
-    p.axis_point = normal_matrix.colPivHouseholderQr().solve(rhs);
-    double facing = 0, radius = 0;
-    for (const PinholeCamera& camera : cameras) {
-      const Vec3 offset = camera.center() - p.axis_point;
-      facing -= camera.forward().dot(offset);
-      radius += (offset - offset.dot(p.axis) * p.axis).norm();
-    }
-    p.inward = facing > 0;
-    p.radius = radius / double(cameras.size());
-    CheckInput(std::isfinite(p.radius) && p.radius > 0,
-               "camera field: the cameras' viewing directions meet in no cylinder axis");
+    return p;
   }
+  Mat3 scatter = Mat3::Zero();
+  for (const PinholeCamera& camera : cameras)
+    scatter += camera.forward() * camera.forward().transpose();
+  const Eigen::SelfAdjointEigenSolver<Mat3> eigen(scatter);
+  p.axis = eigen.eigenvectors().col(0);
+  Mat3 normal_matrix = Mat3::Zero();
+  Vec3 rhs = Vec3::Zero();
+  for (const PinholeCamera& camera : cameras) {
+    const Mat3 off_line = Mat3::Identity() - camera.forward() * camera.forward().transpose();
+    normal_matrix += off_line;
+    rhs += off_line * camera.center();
+  }
+  p.axis_point = normal_matrix.colPivHouseholderQr().solve(rhs);
+  double facing = 0, radius = 0;
+  for (const PinholeCamera& camera : cameras) {
+    const Vec3 offset = camera.center() - p.axis_point;
+    facing -= camera.forward().dot(offset);
+    radius += (offset - offset.dot(p.axis) * p.axis).norm();
+  }
+  p.inward = facing > 0;
+  p.radius = radius / double(cameras.size());
+  CheckInput(std::isfinite(p.radius) && p.radius > 0,
+             "camera field: the cameras' viewing directions meet in no cylinder axis");
+  return p;
+}
+
+// The grid of cameras at angles `theta_rad` and heights `height` on the cylinder `p`: the angles
+// unwrapped after their widest gap, columns increasing along the image x axis.
+void InferCylinderGrid(const std::vector<PinholeCamera>& cameras,
+                       const CylindricalSurface::Params& p, const std::vector<double>& theta_rad,
+                       const std::vector<double>& height, FieldLayout* layout) {
+  const Vec3 binormal = p.axis.cross(p.reference);
+  std::vector<double> sorted = theta_rad;
+  std::sort(sorted.begin(), sorted.end());
+  double widest = kTwoPi + sorted.front() - sorted.back(), start = sorted.front();
+  for (std::size_t i = 1; i < sorted.size(); ++i)
+    if (sorted[i] - sorted[i - 1] > widest) widest = sorted[i] - sorted[i - 1], start = sorted[i];
+  double along_x = 0;
+  for (std::size_t i = 0; i < cameras.size(); ++i) {
+    const Vec3 tangent =
+        p.axis.cross(std::cos(theta_rad[i]) * p.reference + std::sin(theta_rad[i]) * binormal);
+    along_x += tangent.dot(cameras[i].world_from_cam().linear().col(0));
+  }
+  const double sign = along_x >= 0 ? 1 : -1;
+  std::vector<Vec2> xy;
+  for (std::size_t i = 0; i < cameras.size(); ++i) {
+    const double unwrapped =
+        theta_rad[i] - start - kTwoPi * std::floor((theta_rad[i] - start) / kTwoPi);
+    xy.emplace_back(sign * p.radius * unwrapped, p.down_sign * height[i]);
+  }
+  InferGrid(xy, layout);
+}
+
+// θ0, Δθ, h0 and Δh of the cylinder `p` by least squares over the cameras' angles `theta_rad`
+// and heights `height` in the grid of `layout`: Δθ first from horizontally adjacent cameras,
+// then every angle unwrapped against it.
+void FitCylinderSteps(const FieldLayout& layout, const std::vector<double>& theta_rad,
+                      const std::vector<double>& height, const FieldFitOptions& options,
+                      CylindricalSurface::Params* p) {
+  const std::size_t n = theta_rad.size();
+  std::vector<int> at(std::size_t(layout.columns) * layout.rows);
+  for (std::size_t i = 0; i < n; ++i)
+    at[std::size_t(layout.grid[i][1]) * layout.columns + layout.grid[i][0]] = int(i);
+  std::vector<double> steps;
+  for (int r = 0; r < layout.rows; ++r)
+    for (int c = 0; c + 1 < layout.columns; ++c)
+      steps.push_back(WrapPi(theta_rad[at[r * layout.columns + c + 1]] -
+                             theta_rad[at[r * layout.columns + c]]));
+  const double dtheta = Median(steps);
+  CheckInput(std::abs(dtheta) > 1e-9, "camera field: adjacent columns share one angle");
+  std::vector<Eigen::Matrix<double, 2, 1>> angle_height;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double predicted = theta_rad[0] + (layout.grid[i][0] - layout.grid[0][0]) * dtheta;
+    angle_height.emplace_back(predicted + WrapPi(theta_rad[i] - predicted), height[i]);
+  }
+  const Eigen::Matrix<double, 2, 3> fit = FitAffine<2>(angle_height, layout, true, layout.rows > 1);
+  p->theta0_rad = fit(0, 0);
+  p->dtheta_rad = fit(0, 1);
+  p->h0 = fit(1, 0);
+  p->dh = layout.rows > 1 ? fit(1, 2)
+                          : p->down_sign * 2 * p->radius * std::sin(0.5 * std::abs(p->dtheta_rad));
+  p->columns = layout.columns;
+  // A full turn within the tolerance is made exact, so that the last column meets the first.
+  if (std::abs(layout.columns * std::abs(p->dtheta_rad) - kTwoPi) <
+      options.position_tolerance * std::abs(p->dtheta_rad)) {
+    p->dtheta_rad = std::copysign(kTwoPi / layout.columns, p->dtheta_rad);
+    double sum = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      sum += angle_height[i](0) - layout.grid[i][0] * p->dtheta_rad;
+    p->theta0_rad = sum / double(n);
+  }
+}
+
+FieldLayout FitCylinder(const std::vector<PinholeCamera>& cameras,
+                        const std::optional<FieldSurfaceSpec>& spec,
+                        const std::vector<std::optional<std::array<int, 2>>>& grid, bool given_grid,
+                        const FieldFitOptions& options) {
+  CylindricalSurface::Params p = CylinderOfViews(cameras, spec);
   p.down_sign = MeanAxis(cameras, 1).dot(p.axis) >= 0 ? 1 : -1;
   const Vec3 first = cameras[0].center() - p.axis_point;
   p.reference = (first - first.dot(p.axis) * p.axis).normalized();
@@ -208,63 +281,15 @@ FieldLayout FitCylinder(const std::vector<PinholeCamera>& cameras,
     theta.push_back(std::atan2(offset.dot(binormal), offset.dot(p.reference)));
     height.push_back(offset.dot(p.axis));
   }
+  FieldLayout layout;
   if (given_grid) {
     GivenGrid(grid, &layout);
   } else {
-    // Unwrap the angles after their widest gap; columns increase along the image x axis.
-    std::vector<double> sorted = theta;
-    std::sort(sorted.begin(), sorted.end());
-    double widest = kTwoPi + sorted.front() - sorted.back(), start = sorted.front();
-    for (std::size_t i = 1; i < sorted.size(); ++i)
-      if (sorted[i] - sorted[i - 1] > widest) widest = sorted[i] - sorted[i - 1], start = sorted[i];
-    double along_x = 0;
-    for (std::size_t i = 0; i < cameras.size(); ++i) {
-      const Vec3 tangent =
-          p.axis.cross(std::cos(theta[i]) * p.reference + std::sin(theta[i]) * binormal);
-      along_x += tangent.dot(cameras[i].world_from_cam().linear().col(0));
-    }
-    const double sign = along_x >= 0 ? 1 : -1;
-    std::vector<Vec2> xy;
-    for (std::size_t i = 0; i < cameras.size(); ++i) {
-      const double unwrapped = theta[i] - start - kTwoPi * std::floor((theta[i] - start) / kTwoPi);
-      xy.emplace_back(sign * p.radius * unwrapped, p.down_sign * height[i]);
-    }
-    InferGrid(xy, &layout);
+    InferCylinderGrid(cameras, p, theta, height, &layout);
   }
   CheckGridComplete(layout);
   CheckInput(layout.columns >= 2, "camera field: a cylindrical field needs at least 2 columns");
-  // Δθ from horizontally adjacent cameras, then every angle unwrapped against it.
-  std::vector<int> at(std::size_t(layout.columns) * layout.rows);
-  for (std::size_t i = 0; i < cameras.size(); ++i)
-    at[std::size_t(layout.grid[i][1]) * layout.columns + layout.grid[i][0]] = int(i);
-  std::vector<double> steps;
-  for (int r = 0; r < layout.rows; ++r)
-    for (int c = 0; c + 1 < layout.columns; ++c)
-      steps.push_back(
-          WrapPi(theta[at[r * layout.columns + c + 1]] - theta[at[r * layout.columns + c]]));
-  const double dtheta = Median(steps);
-  CheckInput(std::abs(dtheta) > 1e-9, "camera field: adjacent columns share one angle");
-  std::vector<Eigen::Matrix<double, 2, 1>> angle_height;
-  for (std::size_t i = 0; i < cameras.size(); ++i) {
-    const double predicted = theta[0] + (layout.grid[i][0] - layout.grid[0][0]) * dtheta;
-    angle_height.emplace_back(predicted + WrapPi(theta[i] - predicted), height[i]);
-  }
-  const Eigen::Matrix<double, 2, 3> fit = FitAffine<2>(angle_height, layout, true, layout.rows > 1);
-  p.theta0_rad = fit(0, 0);
-  p.dtheta_rad = fit(0, 1);
-  p.h0 = fit(1, 0);
-  p.dh = layout.rows > 1 ? fit(1, 2)
-                         : p.down_sign * 2 * p.radius * std::sin(0.5 * std::abs(p.dtheta_rad));
-  p.columns = layout.columns;
-  // A full turn within the tolerance is made exact, so that the last column meets the first.
-  if (std::abs(layout.columns * std::abs(p.dtheta_rad) - kTwoPi) <
-      options.position_tolerance * std::abs(p.dtheta_rad)) {
-    p.dtheta_rad = std::copysign(kTwoPi / layout.columns, p.dtheta_rad);
-    double sum = 0;
-    for (std::size_t i = 0; i < cameras.size(); ++i)
-      sum += angle_height[i](0) - layout.grid[i][0] * p.dtheta_rad;
-    p.theta0_rad = sum / double(cameras.size());
-  }
+  FitCylinderSteps(layout, theta, height, options, &p);
   layout.surface = std::make_shared<CylindricalSurface>(p);
   return layout;
 }
