@@ -12,6 +12,7 @@ add_executable(rayset
   morph.cc
   morph_eval.cc
   scene.cc
+  scene_rig.cc
   spiral.cc
   occm.cc
   cli_util.cc
@@ -41,6 +42,7 @@ if(RAYSET_BUILD_TESTS)
     mosaic_test.cc
     morph_test.cc
     scene_test.cc
+    scene_rig_test.cc
     spiral_test.cc
     occm_test.cc
     cli_util_test.cc

@@ -1,6 +1,7 @@
 // rayset scene: ground truth by ray tracing (scene/): render given cameras, or make a camera
 // field (section 6.1) with its depth and disparity maps and held-out views.
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -38,6 +39,8 @@ struct SceneArgs {
 
 struct RenderArgs : SceneArgs {
   std::string cameras;
+  // Scene time (s) of frames that give no `time` of their own.
+  double time_s = 0;
 };
 
 struct FieldArgs : SceneArgs {
@@ -59,7 +62,8 @@ scene::SceneSetup LoadSceneArg(const SceneArgs& args) {
 
 std::vector<std::string> InputsOf(const SceneArgs& args) {
   std::vector<std::string> inputs;
-  if (args.scene != "default" && !args.scene.empty()) inputs.push_back(args.scene);
+  if (args.scene != "default" && args.scene != "moving" && !args.scene.empty())
+    inputs.push_back(args.scene);
   return inputs;
 }
 
@@ -106,7 +110,8 @@ scene::ShadingOptions Shading(const SceneArgs& args) {
 void RunRender(const RenderArgs& args) {
   const CameraSet cameras = ReadTransforms(args.cameras);
   CheckInput(!cameras.frames.empty(), "{}: no frames", args.cameras);
-  const scene::SceneSetup setup = LoadSceneArg(args);
+  CheckInput(std::isfinite(args.time_s), "--time {} must be finite", args.time_s);
+  scene::SceneSetup setup = LoadSceneArg(args);
   // The images the cameras' file names are inputs too: rendering into their folder must not
   // replace them.
   std::vector<std::string> inputs = InputsOf(args);
@@ -115,6 +120,8 @@ void RunRender(const RenderArgs& args) {
   const scene::ShadingOptions shading = Shading(args);
   Progress progress("scene render", std::int64_t(cameras.frames.size()));
   for (std::size_t i = 0; i < cameras.frames.size(); ++i) {
+    if (setup.scene.has_motion())
+      setup.scene.SetTime(cameras.frames[i].time_s.value_or(args.time_s));
     WriteView(setup, cameras.frames[i].camera, shading, args.supersampling, args.output_dir, i,
               inputs);
     progress.Advance();
@@ -231,6 +238,10 @@ void AddScene(CLI::App& app) {
   render_cmd->add_option("SCENE", render->scene, "'default', a mesh (.ply, .obj, ...) or a .json")
       ->required();
   render_cmd->add_option("--cameras", render->cameras, "Cameras (transforms.json)")->required();
+  render_cmd
+      ->add_option("--time", render->time_s,
+                   "Scene time in seconds for frames without a 'time' key (scenes with motion)")
+      ->capture_default_str();
   AddSceneOptions(render_cmd, render.get());
   render_cmd->callback([render] { RunRender(*render); });
 
@@ -260,6 +271,8 @@ void AddScene(CLI::App& app) {
   field_cmd->add_option("--radius", field->radius_m, "Cylinder radius (m; 0: the distance)")
       ->capture_default_str();
   field_cmd->callback([field] { RunField(*field); });
+
+  AddSceneRig(*scene);
 }
 
 }  // namespace rayset::cli

@@ -13,6 +13,7 @@ void AddStereo(CLI::App& app);      // stereo.cc
 void AddStereoEval(CLI::App& app);  // stereo_eval.cc
 void AddMvs(CLI::App& app);         // mvs.cc
 void AddScene(CLI::App& app);       // scene.cc
+void AddSceneRig(CLI::App& scene);  // scene_rig.cc: `rayset scene rig`, added by AddScene
 void AddMorph(CLI::App& app);       // morph.cc
 void AddMorphEval(CLI::App& app);   // morph_eval.cc
 

@@ -14,6 +14,7 @@ rayset_library(core
     io/pfm.cc
     io/atomic_file.cc
     io/image_integrity.cc
+    io/wav.cc
   PUBLIC_DEPS
     Eigen3::Eigen
     ${OpenCV_LIBS}
@@ -33,4 +34,5 @@ rayset_library(core
     io/atomic_file_test.cc
     io/image_integrity_test.cc
     io/transforms_test.cc
+    io/wav_test.cc
 )

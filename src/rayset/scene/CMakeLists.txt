@@ -2,17 +2,21 @@ rayset_library(scene
   SRCS
     camera_render.cc
     camera_rig.cc
+    checkerboard.cc
+    click_track.cc
     default_scene.cc
     light.cc
     material.cc
     mesh_io.cc
     mesh_placement.cc
+    motion.cc
     rayset_sampler.cc
     scene.cc
     scene_json.cc
     scene_loader.cc
     scene_objects.cc
     shapes.cc
+    synthetic_rig.cc
     texture.cc
     triangle_mesh.cc
   PUBLIC_DEPS
@@ -23,12 +27,16 @@ rayset_library(scene
   TESTS
     camera_render_test.cc
     camera_rig_test.cc
+    checkerboard_test.cc
+    click_track_test.cc
     default_scene_test.cc
     material_test.cc
     mesh_io_test.cc
+    motion_test.cc
     rayset_sampler_test.cc
     scene_json_test.cc
     scene_objects_test.cc
     scene_test.cc
+    synthetic_rig_test.cc
     texture_test.cc
 )

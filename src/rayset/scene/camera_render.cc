@@ -22,22 +22,27 @@ RenderedView AllocateView(int width, int height) {
 
 // The shared per-pixel loop: `pixel_ray(x, y)` gives the ray and the factor that turns distance
 // along it into depth along the optical axis. Colour is the mean of `supersampling`² rays on a
-// regular grid over the pixel; the geometry is the centre ray's.
+// regular grid over the pixel; the geometry is the centre ray's. Only the rows `rows` selects
+// are traced; the others keep the values of a miss.
 template <typename PixelRay>
 RenderedView RenderRows(const Scene& scene, int width, int height, const ShadingOptions& shading,
-                        const char* progress_label, int supersampling, const PixelRay& pixel_ray) {
+                        const char* progress_label, int supersampling, const RowSet& rows,
+                        const PixelRay& pixel_ray) {
   shading.Check();
   CheckInput(supersampling >= 1 && supersampling <= kMaxSupersampling,
              "supersampling {} must lie in [1, {}]", supersampling, kMaxSupersampling);
+  CheckInput(rows.first >= 0 && rows.step >= 1, "rows from {} every {} must be >= 0 and >= 1",
+             rows.first, rows.step);
   const int n = supersampling;
   // For odd n the middle sub-pixel's ray is the centre ray; for even n it is traced apart.
   const int centre = n % 2 == 1 ? (n / 2) * n + n / 2 : -1;
   const double inv_count = 1.0 / (n * n);
   RenderedView view = AllocateView(width, height);
   std::unique_ptr<Progress> progress;
-  if (progress_label[0] != '\0') progress = std::make_unique<Progress>(progress_label, height);
-  ParallelFor(0, height, [&](std::int64_t row) {
-    const int y = int(row);
+  const int row_count = height > rows.first ? (height - rows.first + rows.step - 1) / rows.step : 0;
+  if (progress_label[0] != '\0') progress = std::make_unique<Progress>(progress_label, row_count);
+  ParallelFor(0, row_count, [&](std::int64_t row) {
+    const int y = rows.first + int(row) * rows.step;
     float* color = view.color.row(y);
     float* depth = view.depth_z.row(y);
     float* normal = view.normal.row(y);
@@ -86,11 +91,11 @@ Ray ParallelCamera::PixelRay(double x, double y) const {
 
 RenderedView RenderPinhole(const Scene& scene, const PinholeCamera& camera,
                            const ShadingOptions& shading, const char* progress_label,
-                           int supersampling) {
+                           int supersampling, const RowSet& rows) {
   const Mat3 world_from_cam = camera.world_from_cam().linear();
   const Vec3 center = camera.center();
   return RenderRows(scene, camera.width(), camera.height(), shading, progress_label, supersampling,
-                    [&](double x, double y) {
+                    rows, [&](double x, double y) {
                       // The camera-frame direction has z = 1, so z-depth = distance / |d|.
                       const Vec3 direction_cam = camera.PixelDirectionCam(x, y);
                       return std::make_pair(Ray(center, world_from_cam * direction_cam),
@@ -101,7 +106,7 @@ RenderedView RenderPinhole(const Scene& scene, const PinholeCamera& camera,
 RenderedView RenderParallel(const Scene& scene, const ParallelCamera& camera,
                             const ShadingOptions& shading, const char* progress_label) {
   camera.Check();
-  return RenderRows(scene, camera.width, camera.height, shading, progress_label, 1,
+  return RenderRows(scene, camera.width, camera.height, shading, progress_label, 1, RowSet{},
                     [&](double x, double y) { return std::make_pair(camera.PixelRay(x, y), 1.0); });
 }
 

@@ -43,15 +43,23 @@ struct RenderedView {
 // The largest supersampling n: n² = 256 rays a pixel.
 inline constexpr int kMaxSupersampling = 16;
 
+// The image rows a render traces: first, first + step, first + 2 step, …; {1, 2} is the bottom
+// field of an interlaced frame (row 0 on top), {0, 2} the top field.
+struct RowSet {
+  int first = 0;
+  int step = 1;
+};
+
 // Ray traces the scene through a pinhole camera (its distortion included), in parallel over
 // rows; deterministic. Shows progress (core/progress.h) labelled `progress_label` when non-empty.
 // `supersampling` n in [1, kMaxSupersampling]: the colour of a pixel is the mean of n × n rays
 // through the centres of an n × n grid of sub-pixels, as a real sensor integrates over the pixel's
 // area (one ray per pixel aliases fine textures differently in every view); the centre ray is one
-// of them for odd n.
+// of them for odd n. Rows that `rows` leaves out keep the values of a miss (colour 0, depth +inf,
+// id −1).
 RenderedView RenderPinhole(const Scene& scene, const PinholeCamera& camera,
                            const ShadingOptions& shading, const char* progress_label = "",
-                           int supersampling = 1);
+                           int supersampling = 1, const RowSet& rows = {});
 // The same for a parallel camera.
 RenderedView RenderParallel(const Scene& scene, const ParallelCamera& camera,
                             const ShadingOptions& shading, const char* progress_label = "");

@@ -17,6 +17,10 @@ struct DefaultSceneOptions {
   std::string bunny_path = kOpenCvDocBunnyPath;
   // Replace the floor's and walls' textures by constant colours (for tests of untextured scenes).
   bool textured = true;
+  // Set the ball, the red sphere and the box moving (keyframes from −4 s to 12 s, still before
+  // and after): the ball rolls left and right along x, the red sphere bounces and drifts, the
+  // box slides in depth and turns about z. The bunny, floor and wall stay still.
+  bool moving = false;
 };
 
 // The built-in scene, made in code (docs/scene.md has a picture). In metres, z up, seen from
@@ -29,6 +33,7 @@ struct DefaultSceneOptions {
 //   5 bunny       0.7 m tall, base at (0, 1.5, 0), behind the ball (when installed).
 // Lit by a directional "sun" travelling along (0.4, 0.6, −1) (shadows fall back and right), a
 // point light at (−1.5, −2, 2.5) and a little ambient light. View target (0, 0, 0.8), distance 4.
+// At time 0 the moving scene is the still one.
 SceneSetup MakeDefaultScene(const DefaultSceneOptions& options = {});
 
 }  // namespace rayset::scene

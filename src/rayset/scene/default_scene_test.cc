@@ -22,6 +22,35 @@ std::set<int> VisibleObjects(const SceneSetup& setup, const PinholeCamera& camer
   return ids;
 }
 
+TEST(DefaultSceneTest, TheMovingSceneIsTheStillOneAtTimeZeroAndMovesLater) {
+  const SceneSetup still = MakeDefaultScene();
+  DefaultSceneOptions options;
+  options.moving = true;
+  SceneSetup moving = MakeDefaultScene(options);
+  ASSERT_TRUE(moving.scene.has_motion());
+  const Vec3 center = moving.view_target - moving.view_distance_m * Vec3::UnitY();
+  const PinholeCamera camera(Intrinsics{80, 60, 70, 70, 40, 30},
+                             LookAt(center, moving.view_target, Vec3::UnitZ()));
+  const RenderedView a = RenderPinhole(still.scene, camera, {});
+  const RenderedView b = RenderPinhole(moving.scene, camera, {});
+  int same = 0;
+  for (int y = 0; y < 60; ++y)
+    for (int x = 0; x < 80; ++x) same += a.object_id.at(x, y) == b.object_id.at(x, y);
+  EXPECT_EQ(same, 80 * 60);
+  moving.scene.SetTime(1.1);
+  const RenderedView c = RenderPinhole(moving.scene, camera, {});
+  int changed = 0;
+  for (int y = 0; y < 60; ++y)
+    for (int x = 0; x < 80; ++x) changed += a.object_id.at(x, y) != c.object_id.at(x, y);
+  EXPECT_GT(changed, 80);
+  // The ball rolls without slipping: it turns about +y by Δx / r.
+  const Isometry3 ball = moving.scene.WorldFromRest(4);
+  const Vec3 anchor = moving.scene.Anchor(4);
+  const double dx = (ball * anchor - anchor).x();
+  EXPECT_GT(std::abs(dx), 0.3);
+  EXPECT_NEAR(Eigen::AngleAxisd(ball.linear()).angle(), std::abs(dx) / 0.3, 1e-9);
+}
+
 TEST(DefaultSceneTest, EveryCameraOfTheDefaultGridSeesEveryObject) {
   const SceneSetup setup = MakeDefaultScene();
   CameraRigOptions options;

@@ -1,5 +1,6 @@
 #include "rayset/scene/scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -131,13 +132,32 @@ struct Scene::Impl {
   Bounds3 bounds;
   // Offset of occlusion rays from the surface, relative to the scene's size.
   double ray_epsilon_m = 1e-6;
+  // Per object: its motion (empty for a still object) and where it is at `time_s`.
+  std::vector<Motion> motions;
+  std::vector<Isometry3> world_from_rest;
+  double time_s = 0;
   RTCDevice device = nullptr;
+  // The scene traced. Without motion it holds every object's geometry; with motion it holds
+  // only instances: one of `still_scene` (every still object) and one per moving object (of its
+  // own scene, in `object_scenes`), whose transforms SetTime updates. Geometry ids are object
+  // ids in every scene.
   RTCScene rtc_scene = nullptr;
+  RTCScene still_scene = nullptr;
+  std::vector<RTCScene> object_scenes;
+  // Per object: its instance in `rtc_scene` when it moves, nullptr otherwise.
+  std::vector<RTCGeometry> instances;
 
   ~Impl() {
+    for (RTCGeometry instance : instances)
+      if (instance != nullptr) rtcReleaseGeometry(instance);
+    for (RTCScene scene : object_scenes)
+      if (scene != nullptr) rtcReleaseScene(scene);
+    if (still_scene != nullptr) rtcReleaseScene(still_scene);
     if (rtc_scene != nullptr) rtcReleaseScene(rtc_scene);
     if (device != nullptr) rtcReleaseDevice(device);
   }
+
+  bool Moves(int id) const { return !motions[std::size_t(id)].empty(); }
 
   void CheckMutable() const {
     if (rtc_scene != nullptr) throw Error("scene objects cannot be added after Commit()");
@@ -146,10 +166,12 @@ struct Scene::Impl {
   int AddObject(ObjectKind kind, int index, const Material& material, std::string name) {
     material.Check();
     objects.push_back({kind, index, material, std::move(name)});
+    motions.emplace_back();
+    world_from_rest.push_back(Isometry3::Identity());
     return int(objects.size()) - 1;
   }
 
-  void AttachTriangles(const TriangleMesh& mesh, unsigned geometry_id) {
+  void AttachTriangles(const TriangleMesh& mesh, RTCScene target, unsigned geometry_id) {
     RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* vertices = static_cast<float*>(
         rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
@@ -162,11 +184,11 @@ struct Scene::Impl {
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
       for (int k = 0; k < 3; ++k) indices[3 * t + k] = unsigned(mesh.triangles[t][k]);
     rtcCommitGeometry(geometry);
-    rtcAttachGeometryByID(rtc_scene, geometry, geometry_id);
+    rtcAttachGeometryByID(target, geometry, geometry_id);
     rtcReleaseGeometry(geometry);
   }
 
-  void AttachSphere(const Sphere& sphere, unsigned geometry_id) {
+  void AttachSphere(const Sphere& sphere, RTCScene target, unsigned geometry_id) {
     RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
     rtcSetGeometryUserPrimitiveCount(geometry, 1);
     rtcSetGeometryUserData(geometry, const_cast<Sphere*>(&sphere));
@@ -174,12 +196,84 @@ struct Scene::Impl {
     rtcSetGeometryIntersectFunction(geometry, SphereIntersect);
     rtcSetGeometryOccludedFunction(geometry, SphereOccluded);
     rtcCommitGeometry(geometry);
-    rtcAttachGeometryByID(rtc_scene, geometry, geometry_id);
+    rtcAttachGeometryByID(target, geometry, geometry_id);
     rtcReleaseGeometry(geometry);
   }
 
-  // The exact hit on object `id`, from the primitive Embree found and its barycentrics.
-  SurfaceHit Refine(const Ray& ray, const RTCRayHit& candidate) const {
+  // Attaches object `id`'s geometry to `target` and widens `bounds` by it.
+  void AttachObject(std::size_t id, RTCScene target) {
+    const Object& object = objects[id];
+    switch (object.kind) {
+      case ObjectKind::kSphere: {
+        const Sphere& sphere = spheres[object.index];
+        AttachSphere(sphere, target, unsigned(id));
+        bounds.extend(Vec3(sphere.center.array() - sphere.radius_m));
+        bounds.extend(Vec3(sphere.center.array() + sphere.radius_m));
+        break;
+      }
+      case ObjectKind::kRectangle: {
+        TriangleMesh triangles;
+        AppendRectangleTriangles(rectangles[object.index], &triangles);
+        AttachTriangles(triangles, target, unsigned(id));
+        bounds.extend(triangles.bounds());
+        break;
+      }
+      case ObjectKind::kBox: {
+        TriangleMesh triangles;
+        for (int f = 0; f < 6; ++f)
+          AppendRectangleTriangles(boxes[object.index].Face(f), &triangles);
+        AttachTriangles(triangles, target, unsigned(id));
+        bounds.extend(triangles.bounds());
+        break;
+      }
+      case ObjectKind::kMesh:
+        AttachTriangles(meshes[object.index], target, unsigned(id));
+        bounds.extend(meshes[object.index].bounds());
+        break;
+    }
+  }
+
+  RTCScene NewScene() const {
+    RTCScene scene = rtcNewScene(device);
+    rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+    return scene;
+  }
+
+  // An instance of `scene` in `rtc_scene`, placed by `world_from_instance`, uncommitted.
+  RTCGeometry AttachInstance(RTCScene scene, const Isometry3& world_from_instance) {
+    RTCGeometry instance = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(instance, scene);
+    SetInstanceTransform(instance, world_from_instance);
+    rtcAttachGeometry(rtc_scene, instance);
+    return instance;
+  }
+
+  static void SetInstanceTransform(RTCGeometry instance, const Isometry3& world_from_instance) {
+    float column_major[12];
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 3; ++r) column_major[3 * c + r] = float(world_from_instance(r, c));
+    rtcSetGeometryTransform(instance, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, column_major);
+    rtcCommitGeometry(instance);
+  }
+
+  // The exact hit on the object Embree found, from its primitive and barycentrics. A moving
+  // object's hit is found in its rest frame (where Embree's hit normal lies too) and taken to
+  // the world; distances are the same in both, the texture point stays the rest frame's.
+  SurfaceHit Refine(const Ray& world_ray, const RTCRayHit& candidate) const {
+    const int id = int(candidate.hit.geomID);
+    if (!Moves(id)) return RefineAtRest(world_ray, candidate);
+    const Isometry3& world_from_object = world_from_rest[std::size_t(id)];
+    const Isometry3 object_from_world = world_from_object.inverse(Eigen::Isometry);
+    SurfaceHit hit = RefineAtRest(
+        Ray(object_from_world * world_ray.origin, object_from_world.linear() * world_ray.direction),
+        candidate);
+    hit.point = world_ray.At(hit.distance);
+    hit.geometric_normal = world_from_object.linear() * hit.geometric_normal;
+    hit.normal = world_from_object.linear() * hit.normal;
+    return hit;
+  }
+
+  SurfaceHit RefineAtRest(const Ray& ray, const RTCRayHit& candidate) const {
     SurfaceHit hit;
     hit.object_id = int(candidate.hit.geomID);
     const Object& object = objects[hit.object_id];
@@ -294,43 +388,93 @@ void Scene::Commit() {
   CheckInput(!s.objects.empty(), "the scene has no objects");
   s.device = rtcNewDevice(nullptr);
   if (s.device == nullptr) throw Error("Embree: cannot create a device");
-  s.rtc_scene = rtcNewScene(s.device);
-  rtcSetSceneBuildQuality(s.rtc_scene, RTC_BUILD_QUALITY_HIGH);
+  s.rtc_scene = s.NewScene();
   s.bounds.setEmpty();
+  const bool any_motion = has_motion();
+  if (any_motion) {
+    s.still_scene = s.NewScene();
+    s.instances.assign(s.objects.size(), nullptr);
+    s.object_scenes.assign(s.objects.size(), nullptr);
+  }
   for (std::size_t id = 0; id < s.objects.size(); ++id) {
-    const Object& object = s.objects[id];
-    switch (object.kind) {
-      case ObjectKind::kSphere: {
-        const Sphere& sphere = s.spheres[object.index];
-        s.AttachSphere(sphere, unsigned(id));
-        s.bounds.extend(Vec3(sphere.center.array() - sphere.radius_m));
-        s.bounds.extend(Vec3(sphere.center.array() + sphere.radius_m));
-        break;
-      }
-      case ObjectKind::kRectangle: {
-        TriangleMesh triangles;
-        AppendRectangleTriangles(s.rectangles[object.index], &triangles);
-        s.AttachTriangles(triangles, unsigned(id));
-        s.bounds.extend(triangles.bounds());
-        break;
-      }
-      case ObjectKind::kBox: {
-        TriangleMesh triangles;
-        for (int f = 0; f < 6; ++f)
-          AppendRectangleTriangles(s.boxes[object.index].Face(f), &triangles);
-        s.AttachTriangles(triangles, unsigned(id));
-        s.bounds.extend(triangles.bounds());
-        break;
-      }
-      case ObjectKind::kMesh:
-        s.AttachTriangles(s.meshes[object.index], unsigned(id));
-        s.bounds.extend(s.meshes[object.index].bounds());
-        break;
+    if (!any_motion) {
+      s.AttachObject(id, s.rtc_scene);
+    } else if (!s.Moves(int(id))) {
+      s.AttachObject(id, s.still_scene);
+    } else {
+      s.object_scenes[id] = s.NewScene();
+      s.AttachObject(id, s.object_scenes[id]);
+      rtcCommitScene(s.object_scenes[id]);
+      s.instances[id] = s.AttachInstance(s.object_scenes[id], s.world_from_rest[id]);
     }
+  }
+  if (any_motion) {
+    rtcCommitScene(s.still_scene);
+    rtcReleaseGeometry(s.AttachInstance(s.still_scene, Isometry3::Identity()));
   }
   rtcCommitScene(s.rtc_scene);
   ThrowOnEmbreeError(s.device, "building the scene");
   s.ray_epsilon_m = 1e-5 * (1 + s.bounds.diagonal().norm() + s.bounds.max().cwiseAbs().maxCoeff());
+  if (any_motion) SetTime(s.time_s);
+}
+
+void Scene::SetMotion(int id, Motion motion) {
+  impl_->CheckMutable();
+  CheckInput(id >= 0 && std::size_t(id) < impl_->objects.size(),
+             "motion of object {}: the scene has {} objects", id, impl_->objects.size());
+  impl_->motions[std::size_t(id)] = std::move(motion);
+}
+
+bool Scene::has_motion() const {
+  return std::any_of(impl_->motions.begin(), impl_->motions.end(),
+                     [](const Motion& motion) { return !motion.empty(); });
+}
+
+void Scene::SetTime(double time_s) {
+  Impl& s = *impl_;
+  if (!committed()) throw Error("Scene::SetTime before Commit()");
+  CheckInput(std::isfinite(time_s), "scene time {} must be finite", time_s);
+  s.time_s = time_s;
+  if (s.instances.empty()) return;
+  for (std::size_t id = 0; id < s.objects.size(); ++id) {
+    if (!s.Moves(int(id))) continue;
+    const Vec3 anchor = Anchor(int(id));
+    s.world_from_rest[id] =
+        Eigen::Translation3d(anchor) * s.motions[id].At(time_s) * Eigen::Translation3d(-anchor);
+    Impl::SetInstanceTransform(s.instances[id], s.world_from_rest[id]);
+  }
+  rtcCommitScene(s.rtc_scene);
+  ThrowOnEmbreeError(s.device, "moving the scene's objects");
+}
+
+double Scene::time_s() const { return impl_->time_s; }
+
+Vec3 Scene::Anchor(int id) const {
+  const Impl& s = *impl_;
+  CheckInput(id >= 0 && std::size_t(id) < s.objects.size(), "object {}: the scene has {} objects",
+             id, s.objects.size());
+  const Object& object = s.objects[std::size_t(id)];
+  switch (object.kind) {
+    case ObjectKind::kSphere:
+      return s.spheres[object.index].center;
+    case ObjectKind::kRectangle: {
+      const Rectangle& r = s.rectangles[object.index];
+      return r.corner + 0.5 * (r.edge_u + r.edge_v);
+    }
+    case ObjectKind::kBox:
+      return s.boxes[object.index].center;
+    case ObjectKind::kMesh: {
+      const Bounds3 box = s.meshes[object.index].bounds();
+      return Vec3(box.center().x(), box.center().y(), box.min().z());
+    }
+  }
+  return Vec3::Zero();
+}
+
+Isometry3 Scene::WorldFromRest(int id) const {
+  CheckInput(id >= 0 && std::size_t(id) < impl_->objects.size(),
+             "object {}: the scene has {} objects", id, impl_->objects.size());
+  return impl_->world_from_rest[std::size_t(id)];
 }
 
 bool Scene::committed() const { return impl_->rtc_scene != nullptr; }

@@ -8,6 +8,7 @@
 #include "rayset/core/ray.h"
 #include "rayset/scene/light.h"
 #include "rayset/scene/material.h"
+#include "rayset/scene/motion.h"
 #include "rayset/scene/shapes.h"
 #include "rayset/scene/texture.h"
 #include "rayset/scene/triangle_mesh.h"
@@ -57,7 +58,8 @@ struct RaySample {
 // Radiance leaving a point x towards the viewer ω_o:
 //   L = ρ(x) · L_ambient + Σ_lights f(ω_i, ω_o) · E_i · max(0, n · ω_i) · V_i(x),
 // f the Blinn-Phong BRDF of material.h, E_i the light's irradiance, V_i its visibility (1 without
-// shadows). Build it with the Add functions, then Commit(); tracing is thread-safe.
+// shadows). Build it with the Add functions (and SetMotion for objects that move), then
+// Commit(); tracing is thread-safe, SetTime is not (call it between renders).
 class Scene {
  public:
   enum class ObjectKind { kSphere, kRectangle, kBox, kMesh };
@@ -83,6 +85,10 @@ class Scene {
   void AddLight(const Light& light);
   // L_ambient above, linear RGB.
   void SetAmbient(const Vec3& rgb);
+  // Object `id` moves: at time t its points are x ↦ A + M(t) (x − A), M(t) = motion.At(t) and
+  // A its anchor (Anchor below), so the motion's rotation turns the object about its anchor.
+  // Its textures move with it. Throws InputError for an unknown id, and Error after Commit().
+  void SetMotion(int id, Motion motion);
 
   // Builds the BVH. Throws InputError for a scene with no objects.
   void Commit();
@@ -92,8 +98,21 @@ class Scene {
   const std::vector<Light>& lights() const;
   const Vec3& ambient() const;
   const std::vector<TriangleMesh>& meshes() const;
-  // The bounds of all objects.
+  // The bounds of all objects where they were added (at rest).
   Bounds3 bounds() const;
+
+  // Whether any object moves (SetMotion).
+  bool has_motion() const;
+  // Places every moving object where its motion has it at `time_s` (seconds); what Intersect,
+  // Trace and the renderers see from then on. Cheap: only the top level of the BVH is rebuilt.
+  // Not thread-safe with tracing. Throws Error before Commit(), InputError for a non-finite time.
+  void SetTime(double time_s);
+  double time_s() const;
+  // The point object `id` turns about: the centre of a sphere, box or rectangle, the centre of
+  // the bottom of a mesh's bounding box (its base, as MeshPlacement sets it), at rest.
+  Vec3 Anchor(int id) const;
+  // Where object `id` is at the current time: world points from its points at rest.
+  Isometry3 WorldFromRest(int id) const;
 
   // The first hit along `ray` with distance in (0, max_distance); object_id −1 when none.
   SurfaceHit Intersect(const Ray& ray,

@@ -12,6 +12,7 @@
 #include "rayset/core/limits.h"
 #include "rayset/scene/mesh_io.h"
 #include "rayset/scene/mesh_placement.h"
+#include "rayset/scene/motion.h"
 
 namespace rayset::scene {
 namespace {
@@ -121,6 +122,27 @@ Mat3 YawRotation(const Node& object) {
   return Eigen::AngleAxisd(yaw_rad, Vec3::UnitZ()).toRotationMatrix();
 }
 
+// The optional "motion": keys with "time" (s), "translation" (m), "axis" and "angle_deg".
+void ReadMotion(const Node& object, Scene* scene) {
+  if (!object.Has("motion")) return;
+  const Node keys_node = object["motion"];
+  std::vector<MotionKey> keys;
+  for (std::size_t i = 0; i < keys_node.ArraySize(); ++i) {
+    const Node key_node = keys_node.Element(i);
+    MotionKey key;
+    key.time_s = key_node["time"].Number();
+    if (key_node.Has("translation")) key.translation_m = key_node["translation"].Vector();
+    if (key_node.Has("axis")) key.axis = key_node["axis"].Vector();
+    key.angle_rad = key_node.NumberOr("angle_deg", 0) * std::numbers::pi / 180;
+    keys.push_back(key);
+  }
+  try {
+    scene->SetMotion(int(scene->objects().size()) - 1, Motion(std::move(keys)));
+  } catch (const InputError& e) {
+    keys_node.Fail(e.what());
+  }
+}
+
 void AddObject(const Node& object, const std::string& base_dir, Scene* scene) {
   const std::string type = object["type"].String();
   const std::string name =
@@ -155,6 +177,7 @@ void AddObject(const Node& object, const std::string& base_dir, Scene* scene) {
   } else {
     object["type"].Fail("unknown object type '" + type + "' (sphere, rectangle, box or mesh)");
   }
+  ReadMotion(object, scene);
 }
 
 void AddLight(const Node& node, Scene* scene) {

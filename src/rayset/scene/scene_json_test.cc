@@ -34,6 +34,36 @@ std::string ErrorOf(const std::string& path) {
 
 constexpr const char* kTriangleObj = "v 0 0 0\nv 1 0 0\nv 0 0 1\nf 1 2 3\n";
 
+TEST(SceneJsonTest, ReadsMotionKeys) {
+  const std::string path = Write("moving.json", R"({
+    "objects": [
+      {"type": "sphere", "center": [0, 4, 0], "radius": 0.5, "motion": [
+        {"time": 0},
+        {"time": 2, "translation": [1, 0, 0], "axis": [0, 0, 2], "angle_deg": 90}]}
+    ]
+  })");
+  SceneSetup setup = ReadSceneJson(path);
+  ASSERT_TRUE(setup.scene.has_motion());
+  setup.scene.SetTime(1);
+  // Halfway: moved by 0.5 m along x, turned 45° about z through the centre.
+  const Isometry3 pose = setup.scene.WorldFromRest(0);
+  EXPECT_LT((pose * Vec3(0, 4, 0) - Vec3(0.5, 4, 0)).norm(), 1e-12);
+  EXPECT_LT((pose.linear() * Vec3::UnitX() - Vec3(1, 1, 0).normalized()).norm(), 1e-12);
+}
+
+TEST(SceneJsonTest, BadMotionIsNamed) {
+  const std::string path = Write("bad_motion.json", R"({"objects": [
+    {"type": "sphere", "center": [0, 4, 0], "radius": 0.5,
+     "motion": [{"time": 1}, {"time": 0.5}]}]})");
+  EXPECT_EQ(ErrorOf(path), "scene " + path +
+                               ": scene.objects[0].motion: motion key 1: time 0.5 s must be "
+                               "later than the previous key's 1 s");
+  const std::string no_time = Write("no_time.json", R"({"objects": [
+    {"type": "sphere", "center": [0, 4, 0], "radius": 0.5, "motion": [{"translation": [0, 0, 1]}]}]})");
+  EXPECT_EQ(ErrorOf(no_time),
+            "scene " + no_time + ": scene.objects[0].motion[0]: missing key 'time'");
+}
+
 TEST(SceneJsonTest, ReadsEveryObjectLightAndView) {
   Write("triangle.obj", kTriangleObj);
   const std::string path = Write("scene.json", R"({

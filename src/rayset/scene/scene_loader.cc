@@ -53,6 +53,11 @@ SceneSetup MakeMeshScene(TriangleMesh mesh, const MeshPlacement& placement,
 
 SceneSetup LoadScene(const std::string& spec, char mesh_up_axis) {
   if (spec.empty() || spec == "default") return MakeDefaultScene();
+  if (spec == "moving") {
+    DefaultSceneOptions options;
+    options.moving = true;
+    return MakeDefaultScene(options);
+  }
   std::string extension = std::filesystem::path(spec).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return char(std::tolower(c)); });

@@ -17,6 +17,7 @@ SceneSetup MakeMeshScene(TriangleMesh mesh, const MeshPlacement& placement,
 
 // The `SCENE|MESH` argument of the command line:
 //   "" or "default"      the built-in scene (default_scene.h);
+//   "moving"             the built-in scene with its ball, red sphere and box moving;
 //   a path ending .json  a scene description (scene_json.h, docs/scene.md);
 //   any other path       a mesh file (PLY, OBJ, … via assimp) shown by MakeMeshScene, stood up
 //                        with `mesh_up_axis` as its up axis.

@@ -1,5 +1,6 @@
 #include "rayset/scene/scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -168,6 +169,80 @@ TEST(SceneTest, CheckerTextureFollowsTheFloorsCells) {
   EXPECT_EQ(color_at(-0.5, 0.5), 1.0);
 }
 
+TEST(SceneTest, AMovingSphereSitsAtItsKeysAndOnTheLineBetween) {
+  Scene scene;
+  const Vec3 rest(0, 5, 0);
+  const int id = scene.AddSphere({rest, 0.5}, Diffuse(0.5), "ball");
+  scene.SetMotion(
+      id, Motion({{0, Vec3::Zero(), Vec3::UnitZ(), 0}, {2, Vec3(1, 0, 0.5), Vec3::UnitZ(), 0}}));
+  scene.Commit();
+  EXPECT_TRUE(scene.has_motion());
+  EXPECT_TRUE(scene.Anchor(id).isApprox(rest));
+  // Seen from the origin, the near side of the sphere is |c| − r away along the ray to c.
+  for (const double t : {0.0, 2.0, 0.5, 1.3, 9.0}) {
+    scene.SetTime(t);
+    const Vec3 center = rest + std::clamp(t / 2, 0.0, 1.0) * Vec3(1, 0, 0.5);
+    EXPECT_LT((scene.WorldFromRest(id).translation() - (center - rest)).norm(), 1e-15) << t;
+    const SurfaceHit hit = scene.Intersect(Ray(Vec3::Zero(), center));
+    ASSERT_EQ(hit.object_id, id) << t;
+    EXPECT_NEAR(hit.distance, center.norm() - 0.5, 1e-12) << t;
+    EXPECT_LT((hit.normal + center.normalized()).norm(), 1e-9) << t;
+  }
+  // Where the sphere was at time 0, nothing is left at time 2.
+  scene.SetTime(2);
+  EXPECT_EQ(scene.Intersect(Ray(Vec3::Zero(), rest)).object_id, -1);
+}
+
+TEST(SceneTest, ATurningRectangleTurnsAboutItsCentreAndCarriesItsTexture) {
+  Scene scene;
+  Rectangle door;
+  door.corner = Vec3(-1, 5, -1);
+  door.edge_u = Vec3(2, 0, 0);
+  door.edge_v = Vec3(0, 0, 2);
+  const int id = scene.AddRectangle(door, Diffuse(0.5), "door");
+  const double angle_rad = 50 * std::numbers::pi / 180;
+  scene.SetMotion(id, Motion({{0, Vec3::Zero(), Vec3::UnitZ(), 0},
+                              {1, Vec3::Zero(), Vec3::UnitZ(), angle_rad}}));
+  scene.Commit();
+  // The ray x = 0.2 along +y meets the door turned by θ about (0, 5, 0) at y = 5 + 0.2 tan θ,
+  // 0.2 / cos θ from the centre along its turned edge: texture s = 1 + 0.2 / cos θ.
+  for (const double fraction : {0.0, 0.4, 1.0}) {
+    scene.SetTime(fraction);
+    const double theta = fraction * angle_rad;
+    const SurfaceHit hit = scene.Intersect(Ray(Vec3(0.2, 0, 0), Vec3::UnitY()));
+    ASSERT_EQ(hit.object_id, id);
+    EXPECT_NEAR(hit.distance, 5 + 0.2 * std::tan(theta), 1e-12);
+    EXPECT_NEAR(hit.texture.position.x(), 1 + 0.2 / std::cos(theta), 1e-12);
+    EXPECT_NEAR(hit.texture.position.y(), 1, 1e-12);
+    EXPECT_LT((hit.geometric_normal - Vec3(std::sin(theta), -std::cos(theta), 0)).norm(), 1e-12);
+  }
+}
+
+TEST(SceneTest, StillObjectsLookTheSameWhenOthersMove) {
+  Material checker;
+  checker.diffuse = Texture::Checker(Vec3::Constant(0.1), Vec3::Constant(0.9), 0.3);
+  const auto make = [&](bool moving) {
+    Scene scene;
+    scene.AddRectangle(Floor(4), checker, "floor");
+    const int ball = scene.AddSphere({Vec3(0, 1, 0.5), 0.5}, Diffuse(0.5), "ball");
+    if (moving)
+      scene.SetMotion(ball, Motion({{0, Vec3::Zero(), Vec3::UnitZ(), 0},
+                                    {1, Vec3(0, 0, 3), Vec3::UnitZ(), 0}}));
+    scene.AddLight(Light::Directional(Vec3(0.3, 0.2, -1), Vec3::Constant(2)));
+    scene.Commit();
+    return scene;
+  };
+  const Scene still = make(false);
+  Scene moving = make(true);
+  for (const double x : {-2.0, -0.7, 0.1, 1.9}) {
+    const Ray ray(Vec3(x, -3, 2), Vec3(0.05, 1, -0.6));
+    const RaySample a = still.Trace(ray, {}), b = moving.Trace(ray, {});
+    EXPECT_EQ(a.object_id, b.object_id) << x;
+    EXPECT_DOUBLE_EQ(a.depth_m, b.depth_m) << x;
+    EXPECT_LT((a.color - b.color).norm(), 1e-12) << x;
+  }
+}
+
 TEST(SceneTest, BadUseIsReported) {
   Scene empty;
   EXPECT_THROW(empty.Commit(), InputError);
@@ -179,6 +254,10 @@ TEST(SceneTest, BadUseIsReported) {
   scene.AddSphere({Vec3::Zero(), 1.0}, Diffuse(0.5), "ok");
   scene.Commit();
   EXPECT_THROW(scene.AddSphere({Vec3::Zero(), 1.0}, Diffuse(0.5), "late"), Error);
+  EXPECT_THROW(scene.SetMotion(0, Motion({{0, Vec3::Zero(), Vec3::UnitZ(), 0}})), Error);
+  Scene unmade;
+  EXPECT_THROW(unmade.SetTime(1), Error);
+  EXPECT_THROW(unmade.SetMotion(3, Motion({{0, Vec3::Zero(), Vec3::UnitZ(), 0}})), InputError);
 }
 
 }  // namespace

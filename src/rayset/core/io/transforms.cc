@@ -179,6 +179,11 @@ CameraSet ReadTransforms(const std::string& path, const Intrinsics* fallback) {
       CheckInput(node["mask_path"].is_string(), "{}: 'mask_path' must be a string", where);
       frame.mask_path = Resolve(set.base_dir, node["mask_path"].get<std::string>());
     }
+    if (node.contains("time")) {
+      CheckInput(node["time"].is_number() && std::isfinite(node["time"].get<double>()),
+                 "{}: 'time' must be a number of seconds", where);
+      frame.time_s = node["time"].get<double>();
+    }
     CheckInput(node.contains("transform_matrix"), "{}: no 'transform_matrix'", where);
     const Intrinsics intrinsics = ReadIntrinsics(node, set.intrinsics, where);
     try {
@@ -237,6 +242,7 @@ void WriteTransforms(const std::string& path, const CameraSet& set) {
     else if (!frame.file_path.empty())
       node["file_path"] = frame.file_path;
     if (!frame.mask_path.empty()) node["mask_path"] = Relativize(base_dir, frame.mask_path);
+    if (frame.time_s) node["time"] = *frame.time_s;
     const Mat4 gl = WorldFromCamGlFromCv(frame.camera.world_from_cam());
     json matrix = json::array();
     for (int r = 0; r < 4; ++r) matrix.push_back({gl(r, 0), gl(r, 1), gl(r, 2), gl(r, 3)});

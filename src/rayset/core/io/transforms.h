@@ -33,6 +33,9 @@ struct CameraFrame {
   // nerfstudio's `mask_path`, resolved: an 8-bit image of the frame's size, non-zero where the
   // frame's pixels count (evaluations score only those). Empty when the frame has none.
   std::string mask_path;
+  // The frame's `time` key: when the view is wanted, in seconds on a rig's clock (DESIGN.md,
+  // "Dynamic rigs"); absent for views of a still scene.
+  std::optional<double> time_s;
 };
 
 // A camera set in the nerfstudio / instant-ngp convention: top-level intrinsics

@@ -26,7 +26,7 @@ constexpr const char* kNerfstudio = R"({
   "frames": [
     {"file_path": "images/a.png", "sharpness": 3, "mask_path": "masks/a.png",
      "transform_matrix": [[1,0,0,1],[0,1,0,2],[0,0,1,3],[0,0,0,1]]},
-    {"file_path": "images/b.png", "fl_x": 80, "fl_y": 81,
+    {"file_path": "images/b.png", "fl_x": 80, "fl_y": 81, "time": 1.25,
      "transform_matrix": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]],
      "rayset": {"grid": [1, 0], "disparity": "disp/b.pfm"}}
   ]})";
@@ -46,6 +46,8 @@ TEST(TransformsTest, ReadsNerfstudioConventionIntoOpenCv) {
   EXPECT_EQ(set.frames[0].mask_path,
             (std::filesystem::path(path).parent_path() / "masks/a.png").string());
   EXPECT_TRUE(set.frames[1].mask_path.empty());
+  EXPECT_FALSE(set.frames[0].time_s.has_value());
+  EXPECT_EQ(set.frames[1].time_s, 1.25);
   EXPECT_EQ(set.frames[1].camera.intrinsics().fx, 80);
   EXPECT_EQ(set.frames[1].camera.intrinsics().fy, 81);
   ASSERT_TRUE(set.frames[1].grid.has_value());
@@ -71,6 +73,7 @@ TEST(TransformsTest, WriteThenReadIsTheIdentity) {
     EXPECT_EQ(original.frames[i].image_path, back.frames[i].image_path);
     EXPECT_EQ(original.frames[i].disparity_path, back.frames[i].disparity_path);
     EXPECT_EQ(original.frames[i].mask_path, back.frames[i].mask_path);
+    EXPECT_EQ(original.frames[i].time_s, back.frames[i].time_s);
   }
   ASSERT_TRUE(back.field.has_value());
   EXPECT_EQ(back.field->kind, FieldSurfaceSpec::Kind::kCylinder);
@@ -123,6 +126,11 @@ TEST(TransformsTest, BadFilesGiveErrorsNamingTheFile) {
       "{" + ok +
           R"( "rayset": {"surface": "sphere"}, "frames": [{"transform_matrix": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}]})",
       "sphere");
+  expect_error(
+      "badtime.json",
+      "{" + ok +
+          R"( "frames": [{"time": "soon", "transform_matrix": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}]})",
+      "'time' must be a number of seconds");
   EXPECT_THROW(ReadTransforms("/nonexistent/transforms.json"), InputError);
 }
 

@@ -1,0 +1,396 @@
+// rayset scene rig: a synthetic dynamic rig (section 6.5) with its truth: one video or image
+// sequence per camera of a moving scene, checkerboard images, audio tracks, RIG.json and the
+// true offsets, rotations, intrinsics and distortion.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "apps/rayset/cli_util.h"
+#include "apps/rayset/subcommands.h"
+#include "rayset/core/error.h"
+#include "rayset/core/io/image_io.h"
+#include "rayset/core/io/transforms.h"
+#include "rayset/core/io/wav.h"
+#include "rayset/core/parallel.h"
+#include "rayset/core/progress.h"
+#include "rayset/render/field_eval.h"
+#include "rayset/scene/checkerboard.h"
+#include "rayset/scene/click_track.h"
+#include "rayset/scene/scene_loader.h"
+#include "rayset/scene/synthetic_rig.h"
+
+namespace rayset::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct RigArgs {
+  std::string scene = "moving";
+  std::string output_dir;
+  std::string mesh_up = "y";
+  std::string grid = "3x3";
+  std::string spacing = "0.1";
+  std::string size = "320x240";
+  double focal_px = 0;
+  double k1 = scene::kAppendixBK1;
+  double k2 = scene::kAppendixBK2;
+  double fps = 30;
+  int frames = 30;
+  std::string interlace = "none";
+  std::string offsets;
+  double max_offset_s = 0.3;
+  double max_rotation_deg = 2;
+  std::uint64_t seed = 1;
+  int boards = 12;
+  std::string board = "8x5";
+  double square_m = 0.03;
+  std::string format = "png";
+  bool no_audio = false;
+  double distance_m = 0;
+  int supersampling = 2;
+  bool no_shadows = false;
+  int threads = 0;
+};
+
+// "0.1" (both) or "0.12,0.1" (columns, rows), in metres.
+std::array<double, 2> ParseSpacing(const std::string& text) {
+  double a = 0, b = 0;
+  char comma = 0, rest = 0;
+  const int n = std::sscanf(text.c_str(), "%lf%c%lf%c", &a, &comma, &b, &rest);
+  if (n == 1) b = a;
+  CheckInput((n == 1 || (n == 3 && comma == ',')) && std::isfinite(a) && std::isfinite(b) &&
+                 a > 0 && b > 0,
+             "--spacing '{}' must be one positive number or two separated by a comma (metres)",
+             text);
+  return {a, b};
+}
+
+// "0.1,-0.05,…": seconds, one per camera in grid order.
+std::vector<double> ParseOffsets(const std::string& text) {
+  std::vector<double> offsets;
+  if (text.empty()) return offsets;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    char* end = nullptr;
+    const double value = std::strtod(item.c_str(), &end);
+    CheckInput(!item.empty() && end != nullptr && *end == '\0' && std::isfinite(value),
+               "--offsets '{}': '{}' is not a number of seconds", text, item);
+    offsets.push_back(value);
+  }
+  return offsets;
+}
+
+scene::Interlacing ParseInterlace(const std::string& text) {
+  if (text == "top-first") return scene::Interlacing::kTopFirst;
+  if (text == "bottom-first") return scene::Interlacing::kBottomFirst;
+  return scene::Interlacing::kNone;
+}
+
+json MatrixJson(const Eigen::MatrixXd& m) {
+  json rows = json::array();
+  for (int r = 0; r < m.rows(); ++r) {
+    json row = json::array();
+    for (int c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+void WriteJson(const std::string& path, const json& document) {
+  std::ofstream out(path);
+  out << document.dump(2) << "\n";
+  CheckInput(out.good(), "{}: cannot write", path);
+}
+
+std::string CameraName(const scene::SyntheticRigCamera& camera) {
+  return fmt::format("cam_{}_{}", camera.grid[0], camera.grid[1]);
+}
+
+void RunRig(const RigArgs& args) {
+  std::vector<std::string> inputs;
+  if (args.scene != "default" && args.scene != "moving") inputs.push_back(args.scene);
+  CheckInput(args.mesh_up.size() == 1, "--mesh-up '{}' must be x, y or z", args.mesh_up);
+  CheckInput(args.supersampling >= 1 && args.supersampling <= 8,
+             "--supersampling {} must lie in [1, 8]", args.supersampling);
+  CheckInput(args.boards >= 0 && args.boards <= 100, "--boards {} must lie in [0, 100]",
+             args.boards);
+  CheckInput(args.frames >= 1 && args.frames <= 100000, "--frames {} must lie in [1, 100000]",
+             args.frames);
+  CheckInput(std::isfinite(args.distance_m) && args.distance_m >= 0,
+             "--distance {} must be >= 0 (0: the scene's suggestion)", args.distance_m);
+  const auto [cols, rows] = ParseGrid(args.grid, "--grid");
+  const auto [width, height] = ParseSize(args.size, "--size");
+  CheckInput(cols <= 16 && rows <= 16, "--grid {} must be at most 16x16", args.grid);
+  CheckInput(width <= 4096 && height <= 4096, "--size {} must be at most 4096x4096", args.size);
+  const auto [board_cols, board_rows] = ParseGrid(args.board, "--board");
+  const auto [spacing_x, spacing_y] = ParseSpacing(args.spacing);
+
+  scene::SyntheticRigOptions options;
+  options.cols = cols;
+  options.rows = rows;
+  options.spacing_x_m = spacing_x;
+  options.spacing_y_m = spacing_y;
+  options.width = width;
+  options.height = height;
+  options.fx = options.fy = args.focal_px;
+  options.k1 = args.k1;
+  options.k2 = args.k2;
+  options.fps = args.fps;
+  options.frames = args.frames;
+  options.interlacing = ParseInterlace(args.interlace);
+  options.offsets_s = ParseOffsets(args.offsets);
+  options.max_offset_s = args.max_offset_s;
+  options.max_rotation_deg = args.max_rotation_deg;
+  options.seed = args.seed;
+  scene::CheckerboardSpec board;
+  board.inner_cols = board_cols;
+  board.inner_rows = board_rows;
+  board.square_m = args.square_m;
+  board.Check();
+
+  // Never write over an earlier rig: the folder must be new or empty.
+  std::error_code error;
+  CheckInput(!fs::exists(args.output_dir, error) ||
+                 (fs::is_directory(args.output_dir, error) && fs::is_empty(args.output_dir, error)),
+             "{}: exists and is not an empty folder; give a new folder for the rig",
+             args.output_dir);
+  options.Check();
+  SetNumThreads(args.threads);
+  scene::SceneSetup setup = scene::LoadScene(args.scene, args.mesh_up[0]);
+  options.target = setup.view_target;
+  options.distance_m = args.distance_m > 0 ? args.distance_m : setup.view_distance_m;
+  const scene::SyntheticRig rig = scene::MakeSyntheticRig(options);
+  if (!setup.scene.has_motion())
+    std::fprintf(stderr,
+                 "rayset: note: nothing in the %s moves; the rig's videos are still pictures\n",
+                 setup.description.c_str());
+  const std::vector<Isometry3> board_poses =
+      args.boards > 0 ? scene::MakeCheckerboardPoses(board, rig.intrinsics, args.boards, args.seed)
+                      : std::vector<Isometry3>{};
+  PrepareOutputDir(args.output_dir, inputs);
+
+  scene::ShadingOptions shading;
+  shading.shadows = !args.no_shadows;
+  shading.background = Vec3(0.03, 0.03, 0.05);
+  const bool mp4 = args.format == "mp4";
+  const std::string dir = args.output_dir;
+  Progress progress("scene rig", std::int64_t(rig.cameras.size()) * args.frames + args.boards);
+
+  json rig_json;
+  rig_json["fps"] = args.fps;
+  rig_json["spacing"] = {spacing_x, spacing_y};
+  if (options.interlacing != scene::Interlacing::kNone) rig_json["interlaced"] = args.interlace;
+  rig_json["truth"] = "rig_truth.json";
+  json truth;
+  truth["format"] = "rayset synthetic rig truth";
+  truth["version"] = 1;
+  truth["scene"] = setup.description;
+  truth["fps"] = args.fps;
+  truth["frames"] = args.frames;
+  truth["frame_time"] = "frame k of a camera is taken at k / fps + offset_s (its first field)";
+  truth["size"] = {width, height};
+  truth["spacing"] = {spacing_x, spacing_y};
+  truth["interlaced"] = args.interlace;
+  const Intrinsics& k = rig.intrinsics;
+  truth["intrinsics"] = {{"fl_x", k.fx}, {"fl_y", k.fy}, {"cx", k.cx}, {"cy", k.cy},
+                         {"k1", k.k1},   {"k2", k.k2},   {"p1", 0.0},  {"p2", 0.0}};
+  truth["world_from_rig"] = MatrixJson(rig.world_from_rig.matrix());
+
+  // Checkerboards first: a failed placement leaves no videos behind.
+  json boards_json = json::array();
+  if (!board_poses.empty()) {
+    PrepareOutputDir(JoinPath(dir, "boards"), inputs);
+    for (std::size_t i = 0; i < board_poses.size(); ++i) {
+      const std::string name = fmt::format("boards/{:02d}.png", i);
+      WriteImage(JoinPath(dir, name),
+                 LinearToSrgb8(scene::RenderCheckerboard(board, rig.intrinsics, board_poses[i],
+                                                         std::max(4, args.supersampling))));
+      boards_json.push_back(
+          {{"image", name}, {"cam_from_board", MatrixJson(board_poses[i].matrix())}});
+      progress.Advance();
+    }
+    rig_json["calibration"] = {{"images", "boards/*.png"},
+                               {"board_inner_corners", {board.inner_cols, board.inner_rows}},
+                               {"square", board.square_m}};
+  }
+  truth["board"] = {{"inner_corners", {board.inner_cols, board.inner_rows}},
+                    {"square", board.square_m},
+                    {"corner_ij_at", "(i * square, j * square, 0) in the board frame"},
+                    {"images", boards_json}};
+
+  // Audio: clicks at known rig-clock times, heard by each camera from its own start.
+  const double duration_s = args.frames / args.fps;
+  double first_start = 0, last_end = 0;
+  for (const scene::SyntheticRigCamera& camera : rig.cameras) {
+    first_start = std::min(first_start, camera.offset_s);
+    last_end = std::max(last_end, camera.offset_s + duration_s);
+  }
+  const std::vector<double> clicks = scene::MakeClickTimes(first_start, last_end, args.seed);
+  const scene::ClickTrackOptions click_options;
+  if (!args.no_audio) {
+    PrepareOutputDir(JoinPath(dir, "audio"), inputs);
+    truth["audio"] = {
+        {"sample_rate_hz", click_options.sample_rate_hz},
+        {"events_s", clicks},
+        {"sample_time", "sample n of a camera's track is heard at offset_s + n / rate"}};
+  }
+
+  CameraSet true_cameras;
+  true_cameras.base_dir = dir;
+  true_cameras.intrinsics = rig.intrinsics;
+  json cameras_json = json::array(), truth_cameras = json::array();
+  for (std::size_t i = 0; i < rig.cameras.size(); ++i) {
+    const scene::SyntheticRigCamera& camera = rig.cameras[i];
+    const std::string name = CameraName(camera);
+    json entry;
+    std::vector<ImageU8> video;
+    if (!mp4) PrepareOutputDir(JoinPath(dir, name), inputs);
+    for (int f = 0; f < args.frames; ++f) {
+      ImageU8 frame = LinearToSrgb8(
+          scene::RenderRigFrame(&setup.scene, rig, int(i), f, shading, args.supersampling));
+      if (mp4)
+        video.push_back(std::move(frame));
+      else
+        WriteImage(JoinPath(dir, fmt::format("{}/{:04d}.png", name, f)), frame);
+      progress.Advance();
+    }
+    if (mp4) {
+      WriteMp4(JoinPath(dir, name + ".mp4"), video, args.fps);
+      entry["video"] = name + ".mp4";
+    } else {
+      entry["images"] = name + "/*.png";
+    }
+    entry["grid"] = camera.grid;
+    if (!args.no_audio) {
+      const std::string wav = "audio/" + name + ".wav";
+      MonoAudio audio;
+      audio.sample_rate_hz = click_options.sample_rate_hz;
+      audio.samples = scene::SynthesizeClickTrack(camera.offset_s, duration_s, clicks,
+                                                  click_options, args.seed + 1 + i);
+      WriteWav(JoinPath(dir, wav), audio);
+      entry["audio"] = wav;
+    }
+    cameras_json.push_back(entry);
+    const Eigen::AngleAxisd turn(camera.rig_from_cam);
+    truth_cameras.push_back(
+        {{"grid", camera.grid},
+         {"offset_s", camera.offset_s},
+         {"offset_frames", camera.offset_s * args.fps},
+         {"rotation", MatrixJson(camera.rig_from_cam)},
+         {"rotation_deg", turn.angle() * 180 / std::numbers::pi},
+         {"center_rig", {camera.grid[0] * spacing_x, -camera.grid[1] * spacing_y, 0.0}}});
+    CameraFrame frame;
+    frame.image_path = JoinPath(dir, mp4 ? name + ".mp4" : fmt::format("{}/0000.png", name));
+    frame.camera = camera.camera;
+    frame.grid = camera.grid;
+    true_cameras.frames.push_back(frame);
+  }
+  rig_json["cameras"] = cameras_json;
+  truth["cameras"] = truth_cameras;
+  truth["scene_cameras"] = "truth_cameras.json";
+  WriteTransforms(JoinPath(dir, "truth_cameras.json"), true_cameras);
+  WriteJson(JoinPath(dir, "rig_truth.json"), truth);
+  WriteJson(JoinPath(dir, "RIG.json"), rig_json);
+
+  double max_turn_deg = 0, min_offset = 0, max_offset = 0;
+  for (const scene::SyntheticRigCamera& camera : rig.cameras) {
+    max_turn_deg = std::max(
+        max_turn_deg, Eigen::AngleAxisd(camera.rig_from_cam).angle() * 180 / std::numbers::pi);
+    min_offset = std::min(min_offset, camera.offset_s);
+    max_offset = std::max(max_offset, camera.offset_s);
+  }
+  std::printf(
+      "%s: %dx%d rig of the %s: %d frames at %g fps per camera (%dx%d %s%s), offsets %.3f to "
+      "%.3f s, turns up to %.2f deg, %zu checkerboard images%s; RIG.json, truth in "
+      "rig_truth.json\n",
+      dir.c_str(), cols, rows, setup.description.c_str(), args.frames, args.fps, width, height,
+      mp4 ? "MP4" : "PNG", options.interlacing == scene::Interlacing::kNone ? "" : ", interlaced",
+      min_offset, max_offset, max_turn_deg, board_poses.size(),
+      args.no_audio ? "" : ", a WAV per camera");
+}
+
+}  // namespace
+
+void AddSceneRig(CLI::App& scene) {
+  auto args = std::make_shared<RigArgs>();
+  CLI::App* cmd = scene.add_subcommand(
+      "rig",
+      "Render a synthetic dynamic rig of a moving scene: a video (or image sequence) per camera "
+      "with known time offsets, small turns, Appendix B distortion and optional interlacing; "
+      "checkerboard images, a WAV of clicks per camera, DIR/RIG.json and the truth in "
+      "DIR/rig_truth.json");
+  cmd->add_option("SCENE", args->scene,
+                  "'moving' (the built-in scene with moving objects), 'default', a mesh or a "
+                  ".json (with \"motion\" keys)")
+      ->capture_default_str();
+  cmd->add_option("-o,--output", args->output_dir, "Output folder (new or empty)")->required();
+  cmd->add_option("--grid", args->grid, "Cameras COLSxROWS")->capture_default_str();
+  cmd->add_option("--spacing", args->spacing,
+                  "Metres between adjacent columns and rows: S, or SX,SY")
+      ->capture_default_str();
+  cmd->add_option("--size", args->size, "Image size WxH in pixels")->capture_default_str();
+  cmd->add_option("--focal", args->focal_px,
+                  "Focal length in pixels (0: Appendix B's camcorder, scaled to the size)")
+      ->capture_default_str();
+  cmd->add_option("--k1", args->k1, "Radial distortion k1 (Zhang; Appendix B's)")
+      ->capture_default_str();
+  cmd->add_option("--k2", args->k2, "Radial distortion k2 (Zhang; Appendix B's)")
+      ->capture_default_str();
+  cmd->add_option("--fps", args->fps, "Frames per second")->capture_default_str();
+  cmd->add_option("--frames", args->frames, "Frames per camera")->capture_default_str();
+  cmd->add_option("--interlace", args->interlace,
+                  "Interlaced fields, the first taken half a frame before the second")
+      ->check(CLI::IsMember({"none", "top-first", "bottom-first"}))
+      ->capture_default_str();
+  cmd->add_option("--offsets", args->offsets,
+                  "Start offsets in seconds, one per camera in grid order (row by row), "
+                  "averaging 0 (default: random within --max-offset)");
+  cmd->add_option("--max-offset", args->max_offset_s,
+                  "Random offsets are drawn from +-this many seconds, then shifted to average 0")
+      ->capture_default_str();
+  cmd->add_option("--max-rotation", args->max_rotation_deg,
+                  "Each camera is turned about a random axis by up to this many degrees")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of the offsets, turns, boards and audio")
+      ->capture_default_str();
+  cmd->add_option("--boards", args->boards, "Checkerboard images for calibration (0: none)")
+      ->capture_default_str();
+  cmd->add_option("--board", args->board, "Inner corners of the checkerboard COLSxROWS")
+      ->capture_default_str();
+  cmd->add_option("--square", args->square_m, "Side of a checkerboard square (m)")
+      ->capture_default_str();
+  cmd->add_option("--format", args->format, "Videos as PNG image sequences or MP4 files")
+      ->check(CLI::IsMember({"png", "mp4"}))
+      ->capture_default_str();
+  cmd->add_flag("--no-audio", args->no_audio, "Write no audio tracks");
+  cmd->add_option("--distance", args->distance_m,
+                  "Distance of the grid in front of the scene's view target (m; 0: the scene's "
+                  "suggestion)")
+      ->capture_default_str();
+  cmd->add_option("--supersampling", args->supersampling,
+                  "Colour of a pixel: the mean of NxN rays over it")
+      ->capture_default_str();
+  cmd->add_flag("--no-shadows", args->no_shadows, "Do not trace shadow rays");
+  cmd->add_option("--mesh-up", args->mesh_up, "Up axis of a mesh file: x, y or z")
+      ->check(CLI::IsMember({"x", "y", "z"}))
+      ->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")
+      ->capture_default_str();
+  cmd->callback([args] { RunRig(*args); });
+}
+
+}  // namespace rayset::cli
