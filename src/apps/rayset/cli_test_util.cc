@@ -91,10 +91,12 @@ void ExpectVideoOfFrames(const std::string& video_path, const std::vector<std::s
     ASSERT_EQ(frame.height(), images[decoded].height()) << "frame " << decoded;
     const double own_db = ImagePsnrDb(frame, images[decoded]);
     EXPECT_GE(own_db, min_psnr_db) << "frame " << decoded;
-    for (std::size_t other = 0; other < images.size(); ++other)
-      if (other != decoded)
+    for (std::size_t other = 0; other < images.size(); ++other) {
+      if (other != decoded) {
         EXPECT_GT(own_db, ImagePsnrDb(frame, images[other]) + 3)
             << "frame " << decoded << " is not clearly its own image rather than " << other;
+      }
+    }
   }
   EXPECT_EQ(decoded, images.size());
 }

@@ -269,7 +269,7 @@ void RunRig(const RigArgs& args) {
       progress.Advance();
     }
     if (mp4) {
-      WriteMp4(JoinPath(dir, name + ".mp4"), video, args.fps);
+      render::WriteMp4(JoinPath(dir, name + ".mp4"), video, args.fps);
       entry["video"] = name + ".mp4";
     } else {
       entry["images"] = name + "/*.png";

@@ -110,6 +110,12 @@ Mat4 ReadMatrix(const json& node, const std::string& where) {
   return m;
 }
 
+// The directory a file's relative paths are relative to ("." for a bare file name).
+std::string BaseDirOf(const std::string& path) {
+  const fs::path dir = fs::path(path).parent_path();
+  return dir.empty() ? std::string(".") : dir.string();
+}
+
 std::string Resolve(const std::string& base_dir, const std::string& relative) {
   const fs::path p(relative);
   return p.is_absolute() ? p.string() : (fs::path(base_dir) / p).lexically_normal().string();
@@ -154,8 +160,7 @@ CameraSet ReadTransforms(const std::string& path, const Intrinsics* fallback) {
              "{}: no 'frames' array", path);
 
   CameraSet set;
-  set.base_dir = fs::path(path).parent_path().string();
-  if (set.base_dir.empty()) set.base_dir = ".";
+  set.base_dir = BaseDirOf(path);
   set.intrinsics = ReadIntrinsics(root, fallback ? *fallback : Intrinsics{}, path);
   if (root.contains("camera_model")) {
     const std::string model =
@@ -215,8 +220,7 @@ CameraSet ReadTransforms(const std::string& path, const Intrinsics* fallback) {
 
 void WriteTransforms(const std::string& path, const CameraSet& set) {
   CheckInput(!set.frames.empty(), "{}: a camera set needs at least one frame", path);
-  std::string base_dir = fs::path(path).parent_path().string();
-  if (base_dir.empty()) base_dir = ".";
+  const std::string base_dir = BaseDirOf(path);
   json root = IntrinsicsKeys(set.intrinsics, nullptr);
   root["camera_model"] = set.intrinsics.has_distortion() ? "OPENCV" : "PINHOLE";
   if (set.field) {
