@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "apps/rayset/cli_test_util.h"
@@ -111,6 +112,56 @@ TEST_F(MvsCliTest, EveryViewGetsAnAccurateMapAndTheFieldNamesThem) {
     EXPECT_EQ(missing, 0) << "view " << s;
     EXPECT_LE(wrong, kWidth * kHeight * 2 / 100) << "view " << s;
   }
+}
+
+// No range to guess: by default it comes from sparse matches between the views and is
+// reported; a range that cuts the scene off gets a warning.
+TEST_F(MvsCliTest, TheRangeComesFromTheDataAndAShortOneIsNamed) {
+  const std::string out = JoinPath(dir_, "auto");
+  const auto result = testing::RunRayset("mvs " + json_ + " -o " + out +
+                                         " --vertical --colour-weight 1 --census-weight 0 "
+                                         "--truncation 20 --tolerance 0 --occlusion-cost 10");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const std::size_t at = result.output.find("disparity range 0–");
+  ASSERT_NE(at, std::string::npos) << result.output;
+  const int max = std::stoi(result.output.substr(at + std::string("disparity range 0–").size()));
+  EXPECT_GE(max, 7);
+  EXPECT_LE(max, 16);
+  EXPECT_EQ(result.output.find("warning"), std::string::npos) << result.output;
+  for (int s = 0; s < kCols * kRows; ++s) {
+    const ImageF map = ReadPfm(JoinPath(out, fmt::format("{:04d}_disparity.pfm", s)));
+    int wrong = 0;
+    for (int y = 0; y < kHeight; ++y)
+      for (int x = 0; x < kWidth; ++x) wrong += !(std::abs(map.at(x, y) - truth_[s].at(x, y)) <= 1);
+    EXPECT_LE(wrong, kWidth * kHeight * 3 / 100) << "view " << s;
+  }
+
+  // The rectangle at 7 px lies beyond --max-disp 4: its matches pile up at the end.
+  const auto short_range =
+      testing::RunRayset("mvs " + json_ + " -o " + JoinPath(dir_, "short") + " --max-disp 4");
+  ASSERT_EQ(short_range.exit_code, 0) << short_range.output;
+  EXPECT_NE(short_range.output.find("disparity range 0–4 px (given)"), std::string::npos)
+      << short_range.output;
+  EXPECT_NE(short_range.output.find("lie at the range's end (disparity ≥ 3 of 0–4): the scene may "
+                                    "need a larger --max-disp"),
+            std::string::npos)
+      << short_range.output;
+}
+
+TEST_F(MvsCliTest, NoTextureAndAnAutomaticRangeIsAnError) {
+  CameraSet flat = field_;
+  const std::string grey = JoinPath(dir_, "grey.png");
+  WriteImage(grey, ImageU8(kWidth, kHeight, 3, 128));
+  for (CameraFrame& frame : flat.frames) frame.image_path = grey;
+  const std::string path = JoinPath(dir_, "flat.json");
+  WriteTransforms(path, flat);
+  testing::ExpectOneLineError("mvs " + path + " -o " + JoinPath(dir_, "flat_out"),
+                              "too little texture to find the disparity range");
+  testing::ExpectOneLineError(
+      "mvs " + path + " -o " + JoinPath(dir_, "flat_out") + " --max-disp auto",
+      "too little texture to find the disparity range");
+  testing::ExpectOneLineError("mvs " + json_ + " -o " + JoinPath(dir_, "x") + " --max-disp lots",
+                              "--max-disp lots: give a whole number of pixels or auto");
 }
 
 TEST_F(MvsCliTest, NoFillLeavesInfinity) {

@@ -1,6 +1,9 @@
 // rayset render: new views of a camera field (chapter 6) for wanted cameras or a camera path.
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +18,7 @@
 #include "rayset/core/parallel.h"
 #include "rayset/core/progress.h"
 #include "rayset/render/camera_field_render.h"
+#include "rayset/render/field_disparities.h"
 #include "rayset/render/field_eval.h"
 
 namespace rayset::cli {
@@ -23,11 +27,43 @@ namespace {
 struct RenderArgs {
   std::string field, cameras, path, output, method = "combined";
   render::FieldRenderOptions options;
-  bool debug = false;
+  bool debug = false, no_compute = false;
   int frames = 60;
   double fps = 24;
   int threads = 0;
 };
+
+// What a field without maps needs before rendering, settled before anything is written: the
+// methods that need maps get them as `rayset mvs` would compute them (with this range), the
+// other searching methods search the range the views' sparse matches give. Ends given on the
+// command line are kept.
+struct DisparityPlan {
+  bool compute = false;
+  render::FieldDisparityOptions matching;
+  std::optional<stereo::DisparityRangeEstimate> estimate;
+};
+
+DisparityPlan PlanDisparities(const render::CameraField& field,
+                              render::FieldRenderOptions* options) {
+  DisparityPlan plan;
+  plan.compute = !field.has_disparities() && render::NeedsDisparities(options->method);
+  const bool searches = options->method == render::FieldMethod::kColorMatching ||
+                        options->method == render::FieldMethod::kSweep;
+  if (!plan.compute && (field.has_disparities() || !searches)) return plan;
+  const bool min_given = options->min_disparity_px >= 0, max_given = options->max_disparity_px >= 0;
+  render::FieldDisparityOptions& matching = plan.matching;
+  matching.auto_min_disparity = !min_given && !max_given;
+  matching.auto_max_disparity = !max_given;
+  matching.multiview.cost.min_disparity =
+      min_given ? int(std::floor(options->min_disparity_px)) : 0;
+  if (max_given) matching.multiview.cost.max_disparity = int(std::ceil(options->max_disparity_px));
+  matching = render::ResolveFieldDisparityRange(field, matching, &plan.estimate);
+  if (!plan.compute) {
+    options->min_disparity_px = matching.multiview.cost.min_disparity;
+    options->max_disparity_px = matching.multiview.cost.max_disparity;
+  }
+  return plan;
+}
 
 void RunRender(const RenderArgs& args) {
   CheckInput(args.cameras.empty() != args.path.empty(),
@@ -36,11 +72,13 @@ void RunRender(const RenderArgs& args) {
   SetNumThreads(args.threads);
   render::FieldRenderOptions options = args.options;
   options.method = render::ParseFieldMethod(args.method);
-  const render::CameraField field = render::LoadCameraField(args.field);
-  CheckInput(!render::NeedsDisparities(options.method) || field.has_disparities(),
-             "{}: the {} method needs disparity maps and the field's frames name none (compute "
-             "them with `rayset mvs {} -o DIR`, then render DIR/transforms.json)",
-             args.field, ToString(options.method), args.field);
+  render::CameraField field = render::LoadCameraField(args.field);
+  CheckInput(
+      !render::NeedsDisparities(options.method) || field.has_disparities() || !args.no_compute,
+      "{}: the {} method needs disparity maps and the field's frames name none (without "
+      "--no-compute they are computed first, or compute them with `rayset mvs {} -o DIR` "
+      "and render DIR/transforms.json)",
+      args.field, ToString(options.method), args.field);
 
   // Every file the command reads, so that no output replaces one.
   std::vector<std::string> inputs = CameraSetFiles(args.field, ReadTransforms(args.field));
@@ -73,9 +111,29 @@ void RunRender(const RenderArgs& args) {
     if (args.debug) CheckNotAnInput(debug_paths[i], inputs);
   }
   if (!args.path.empty()) CheckNotAnInput(video_path, inputs);
+  DisparityPlan plan;
+  try {
+    plan = PlanDisparities(field, &options);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", args.field, e.what()));
+  }
   // What the field is (given or inferred), once all input has been accepted.
   for (const std::string& line : field.layout().report)
     std::fprintf(stderr, "%s: %s\n", args.field.c_str(), line.c_str());
+  if (plan.estimate)
+    std::fprintf(stderr, "%s: %s\n", args.field.c_str(), plan.estimate->Describe().c_str());
+  if (plan.compute) {
+    const auto start = std::chrono::steady_clock::now();
+    render::FieldDisparities maps =
+        render::ComputeFieldDisparities(field, plan.matching, "disparities");
+    std::fprintf(stderr,
+                 "%s: no disparity maps: computed them as `rayset mvs` would (range %d–%d px, "
+                 "%.1f s)\n",
+                 args.field.c_str(), maps.min_disparity, maps.max_disparity,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    for (const std::string& line : maps.warnings) std::fprintf(stderr, "%s\n", line.c_str());
+    field.SetDisparities(std::move(maps.disparity_px));
+  }
 
   Progress progress("render", std::int64_t(cameras.size()));
   std::vector<ImageU8> video;
@@ -127,9 +185,14 @@ void AddRender(CLI::App& app) {
   cmd->add_option("--aperture", o.drlf.aperture, "DRLF aperture radius in grid steps")
       ->capture_default_str();
   cmd->add_option("--min-disp", o.min_disparity_px,
-                  "Smallest disparity searched, px (default: from the maps, or 0)");
+                  "Smallest disparity searched, px (default: from the maps, or from sparse "
+                  "feature matches between the views)");
   cmd->add_option("--max-disp", o.max_disparity_px,
-                  "Largest disparity searched, px (default: from the maps, or 64)");
+                  "Largest disparity searched, px (default: from the maps, or from sparse "
+                  "feature matches between the views)");
+  cmd->add_flag("--no-compute", args->no_compute,
+                "Refuse a field without disparity maps for the methods that need them, instead "
+                "of computing them first (as `rayset mvs` would)");
   cmd->add_option("--window-radius", o.sweep.window_radius, "Plane-sweep window radius")
       ->capture_default_str();
   cmd->add_flag("--debug", args->debug,

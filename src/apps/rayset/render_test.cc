@@ -1,5 +1,6 @@
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -91,6 +92,57 @@ TEST_F(RenderCliTest, OrbitPathWritesFramesAndVideo) {
   testing::ExpectVideoOfFrames(JoinPath(out, "path.mp4"), frames);
 }
 
+// DESIGN.md: a field whose frames name no disparity maps gets them first, as `rayset mvs` would
+// compute them; the views are nearly as good as from exact maps.
+TEST_F(RenderCliTest, AFieldWithoutMapsGetsThemComputed) {
+  nlohmann::json json = nlohmann::json::parse(std::ifstream(field_));
+  for (auto& frame : json["frames"]) frame["rayset"].erase("disparity");
+  const std::string no_maps = JoinPath(dir_, "field/no_maps.json");
+  std::ofstream(no_maps) << json.dump();
+  const std::string out = JoinPath(dir_, "computed");
+  // These 80 × 60 views show the layers' textures as stripes a few pixels apart, which sparse
+  // matching cannot tell from their neighbours (it gives 0–74 px): the range is given.
+  const auto result = testing::RunRayset("render " + no_maps + " --cameras " + cams_ + " -o " +
+                                         out + " --max-disp 8");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(
+      result.output.find("no disparity maps: computed them as `rayset mvs` would (range 0–8 px"),
+      std::string::npos)
+      << result.output;
+  EXPECT_GT(ImagePsnrDb(ReadImageRgb(JoinPath(out, "0000.png")), truth_[0]), 28);
+}
+
+// A cylindrical field without maps: `rayset render` computes them from rectified pairs, and
+// `rayset mvs` writes them.
+TEST_F(RenderCliTest, CylindricalFieldsGetDisparitiesToo) {
+  const SyntheticFieldScene scene = SyntheticFieldScene::Object();
+  const CameraField no_maps = MakeSyntheticField(
+      scene, CylinderGridCameras(6, 2, 4.0, 50 * std::numbers::pi / 180, 0.5, true, Small()),
+      false);
+  const std::string field = WriteCameraField(no_maps, JoinPath(dir_, "cylinder"));
+  CameraSet wanted;
+  wanted.intrinsics = Small();
+  CameraFrame frame;
+  frame.camera = no_maps.Rayset().IdealCamera(2.5, 0.5);
+  wanted.frames.push_back(frame);
+  const std::string cams = JoinPath(dir_, "cylinder_cams.json");
+  WriteTransforms(cams, wanted);
+  const std::string out = JoinPath(dir_, "cylinder_out");
+  const auto result = testing::RunRayset("render " + field + " --cameras " + cams + " -o " + out);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  ImageF color, depth;
+  scene.Render(frame.camera, &color, &depth);
+  // With the range from the data. Linear interpolation gives about 15 dB between these
+  // cameras.
+  EXPECT_NE(result.output.find("disparity range "), std::string::npos) << result.output;
+  EXPECT_GT(ImagePsnrDb(ReadImageRgb(JoinPath(out, "0000.png")), U8FromUnit(color)), 25);
+
+  const std::string mvs = JoinPath(dir_, "cylinder_mvs");
+  const auto matched = testing::RunRayset("mvs " + field + " -o " + mvs);
+  ASSERT_EQ(matched.exit_code, 0) << matched.output;
+  EXPECT_TRUE(LoadCameraField(JoinPath(mvs, "transforms.json")).has_disparities());
+}
+
 TEST_F(RenderCliTest, BadInputGivesOneLine) {
   const std::string out = JoinPath(dir_, "bad");
   testing::ExpectOneLineError(
@@ -110,8 +162,8 @@ TEST_F(RenderCliTest, BadInputGivesOneLine) {
   for (auto& frame : json["frames"]) frame["rayset"].erase("disparity");
   const std::string no_maps = JoinPath(dir_, "field/no_maps.json");
   std::ofstream(no_maps) << json.dump();
-  testing::ExpectOneLineError("render " + no_maps + " --cameras " + cams_ + " -o " + out,
-                              "rayset mvs");
+  testing::ExpectOneLineError(
+      "render " + no_maps + " --cameras " + cams_ + " -o " + out + " --no-compute", "rayset mvs");
   // Cameras that form no grid: one moved by half a step.
   json = nlohmann::json::parse(std::ifstream(field_));
   json["frames"][4]["transform_matrix"][1][3] = 0.75;

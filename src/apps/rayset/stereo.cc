@@ -16,6 +16,7 @@
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/io/pfm.h"
 #include "rayset/core/parallel.h"
+#include "rayset/stereo/disparity_range.h"
 #include "rayset/stereo/unambiguous_matching.h"
 
 namespace rayset::cli {
@@ -23,6 +24,7 @@ namespace {
 
 struct StereoArgs {
   std::string left, right, output, reliability, mode = "dense";
+  DisparityRangeFlags range;
   stereo::DenseMatchingOptions options;
   int threads = 0;
   bool keep_slant_gaps = false;
@@ -51,8 +53,22 @@ void RunStereo(StereoArgs& args) {
     if (!args.iterations_given) schedule.max_iterations_per_stage = thesis.max_iterations_per_stage;
     if (!args.threshold_given) schedule.reliability_threshold = thesis.reliability_threshold;
   }
-  args.options.Check(left.width());
   SetNumThreads(args.threads);
+  stereo::MatchingCostOptions& cost = args.options.unambiguous.cost;
+  const GivenDisparityRange given_range = ParseDisparityRange(args.range);
+  if (given_range.min) cost.min_disparity = *given_range.min;
+  if (given_range.max) cost.max_disparity = *given_range.max;
+  std::string range_line =
+      fmt::format("disparity range {}–{} px (given)", cost.min_disparity, cost.max_disparity);
+  if (!given_range.min || !given_range.max) {
+    const stereo::DisparityRangeEstimate estimate =
+        stereo::EstimateDisparityRange({{&left, &right}}, left.width() - 1);
+    if (!given_range.min) cost.min_disparity = estimate.min_disparity;
+    if (!given_range.max)
+      cost.max_disparity = std::max(estimate.max_disparity, cost.min_disparity + 1);
+    range_line = estimate.Describe();
+  }
+  args.options.Check(left.width());
 
   const auto start = std::chrono::steady_clock::now();
   const stereo::StereoResult result =
@@ -73,6 +89,12 @@ void RunStereo(StereoArgs& args) {
   if (result.closed_slant_gaps > 0)
     std::printf("closed %lld one-pixel slant gaps (both views)\n",
                 static_cast<long long>(result.closed_slant_gaps));
+  std::printf("%s\n", range_line.c_str());
+  for (const std::string& line :
+       stereo::RangeEndWarnings(stereo::CountRangeEnds({result.left_disparity_px},
+                                                       cost.min_disparity, cost.max_disparity),
+                                cost.min_disparity, cost.max_disparity))
+    std::fprintf(stderr, "%s\n", line.c_str());
   std::printf("%s: %.1f%% of pixels have a disparity (%s mode, %.2f s)\n", args.output.c_str(),
               100.0 * double(given) / (double(left.width()) * left.height()), args.mode.c_str(),
               seconds);
@@ -97,7 +119,7 @@ void AddStereo(CLI::App& app) {
   cmd->add_option("--reliability", args->reliability,
                   "Also write the approximate reliability R' of each value (PFM)");
   AddThreadsOption(cmd, &args->threads);
-  AddMatchingOptions(cmd, u);
+  AddMatchingOptions(cmd, u, args->range);
   const stereo::RelaxationSchedule thesis = stereo::UnambiguousMatchingOptions().schedule;
   cmd->get_option("--lambdas")
       ->default_str(fmt::format("{} (unambiguous mode: {})",

@@ -1,22 +1,60 @@
 #pragma once
 
+#include <optional>
+#include <string>
+
 #include <CLI/CLI.hpp>
 
+#include "rayset/core/error.h"
 #include "rayset/stereo/matching_cost.h"
 #include "rayset/stereo/relaxation_schedule.h"
 
 namespace rayset::cli {
 
+// --min-disp and --max-disp as given: a number of pixels, or "auto" (from sparse feature matches
+// between the views, stereo/disparity_range.h).
+struct DisparityRangeFlags {
+  std::string min = "auto", max = "auto";
+};
+
+// The ends given as numbers (nullopt: from the data). A given maximum with an automatic minimum
+// starts the range at 0. Throws InputError for a value that is neither "auto" nor an integer.
+struct GivenDisparityRange {
+  std::optional<int> min, max;
+};
+inline GivenDisparityRange ParseDisparityRange(const DisparityRangeFlags& flags) {
+  const auto parse = [](const std::string& text, const char* flag) -> std::optional<int> {
+    if (text == "auto") return std::nullopt;
+    std::size_t used = 0;
+    int value = 0;
+    try {
+      value = std::stoi(text, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    CheckInput(used == text.size() && used > 0, "{} {}: give a whole number of pixels or auto",
+               flag, text);
+    return value;
+  };
+  GivenDisparityRange range{parse(flags.min, "--min-disp"), parse(flags.max, "--max-disp")};
+  if (range.max && !range.min) range.min = 0;
+  return range;
+}
+
 // The options that `rayset stereo` and `rayset mvs` share: the disparity range, the matching
 // cost and the relaxation schedule. `Options` is UnambiguousMatchingOptions or
 // MultiviewMatchingOptions, which both hold `cost` and `schedule`.
 template <typename Options>
-void AddMatchingOptions(CLI::App* cmd, Options& options) {
+void AddMatchingOptions(CLI::App* cmd, Options& options, DisparityRangeFlags& range) {
   stereo::MatchingCostOptions& cost = options.cost;
   stereo::RelaxationSchedule& o = options.schedule;
-  cmd->add_option("--min-disp", cost.min_disparity, "Smallest disparity searched (inclusive)")
+  cmd->add_option("--min-disp", range.min,
+                  "Smallest disparity searched (inclusive; auto: from sparse feature matches, "
+                  "0 when --max-disp is given)")
       ->capture_default_str();
-  cmd->add_option("--max-disp", cost.max_disparity, "Largest disparity searched (inclusive)")
+  cmd->add_option("--max-disp", range.max,
+                  "Largest disparity searched (inclusive; auto: from sparse feature matches "
+                  "between the views, with a margin)")
       ->capture_default_str();
   cmd->add_option("--lambdas", o.discontinuity_costs,
                   "Discontinuity cost of each relaxation stage (§5.3.1)")

@@ -7,6 +7,7 @@ rayset_library(render
     color_matching.cc
     disparity_search.cc
     drlf.cc
+    field_disparities.cc
     field_eval.cc
     field_rays.cc
     plane_sweep.cc
@@ -23,10 +24,12 @@ rayset_library(render
     rayset_core
     rayset_raysets
     rayset_edit
+    rayset_stereo
   TESTS
     camera_field_render_test.cc
     camera_field_views_test.cc
     disparity_search_test.cc
+    field_disparities_test.cc
     field_rays_test.cc
     tile_max_map_test.cc
     light_slab_renderer_test.cc

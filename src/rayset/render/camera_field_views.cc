@@ -67,17 +67,35 @@ CameraField::CameraField(const std::vector<PinholeCamera>& cameras, std::vector<
   layout_ = raysets::FitCameraField(cameras, spec, grid, fit);
   views_.resize(cameras.size());
   double focal_sum = 0;
-  min_disparity_px_ = std::numeric_limits<double>::infinity();
-  max_disparity_px_ = -min_disparity_px_;
+  std::vector<ImageF> maps(disparities.empty() ? 0 : cameras.size());
   for (std::size_t i = 0; i < cameras.size(); ++i) {
     const auto [c, r] = layout_.grid[i];
-    FieldView& view = views_[std::size_t(r) * layout_.columns + c];
+    const std::size_t index = std::size_t(r) * layout_.columns + c;
+    FieldView& view = views_[index];
     view.camera = cameras[i];
     view.column = c;
     view.row = r;
     view.color = std::move(colors[i]);
     focal_sum += cameras[i].intrinsics().fx;
-    if (disparities.empty()) continue;
+    if (!maps.empty()) maps[index] = std::move(disparities[i]);
+  }
+  focal_px_ = focal_sum / double(cameras.size());
+  if (!maps.empty()) SetDisparities(std::move(maps));
+}
+
+void CameraField::SetDisparities(std::vector<ImageF> disparities) {
+  CheckInput(disparities.size() == views_.size(), "camera field: {} disparity maps for {} views",
+             disparities.size(), views_.size());
+  for (std::size_t i = 0; i < views_.size(); ++i)
+    CheckInput(disparities[i].channels() == 1 && disparities[i].width() == width() &&
+                   disparities[i].height() == height(),
+               "camera field: view {} disparity map is {}x{} with {} channels, not {}x{} with 1", i,
+               disparities[i].width(), disparities[i].height(), disparities[i].channels(), width(),
+               height());
+  min_disparity_px_ = std::numeric_limits<double>::infinity();
+  max_disparity_px_ = -min_disparity_px_;
+  for (std::size_t i = 0; i < views_.size(); ++i) {
+    FieldView& view = views_[i];
     view.disparity = std::move(disparities[i]);
     view.disparity_bound = TileMaxMap(view.disparity);
     for (int y = 0; y < view.disparity.height(); ++y) {
@@ -89,9 +107,7 @@ CameraField::CameraField(const std::vector<PinholeCamera>& cameras, std::vector<
       }
     }
   }
-  if (disparities.empty() || min_disparity_px_ > max_disparity_px_)
-    min_disparity_px_ = max_disparity_px_ = 0;
-  focal_px_ = focal_sum / double(cameras.size());
+  if (min_disparity_px_ > max_disparity_px_) min_disparity_px_ = max_disparity_px_ = 0;
 }
 
 raysets::CameraFieldRayset CameraField::Rayset() const {

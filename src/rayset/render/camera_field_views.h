@@ -57,6 +57,9 @@ class CameraField {
   raysets::CameraFieldRayset Rayset() const;
 
   bool has_disparities() const { return !views_[0].disparity.empty(); }
+  // Attaches one disparity map per view, in the order of views() (replacing any). Throws
+  // InputError for a count or a map size that does not match the views.
+  void SetDisparities(std::vector<ImageF> disparities);
   // The range of the finite values of all disparity maps; (0, 0) without maps.
   double min_disparity_px() const { return min_disparity_px_; }
   double max_disparity_px() const { return max_disparity_px_; }

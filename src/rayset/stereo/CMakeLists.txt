@@ -3,6 +3,7 @@ rayset_library(stereo
     cost_volume.cc
     census_transform.cc
     disparity_index_image.cc
+    disparity_range.cc
     matching_cost.cc
     metrics.cc
     multiview_matching.cc
@@ -21,6 +22,7 @@ rayset_library(stereo
     census_transform_test.cc
     cost_volume_test.cc
     disparity_index_image_test.cc
+    disparity_range_test.cc
     matching_cost_test.cc
     metrics_test.cc
     middlebury_aloe_test.cc
@@ -32,4 +34,6 @@ rayset_library(stereo
     unambiguous_matching_test.cc
     view_warps_test.cc
     weak_consistency_test.cc
+  TEST_DEPS
+    rayset_scene
 )

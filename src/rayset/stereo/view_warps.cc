@@ -69,4 +69,18 @@ PlanarFieldLattice PlanarFieldLatticeFromCameras(const std::vector<PinholeCamera
   return {ViewWarps(std::move(positions), k.width, k.height), baseline};
 }
 
+void CheckLatticeCells(const ViewWarps& warps, const std::vector<std::array<int, 2>>& cells) {
+  CheckInput(int(cells.size()) == warps.num_views(), "{} grid cells for {} views", cells.size(),
+             warps.num_views());
+  for (int s = 0; s < warps.num_views(); ++s) {
+    const PixelIndex& o = warps.position(s);
+    const std::array<int, 2> shift = {cells[0][0] - warps.position(0)[0],
+                                      cells[0][1] - warps.position(0)[1]};
+    CheckInput(cells[s][0] - o[0] == shift[0] && cells[s][1] - o[1] == shift[1],
+               "view {} has grid cell [{}, {}] but its camera centre sits at column {}, row {} of "
+               "the field's lattice",
+               s, cells[s][0], cells[s][1], o[0] + shift[0], o[1] + shift[1]);
+  }
+}
+
 }  // namespace rayset::stereo

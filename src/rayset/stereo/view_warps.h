@@ -55,4 +55,9 @@ struct PlanarFieldLattice {
 };
 PlanarFieldLattice PlanarFieldLatticeFromCameras(const std::vector<PinholeCamera>& cameras);
 
+// Views whose grid cells [col, row] were given (or fitted) and whose lattice positions come
+// from their cameras must agree up to one shift of the whole grid. Throws InputError naming the
+// first view whose cell contradicts the position of its camera centre.
+void CheckLatticeCells(const ViewWarps& warps, const std::vector<std::array<int, 2>>& cells);
+
 }  // namespace rayset::stereo

@@ -114,5 +114,19 @@ TEST(ViewWarpsTest, RejectsFieldsThatAreNotPlanarGrids) {
   }
 }
 
+TEST(ViewWarpsTest, GridCellsMustAgreeWithTheLatticeUpToOneShift) {
+  const ViewWarps warps({{0, 0}, {1, 0}, {0, 1}, {1, 1}}, 8, 8);
+  EXPECT_NO_THROW(CheckLatticeCells(warps, {{2, 5}, {3, 5}, {2, 6}, {3, 6}}));
+  try {
+    CheckLatticeCells(warps, {{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "view 2 has grid cell [1, 1] but its camera centre sits at column 0, row 1 of "
+                 "the field's lattice");
+  }
+  EXPECT_THROW(CheckLatticeCells(warps, {{0, 0}}), InputError);
+}
+
 }  // namespace
 }  // namespace rayset::stereo
