@@ -15,7 +15,8 @@
 # gives a neighbour disparity of --disparity pixels at the look-at point. --angle is the
 # horizontal field of view, as a POV-Ray camera's `angle`. Defaults: the project's scene
 # data/povray/field_scene.pov, 4x4, 640x480, focal 560 px, spacing 0.12, eye 0,0,0, look-at
-# 0,0,1, held-out views at the cell centres, `rayset mvs --max-disp 31`.
+# 0,0,1, held-out views at the cell centres, `rayset mvs` with the disparity range from the
+# data (--max-disp auto).
 #
 # --heldout all adds, to the cell centres, the midpoints of the border edges between
 # neighbouring grid points and a point a quarter and three quarters into the first and last
@@ -35,7 +36,7 @@ out=${1:-}
 [[ -n $out && $out != --* ]] || usage "name an output folder first"
 shift
 scene=$here/data/povray/field_scene.pov grid=4x4 size=640x480 focal=560 angle= spacing=0.12
-disparity= eye=0,0,0 look_at=0,0,1 heldout=centres max_disp=31 render_only=0
+disparity= eye=0,0,0 look_at=0,0,1 heldout=centres max_disp=auto render_only=0
 while (($#)); do
   case $1 in
     --scene | --grid | --size | --focal | --angle | --spacing | --disparity | --eye | --look-at | \
