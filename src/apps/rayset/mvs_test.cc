@@ -215,7 +215,7 @@ TEST_F(MvsCliTest, BadInputIsOneLineAndExitCodeTwo) {
       {"mvs " + turned + " -o " + out, "rotated"},            // a camera turned
       {"mvs " + wrong_cell + " -o " + out, "cell"},           // a grid cell against its centre
       {"mvs " + missing + " -o " + out, "nowhere.png"},       // an image missing
-      {"mvs " + mixed + " -o " + out, "small.png"},           // images of mixed sizes
+      {"mvs " + mixed + " -o " + out, "frame 5 is 32x48"},    // images of mixed sizes
       {"mvs " + single + " -o " + out, "1"},                  // one view only
       {"mvs " + malformed + " -o " + out, "malformed.json"},  // malformed JSON
       {"mvs " + JoinPath(dir_, "none.json") + " -o " + out, "none.json"},  // no such file
