@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 struct MvsArgs {
   std::string field, output_dir;
   DisparityRangeFlags range;
-  FieldDisparityOptions options;
+  render::FieldDisparityOptions options;
   bool vertical = false, no_fill = false;
   int threads = 0;
 };
@@ -37,7 +37,7 @@ struct MvsArgs {
 // The field as read, the files it names, and each frame's view in the field's grid order.
 struct MvsInput {
   CameraSet set;
-  CameraField field;
+  render::CameraField field;
   std::vector<std::string> paths;
   std::vector<std::size_t> view_of_frame;
 };
@@ -46,7 +46,7 @@ MvsInput ReadInput(const std::string& path) {
   CameraSet set = ReadTransforms(path);
   CheckInput(set.frames.size() >= 2, "{}: a camera field needs at least 2 frames, it has {}", path,
              set.frames.size());
-  MvsInput input{set, LoadCameraField(path), CameraSetFiles(path, set), {}};
+  MvsInput input{set, render::LoadCameraField(path), CameraSetFiles(path, set), {}};
   for (std::size_t s = 0; s < set.frames.size(); ++s) {
     const auto [col, row] = input.field.layout().grid[s];
     input.view_of_frame.push_back(std::size_t(row) * input.field.columns() + col);
@@ -76,9 +76,10 @@ MvsOutput PlanOutput(const std::string& dir, const MvsInput& input) {
 
 // The matching options the flags give, with the range resolved: the ends not given come from
 // sparse matches between the views (`estimate`).
-FieldDisparityOptions MatchingOptions(const MvsArgs& args, const CameraField& field,
-                                      std::optional<stereo::DisparityRangeEstimate>* estimate) {
-  FieldDisparityOptions options = args.options;
+render::FieldDisparityOptions MatchingOptions(
+    const MvsArgs& args, const render::CameraField& field,
+    std::optional<stereo::DisparityRangeEstimate>* estimate) {
+  render::FieldDisparityOptions options = args.options;
   const GivenDisparityRange given = ParseDisparityRange(args.range);
   options.auto_min_disparity = !given.min;
   options.auto_max_disparity = !given.max;
@@ -86,14 +87,14 @@ FieldDisparityOptions MatchingOptions(const MvsArgs& args, const CameraField& fi
   if (given.max) options.multiview.cost.max_disparity = *given.max;
   options.multiview.vertical_pairs = args.vertical;
   options.multiview.fill = !args.no_fill;
-  options = ResolveFieldDisparityRange(field, options, estimate);
+  options = render::ResolveFieldDisparityRange(field, options, estimate);
   if (field.surface().kind() == "plane") options.multiview.Check(field.width(), field.height());
   return options;
 }
 
 // The images copied, the maps written (frames in their input order), and the field naming them.
-void WriteOutput(const MvsOutput& out, const std::string& dir, const FieldDisparities& result,
-                 MvsInput& input) {
+void WriteOutput(const MvsOutput& out, const std::string& dir,
+                 const render::FieldDisparities& result, MvsInput& input) {
   PrepareOutputDir(out.image_dir, input.paths);
   for (std::size_t s = 0; s < input.set.frames.size(); ++s) {
     CameraFrame& frame = input.set.frames[s];
@@ -111,7 +112,8 @@ void WriteOutput(const MvsOutput& out, const std::string& dir, const FieldDispar
   WriteTransforms(out.transforms, input.set);
 }
 
-void Report(const MvsOutput& out, const FieldDisparities& result, const CameraField& field,
+void Report(const MvsOutput& out, const render::FieldDisparities& result,
+            const render::CameraField& field,
             const std::optional<stereo::DisparityRangeEstimate>& estimate, double seconds) {
   for (const stereo::StageReport& stage : result.stages)
     std::printf("stage lambda=%g: %d iterations, %lld matches in all views\n",
@@ -140,7 +142,7 @@ void RunMvs(const MvsArgs& args) {
   SetNumThreads(args.threads);
   MvsInput input = ReadInput(args.field);
   std::optional<stereo::DisparityRangeEstimate> estimate;
-  FieldDisparityOptions options;
+  render::FieldDisparityOptions options;
   try {
     options = MatchingOptions(args, input.field, &estimate);
   } catch (const InputError& e) {
@@ -151,9 +153,9 @@ void RunMvs(const MvsArgs& args) {
     std::fprintf(stderr, "%s: %s\n", args.field.c_str(), line.c_str());
 
   const auto start = std::chrono::steady_clock::now();
-  FieldDisparities result;
+  render::FieldDisparities result;
   try {
-    result = ComputeFieldDisparities(input.field, options, "mvs");
+    result = render::ComputeFieldDisparities(input.field, options, "mvs");
   } catch (const InputError& e) {
     throw InputError(fmt::format("{}: {}", args.field, e.what()));
   }

@@ -8,22 +8,12 @@
 #include <gtest/gtest.h>
 
 #include "rayset/core/error.h"
-#include "rayset/core/image_psnr.h"
+#include "rayset/core/image_metrics.h"
 #include "rayset/render/camera_field_render.h"
 #include "rayset/render/synthetic_field.h"
 
 namespace rayset::render {
 namespace {
-
-Intrinsics SmallIntrinsics() {
-  Intrinsics k;
-  k.width = 160;
-  k.height = 120;
-  k.fx = k.fy = 120;
-  k.cx = 80;
-  k.cy = 60;
-  return k;
-}
 
 // The share of a view's pixels (where the truth is finite) whose value lies within 1 px of it.
 double ShareWithinOnePixel(const ImageF& map, const ImageF& truth) {
@@ -51,8 +41,9 @@ double Psnr(const CameraField& field, const PinholeCamera& camera, const ImageU8
 }
 
 TEST(FieldDisparities, PlanarFieldByMultiviewMatchingWithTheRangeFromTheData) {
-  const CameraField field = MakeSyntheticField(
-      SyntheticFieldScene::Layers(), PlanarGridCameras(3, 3, 0.5, SmallIntrinsics()), true);
+  const CameraField field =
+      MakeSyntheticField(SyntheticFieldScene::Layers(),
+                         PlanarGridCameras(3, 3, 0.5, SyntheticFieldIntrinsics(160)), true);
   const FieldDisparities maps = ComputeFieldDisparities(field, {});
   ASSERT_TRUE(maps.estimate.has_value());
   std::printf("%s\n", maps.estimate->Describe().c_str());
@@ -76,7 +67,7 @@ TEST(FieldDisparities, CylindricalFieldByRectifiedPairs) {
   const SyntheticFieldScene scene = SyntheticFieldScene::Object();
   const double arc = 80 * std::numbers::pi / 180;
   const CameraField truth_field = MakeSyntheticField(
-      scene, CylinderGridCameras(9, 2, 4.0, arc, 0.5, true, SmallIntrinsics()), true);
+      scene, CylinderGridCameras(9, 2, 4.0, arc, 0.5, true, SyntheticFieldIntrinsics(160)), true);
   ASSERT_EQ(truth_field.surface().kind(), "cylinder");
   const FieldDisparities maps = ComputeFieldDisparities(truth_field, {});
   ASSERT_TRUE(maps.estimate.has_value());
@@ -107,7 +98,7 @@ TEST(FieldDisparities, CylindricalFieldByRectifiedPairs) {
 }
 
 TEST(FieldDisparities, ViewsWithoutTextureAreAnError) {
-  std::vector<PinholeCamera> cameras = PlanarGridCameras(2, 2, 0.5, SmallIntrinsics());
+  std::vector<PinholeCamera> cameras = PlanarGridCameras(2, 2, 0.5, SyntheticFieldIntrinsics(160));
   std::vector<ImageF> flat(cameras.size(), ImageF(160, 120, 3, 0.5f));
   const CameraField field(cameras, flat, {}, std::nullopt,
                           std::vector<std::optional<std::array<int, 2>>>(cameras.size()));
