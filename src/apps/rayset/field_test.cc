@@ -15,29 +15,20 @@
 namespace rayset::cli {
 namespace {
 
-Intrinsics Small() {
-  Intrinsics k;
-  k.width = 64;
-  k.height = 48;
-  k.fx = k.fy = 48;
-  k.cx = 32;
-  k.cy = 24;
-  return k;
-}
-
 class FieldCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = testing::FreshTempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
     const render::CameraField field = render::MakeSyntheticField(
-        render::SyntheticFieldScene::Layers(), render::PlanarGridCameras(2, 2, 0.5, Small()), true);
+        render::SyntheticFieldScene::Layers(),
+        render::PlanarGridCameras(2, 2, 0.5, render::SyntheticFieldIntrinsics(64)), true);
     field_ = render::WriteCameraField(field, JoinPath(dir_, "field"));
     CameraSet cams;
-    cams.intrinsics = Small();
+    cams.intrinsics = render::SyntheticFieldIntrinsics(64);
     CameraFrame frame;
     Isometry3 pose = Isometry3::Identity();
     pose.translation() = Vec3(0.25, 0.25, 0);
-    frame.camera = PinholeCamera(Small(), pose);
+    frame.camera = PinholeCamera(render::SyntheticFieldIntrinsics(64), pose);
     ImageF color, depth;
     render::SyntheticFieldScene::Layers().Render(frame.camera, &color, &depth);
     frame.image_path = JoinPath(dir_, "truth.png");

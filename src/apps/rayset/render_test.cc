@@ -20,31 +20,22 @@ namespace {
 
 namespace fs = std::filesystem;
 
-Intrinsics Small() {
-  Intrinsics k;
-  k.width = 80;
-  k.height = 60;
-  k.fx = k.fy = 60;
-  k.cx = 40;
-  k.cy = 30;
-  return k;
-}
-
 class RenderCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = testing::FreshTempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
     const render::CameraField field = render::MakeSyntheticField(
-        render::SyntheticFieldScene::Layers(), render::PlanarGridCameras(3, 3, 0.5, Small()), true);
+        render::SyntheticFieldScene::Layers(),
+        render::PlanarGridCameras(3, 3, 0.5, render::SyntheticFieldIntrinsics(80)), true);
     field_ = render::WriteCameraField(field, JoinPath(dir_, "field"));
     // Two wanted cameras inside the grid, with their truth.
     CameraSet cams;
-    cams.intrinsics = Small();
+    cams.intrinsics = render::SyntheticFieldIntrinsics(80);
     for (const Vec3& centre : {Vec3(0.25, 0.25, 0), Vec3(0.6, 0.4, -0.5)}) {
       Isometry3 pose = Isometry3::Identity();
       pose.translation() = centre;
       CameraFrame frame;
-      frame.camera = PinholeCamera(Small(), pose);
+      frame.camera = PinholeCamera(render::SyntheticFieldIntrinsics(80), pose);
       ImageF color, depth;
       render::SyntheticFieldScene::Layers().Render(frame.camera, &color, &depth);
       truth_.push_back(render::U8FromUnit(color));
@@ -115,13 +106,15 @@ TEST_F(RenderCliTest, AFieldWithoutMapsGetsThemComputed) {
 // A cylindrical field without maps: `rayset render` computes them from rectified pairs, and
 // `rayset mvs` writes them.
 TEST_F(RenderCliTest, CylindricalFieldsGetDisparitiesToo) {
-  const SyntheticFieldScene scene = SyntheticFieldScene::Object();
-  const CameraField no_maps = MakeSyntheticField(
-      scene, CylinderGridCameras(6, 2, 4.0, 50 * std::numbers::pi / 180, 0.5, true, Small()),
+  const render::SyntheticFieldScene scene = render::SyntheticFieldScene::Object();
+  const render::CameraField no_maps = render::MakeSyntheticField(
+      scene,
+      render::CylinderGridCameras(6, 2, 4.0, 50 * std::numbers::pi / 180, 0.5, true,
+                                  render::SyntheticFieldIntrinsics(80)),
       false);
-  const std::string field = WriteCameraField(no_maps, JoinPath(dir_, "cylinder"));
+  const std::string field = render::WriteCameraField(no_maps, JoinPath(dir_, "cylinder"));
   CameraSet wanted;
-  wanted.intrinsics = Small();
+  wanted.intrinsics = render::SyntheticFieldIntrinsics(80);
   CameraFrame frame;
   frame.camera = no_maps.Rayset().IdealCamera(2.5, 0.5);
   wanted.frames.push_back(frame);
@@ -135,12 +128,12 @@ TEST_F(RenderCliTest, CylindricalFieldsGetDisparitiesToo) {
   // With the range from the data. Linear interpolation gives about 15 dB between these
   // cameras.
   EXPECT_NE(result.output.find("disparity range "), std::string::npos) << result.output;
-  EXPECT_GT(ImagePsnrDb(ReadImageRgb(JoinPath(out, "0000.png")), U8FromUnit(color)), 25);
+  EXPECT_GT(ImagePsnrDb(ReadImageRgb(JoinPath(out, "0000.png")), render::U8FromUnit(color)), 25);
 
   const std::string mvs = JoinPath(dir_, "cylinder_mvs");
   const auto matched = testing::RunRayset("mvs " + field + " -o " + mvs);
   ASSERT_EQ(matched.exit_code, 0) << matched.output;
-  EXPECT_TRUE(LoadCameraField(JoinPath(mvs, "transforms.json")).has_disparities());
+  EXPECT_TRUE(render::LoadCameraField(JoinPath(mvs, "transforms.json")).has_disparities());
 }
 
 TEST_F(RenderCliTest, BadInputGivesOneLine) {

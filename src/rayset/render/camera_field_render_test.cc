@@ -13,20 +13,11 @@
 namespace rayset::render {
 namespace {
 
-Intrinsics SmallIntrinsics() {
-  Intrinsics k;
-  k.width = 160;
-  k.height = 120;
-  k.fx = k.fy = 120;
-  k.cx = 80;
-  k.cy = 60;
-  return k;
-}
-
 // 4×4 cameras 0.5 apart before the layered scene: disparities 5 px (background) to 12 px.
 const CameraField& PlanarField() {
-  static const CameraField field = MakeSyntheticField(
-      SyntheticFieldScene::Layers(), PlanarGridCameras(4, 4, 0.5, SmallIntrinsics()), true);
+  static const CameraField field =
+      MakeSyntheticField(SyntheticFieldScene::Layers(),
+                         PlanarGridCameras(4, 4, 0.5, SyntheticFieldIntrinsics(160)), true);
   return field;
 }
 
@@ -105,7 +96,7 @@ TEST(CameraFieldRender, CamerasInFrontOfAndBehindTheSurface) {
     pose.translation() = Vec3(0.7, 0.8, z);
     // Turned a little and with a longer lens: any orientation and focal length.
     pose.linear() = Eigen::AngleAxisd(0.05, Vec3::UnitY()).toRotationMatrix();
-    Intrinsics k = SmallIntrinsics();
+    Intrinsics k = SyntheticFieldIntrinsics(160);
     k.fx = k.fy = 150;
     const PinholeCamera camera(k, pose);
     const FieldRendering rendering = RenderCameraField(field, camera, options);
@@ -132,7 +123,7 @@ TEST(CameraFieldRender, RaysLeavingTheFieldAreNoData) {
   for (FieldMethod method : AllFieldMethods()) {
     options.method = method;
     const FieldRendering rendering =
-        RenderCameraField(field, PinholeCamera(SmallIntrinsics(), pose), options);
+        RenderCameraField(field, PinholeCamera(SyntheticFieldIntrinsics(160), pose), options);
     EXPECT_EQ(rendering.no_data.at(0, 0), 1) << ToString(method);
     EXPECT_EQ(rendering.no_data.at(159, 119), 1) << ToString(method);
     EXPECT_EQ(rendering.color.at(80, 60, 1), 0.f) << ToString(method);
@@ -140,8 +131,9 @@ TEST(CameraFieldRender, RaysLeavingTheFieldAreNoData) {
 }
 
 TEST(CameraFieldRender, DisparityMethodsNeedMapsAndHolesAreGreen) {
-  const CameraField no_maps = MakeSyntheticField(
-      SyntheticFieldScene::Layers(), PlanarGridCameras(2, 2, 0.5, SmallIntrinsics()), false);
+  const CameraField no_maps =
+      MakeSyntheticField(SyntheticFieldScene::Layers(),
+                         PlanarGridCameras(2, 2, 0.5, SyntheticFieldIntrinsics(160)), false);
   const PinholeCamera camera = no_maps.Rayset().IdealCamera(0.5, 0.5);
   FieldRenderOptions options;
   EXPECT_THROW(RenderCameraField(no_maps, camera, options), InputError);
@@ -174,7 +166,7 @@ TEST(CameraFieldRender, CylindricalInwardFieldOrdering) {
   const SyntheticFieldScene scene = SyntheticFieldScene::Object();
   const double arc = 80 * std::numbers::pi / 180;
   const CameraField field = MakeSyntheticField(
-      scene, CylinderGridCameras(9, 2, 4.0, arc, 0.5, true, SmallIntrinsics()), true);
+      scene, CylinderGridCameras(9, 2, 4.0, arc, 0.5, true, SyntheticFieldIntrinsics(160)), true);
   ASSERT_EQ(field.surface().kind(), "cylinder");
   const PinholeCamera camera = field.Rayset().IdealCamera(4.5, 0.5);
   const ImageU8 truth = Truth(scene, camera);

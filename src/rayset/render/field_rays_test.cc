@@ -16,16 +16,6 @@
 namespace rayset::render {
 namespace {
 
-Intrinsics SmallIntrinsics() {
-  Intrinsics k;
-  k.width = 96;
-  k.height = 72;
-  k.fx = k.fy = 72;
-  k.cx = 48;
-  k.cy = 36;
-  return k;
-}
-
 std::int64_t NoDataPixels(const FieldRendering& rendering) {
   std::int64_t count = 0;
   for (int y = 0; y < rendering.no_data.height(); ++y)
@@ -103,25 +93,27 @@ void ExpectBordersRenderAsInside(const CameraField& field, const SyntheticFieldS
 TEST(FieldRays, CamerasOnAPlanarFieldsBorderRenderAsInside) {
   const SyntheticFieldScene scene = SyntheticFieldScene::Layers();
   const CameraField field =
-      MakeSyntheticField(scene, PlanarGridCameras(3, 3, 0.5, SmallIntrinsics()), true);
+      MakeSyntheticField(scene, PlanarGridCameras(3, 3, 0.5, SyntheticFieldIntrinsics(96)), true);
   ExpectBordersRenderAsInside(field, scene, BorderPositions(3, 3));
 }
 
 TEST(FieldRays, CamerasOnACylindricalFieldsBorderRenderAsInside) {
   // 5 × 2 inward cameras 10° apart, radius 4, round the textured sphere.
   const SyntheticFieldScene scene = SyntheticFieldScene::Object();
-  const CameraField field = MakeSyntheticField(
-      scene,
-      CylinderGridCameras(5, 2, 4.0, 40 * std::numbers::pi / 180, 0.5, true, SmallIntrinsics()),
-      true);
+  const CameraField field =
+      MakeSyntheticField(scene,
+                         CylinderGridCameras(5, 2, 4.0, 40 * std::numbers::pi / 180, 0.5, true,
+                                             SyntheticFieldIntrinsics(96)),
+                         true);
   ASSERT_EQ(field.surface().kind(), "cylinder");
   ExpectBordersRenderAsInside(field, scene, BorderPositions(5, 2));
 }
 
 // Beyond the tolerance the rays cross outside the grid: no data, as before.
 TEST(FieldRays, ACameraClearlyOutsideHasNoData) {
-  const CameraField field = MakeSyntheticField(
-      SyntheticFieldScene::Layers(), PlanarGridCameras(3, 3, 0.5, SmallIntrinsics()), true);
+  const CameraField field =
+      MakeSyntheticField(SyntheticFieldScene::Layers(),
+                         PlanarGridCameras(3, 3, 0.5, SyntheticFieldIntrinsics(96)), true);
   const PinholeCamera camera = field.Rayset().IdealCamera(1, -0.01);
   const FieldRayBuilder builder(field, camera);
   for (int y = 0; y < builder.height(); ++y) {

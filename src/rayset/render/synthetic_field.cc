@@ -99,6 +99,16 @@ SyntheticFieldScene SyntheticFieldScene::Object() {
   return scene;
 }
 
+Intrinsics SyntheticFieldIntrinsics(int width) {
+  Intrinsics k;
+  k.width = width;
+  k.height = width * 3 / 4;
+  k.fx = k.fy = 0.75 * width;
+  k.cx = 0.5 * width;
+  k.cy = 0.5 * k.height;
+  return k;
+}
+
 std::vector<PinholeCamera> PlanarGridCameras(int columns, int rows, double spacing,
                                              const Intrinsics& intrinsics) {
   std::vector<PinholeCamera> cameras;

@@ -46,6 +46,10 @@ class SyntheticFieldScene {
   std::vector<Sphere> spheres_;
 };
 
+// The test fields' pinhole: `width` × 3/4 `width` pixels, square, fx = fy = 3/4 `width` (a
+// horizontal field of view of 2 · atan(2/3), about 67°), the principal point at the centre.
+Intrinsics SyntheticFieldIntrinsics(int width);
+
 // columns × rows cameras on the plane z = 0 at x = col · spacing, y = row · spacing, looking
 // along +z (image x along +x, y along +y).
 std::vector<PinholeCamera> PlanarGridCameras(int columns, int rows, double spacing,
