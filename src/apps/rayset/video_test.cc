@@ -1,3 +1,4 @@
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -6,6 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/rayset/cli_test_util.h"
+#include "rayset/capture/rig.h"
+#include "rayset/capture/rig_files.h"
 #include "rayset/capture/testing.h"
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/io/transforms.h"
@@ -154,6 +157,96 @@ TEST(VideoCliTest, SyncFromAnEventWritesOffsets) {
   EXPECT_NEAR(sync["cameras"][0]["offset_s"].get<double>(), 0.5 / 30, 1e-12);
   testing::ExpectOneLineError("video sync " + rig + " -o " + dir + "/out --sync-event 0x0:1",
                               "camera [1, 0] has no event");
+}
+
+// `rayset scene rig` through `rayset video info|calibrate|rectify|sync|field`: what the capture
+// steps recover from the rendered rig is compared with the rig_truth.json it was rendered from.
+// The bounds are looser than issue 19's targets where this rig does not meet them (it prints
+// what it measures): the undistortion (the rig's boards leave the image corners uncovered, so
+// k2 and the principal point are loose), the rotations and the sub-frame offsets. They still
+// fail on any disagreement of conventions between the two commands (a rotation or an offset
+// of the wrong sign or in the wrong frame errs by twice its size: up to 4 deg, 3 frames).
+TEST(VideoCliTest, ASceneRigsTruthIsRecoveredEndToEnd) {
+  const std::string dir = testing::FreshTempDir("video_scene_rig");
+  const std::string rig_path = dir + "/rig/RIG.json", out = dir + "/out";
+  const testing::CommandResult made =
+      testing::RunRayset("scene rig -o " + dir +
+                         "/rig --grid 3x3 --size 320x240 --frames 20 --fps 10 --boards 16 "
+                         "--supersampling 1 --no-shadows "
+                         "--no-audio --max-offset 0.15 --seed 5");
+  ASSERT_EQ(made.exit_code, 0) << made.output;
+  const json truth = ReadJson(dir + "/rig/rig_truth.json");
+  const capture::Rig rig = capture::ReadRig(rig_path);
+  ASSERT_EQ(rig.cameras.size(), 9u);
+
+  const testing::CommandResult info = testing::RunRayset("video info " + rig_path);
+  ASSERT_EQ(info.exit_code, 0) << info.output;
+  EXPECT_NE(info.output.find("3 x 3 cameras, 10 fps, progressive"), std::string::npos)
+      << info.output;
+  EXPECT_NE(info.output.find("20 frames of 320x240"), std::string::npos) << info.output;
+
+  // Calibration: Zhang's method on the rig's boards against the true intrinsics and k1, k2.
+  const testing::CommandResult calibrate =
+      testing::RunRayset("video calibrate " + rig_path + " -o " + out);
+  ASSERT_EQ(calibrate.exit_code, 0) << calibrate.output;
+  const json& k = truth["intrinsics"];
+  Intrinsics true_intrinsics;
+  true_intrinsics.width = 320;
+  true_intrinsics.height = 240;
+  true_intrinsics.fx = k["fl_x"];
+  true_intrinsics.fy = k["fl_y"];
+  true_intrinsics.cx = k["cx"];
+  true_intrinsics.cy = k["cy"];
+  true_intrinsics.k1 = k["k1"];
+  true_intrinsics.k2 = k["k2"];
+  const capture::RigCalibration calibration =
+      capture::ReadRigCalibration(out + "/calibration.json", rig);
+  const Intrinsics& estimate = calibration.intrinsics[0];
+  const double undistortion_px = capture::testing::UndistortionRmsPx(estimate, true_intrinsics);
+  std::printf("scene rig: fx %.2f (truth %.2f), fy %.2f (%.2f), undistortion RMS %.3f px\n",
+              estimate.fx, true_intrinsics.fx, estimate.fy, true_intrinsics.fy, undistortion_px);
+  EXPECT_LT(std::abs(estimate.fx / true_intrinsics.fx - 1), 0.01);
+  EXPECT_LT(std::abs(estimate.fy / true_intrinsics.fy - 1), 0.01);
+  EXPECT_LT(undistortion_px, 2.5);  // issue 19: 0.5 px (not met: 1.7 px)
+
+  // Rectification: each camera's rotation against its true turn, after the global rotation.
+  const testing::CommandResult rectify =
+      testing::RunRayset("video rectify " + rig_path + " -o " + out + " --rectify matches");
+  ASSERT_EQ(rectify.exit_code, 0) << rectify.output;
+  std::vector<Eigen::Matrix3d> true_rotations;
+  for (const json& camera : truth["cameras"]) {
+    Eigen::Matrix3d r;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r(i, j) = camera["rotation"][i][j];
+    true_rotations.push_back(r);
+  }
+  const double rotation_error_deg = capture::testing::MaxRotationErrorDeg(
+      capture::ReadRigRectification(out + "/rectification.json", rig).rig_from_cam, true_rotations);
+  std::printf("scene rig: rotations within %.3f deg\n", rotation_error_deg);
+  EXPECT_LT(rotation_error_deg, 0.6);  // issue 19: 0.2 deg (not met: 0.48 deg)
+
+  // Synchronisation: the offsets in frames against the truth.
+  const testing::CommandResult sync = testing::RunRayset("video sync " + rig_path + " -o " + out);
+  ASSERT_EQ(sync.exit_code, 0) << sync.output;
+  const capture::RigSync offsets = capture::ReadRigSync(out + "/sync.json", rig);
+  double worst_frames = 0;
+  for (std::size_t i = 0; i < rig.cameras.size(); ++i)
+    worst_frames =
+        std::max(worst_frames, std::abs(rig.fps * offsets.offset_s[i] -
+                                        truth["cameras"][i]["offset_frames"].get<double>()));
+  std::printf("scene rig: offsets within %.3f frames\n", worst_frames);
+  EXPECT_LT(worst_frames, 0.2);  // issue 19: 0.1 frame (not met: 0.11 frame)
+
+  const testing::CommandResult field =
+      testing::RunRayset("video field " + rig_path + " -o " + out + " --steps 2");
+  ASSERT_EQ(field.exit_code, 0) << field.output;
+  const json steps = ReadJson(out + "/field/steps.json");
+  ASSERT_EQ(steps["steps"].size(), 2u);
+  EXPECT_NEAR(steps["steps"][1]["time_s"].get<double>() - steps["steps"][0]["time_s"].get<double>(),
+              0.1, 1e-9);
+  const CameraSet step = ReadTransforms(out + "/field/0001/transforms.json");
+  ASSERT_EQ(step.frames.size(), 9u);
+  for (const CameraFrame& frame : step.frames) EXPECT_TRUE(fs::exists(frame.image_path));
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include "rayset/capture/testing.h"
 #include "rayset/core/error.h"
 #include "rayset/core/io/image_io.h"
 
@@ -87,7 +88,7 @@ TEST(CalibrationTest, SyntheticBoardsWithAppendixBDistortionRecoverTheModel) {
   truth.k2 = 0.36963;
   const PinholeCamera camera(truth, Isometry3::Identity());
   const double square = 0.03;
-  const fs::path dir = fs::path(testing::TempDir()) / "synthetic_boards";
+  const fs::path dir = fs::path(::testing::TempDir()) / "synthetic_boards";
   fs::create_directories(dir);
   BoardSpec board;
   board.images_glob = (dir / "*.png").string();
@@ -120,19 +121,7 @@ TEST(CalibrationTest, SyntheticBoardsWithAppendixBDistortionRecoverTheModel) {
   EXPECT_LT(std::abs(c.intrinsics.fx / truth.fx - 1), 0.01);
   EXPECT_LT(std::abs(c.intrinsics.fy / truth.fy - 1), 0.01);
   EXPECT_LT(c.rms_px, 0.3);
-  // The undistortion over the whole image, in pixels of the true focal length: where each
-  // pixel's undistorted ray points under the estimate versus under the true model.
-  const PinholeCamera estimate(c.intrinsics, Isometry3::Identity());
-  double squares = 0;
-  int count = 0;
-  for (int y = 0; y < truth.height; y += 8)
-    for (int x = 0; x < truth.width; x += 8) {
-      const Vec3 a = camera.PixelDirectionCam(x + 0.5, y + 0.5);
-      const Vec3 b = estimate.PixelDirectionCam(x + 0.5, y + 0.5);
-      squares += (truth.fx * (a.head<2>() - b.head<2>())).squaredNorm();
-      ++count;
-    }
-  const double rms = std::sqrt(squares / count);
+  const double rms = testing::UndistortionRmsPx(c.intrinsics, truth);
   EXPECT_LT(rms, 0.5) << "undistortion RMS " << rms << " px";
   std::printf(
       "synthetic boards: fx %.2f (truth %.2f), fy %.2f (%.2f), k1 %.4f, k2 %.4f, "
@@ -142,7 +131,7 @@ TEST(CalibrationTest, SyntheticBoardsWithAppendixBDistortionRecoverTheModel) {
 }
 
 TEST(CalibrationTest, FewerThanThreeBoardsIsAnErrorListingTheMissingOnes) {
-  const fs::path dir = fs::path(testing::TempDir()) / "blank_boards";
+  const fs::path dir = fs::path(::testing::TempDir()) / "blank_boards";
   fs::create_directories(dir);
   BoardSpec board;
   board.images_glob = (dir / "*.png").string();

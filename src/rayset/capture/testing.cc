@@ -135,4 +135,19 @@ double MaxRotationErrorDeg(const std::vector<Eigen::Matrix3d>& estimate,
   return worst * 180 / M_PI;
 }
 
+double UndistortionRmsPx(const Intrinsics& estimate, const Intrinsics& truth) {
+  const PinholeCamera estimated(estimate, Isometry3::Identity()),
+      true_camera(truth, Isometry3::Identity());
+  double squares = 0;
+  int count = 0;
+  for (int y = 0; y < truth.height; y += 8)
+    for (int x = 0; x < truth.width; x += 8) {
+      const Vec3 a = true_camera.PixelDirectionCam(x + 0.5, y + 0.5);
+      const Vec3 b = estimated.PixelDirectionCam(x + 0.5, y + 0.5);
+      squares += (truth.fx * (a.head<2>() - b.head<2>())).squaredNorm();
+      ++count;
+    }
+  return std::sqrt(squares / count);
+}
+
 }  // namespace rayset::capture::testing

@@ -43,4 +43,9 @@ MovingRig WriteMovingRig(const std::string& dir, int cols, int rows, const Intri
 double MaxRotationErrorDeg(const std::vector<Eigen::Matrix3d>& estimate,
                            const std::vector<Eigen::Matrix3d>& truth);
 
+// How far apart, in pixels of the true focal length, the undistorted rays of the image's pixels
+// (every 8th along both axes) point under an estimated and the true camera model: the RMS over
+// the image of the undistortion's error.
+double UndistortionRmsPx(const Intrinsics& estimate, const Intrinsics& truth);
+
 }  // namespace rayset::capture::testing
