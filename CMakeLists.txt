@@ -25,6 +25,8 @@ if(RAYSET_MARCH)
   endif()
 endif()
 add_compile_options("$<$<CONFIG:Release>:-O3>")
+# Each binary loads only the shared libraries it calls into (Debian's linker keeps every one named).
+add_link_options("LINKER:--as-needed")
 
 # Sanitizer builds (`make check-sanitizers`, `make fuzz`): every target, the libraries included,
 # instrumented with -fsanitize=<list>, e.g. address,undefined or thread. Undefined behaviour stops
@@ -55,6 +57,8 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(OpenMP REQUIRED)
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 if(RAYSET_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)

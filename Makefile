@@ -8,11 +8,15 @@ JOBS ?= $(shell nproc)
 # Seconds each fuzz target runs (`make fuzz FUZZ_SECONDS=600` for long runs).
 FUZZ_SECONDS ?= 20
 
-.PHONY: setup demo test fuzz check-sanitizers bench format clean
+.PHONY: setup setup-demo demo test fuzz check-sanitizers bench format clean
 setup:
-	RAYSET_BUILD_DIR=$(abspath $(BUILD)) scripts/setup.sh
+	RAYSET_BUILD_DIR=$(abspath $(BUILD)) scripts/setup.sh test
 
-demo: setup
+# The demo needs the `rayset` binary only: no tests, no benchmarks, no test packages.
+setup-demo:
+	RAYSET_BUILD_DIR=$(abspath $(BUILD)) scripts/setup.sh demo
+
+demo: setup-demo
 	$(BUILD)/rayset demo -o demo-out
 
 test: setup

@@ -10,7 +10,8 @@ target_link_libraries(stereo_bench PRIVATE rayset_stereo benchmark::benchmark ra
 
 # Aloe density–error curves of unambiguous matching and OpenCV StereoSGBM (docs/stereo.md).
 add_executable(stereo_compare stereo_compare.cc)
-target_link_libraries(stereo_compare PRIVATE rayset_stereo rayset_warnings)
+target_link_libraries(stereo_compare PRIVATE rayset_stereo opencv_calib3d opencv_imgcodecs
+                                             rayset_warnings)
 
 # rayset_bench: the Google Benchmark kernels that share one main, one file per measured thing.
 # Scene ray tracing: BM_PrimaryRays/640x480 through a 100k-triangle mesh on 2 threads.

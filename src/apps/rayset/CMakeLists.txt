@@ -56,7 +56,8 @@ if(RAYSET_BUILD_TESTS)
     ${PROJECT_SOURCE_DIR}/src/rayset/capture/testing.cc
   )
   target_include_directories(rayset_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(rayset_cli_test PRIVATE rayset_core GTest::gtest_main rayset_warnings)
+  target_link_libraries(rayset_cli_test PRIVATE rayset_core opencv_videoio GTest::gtest_main
+                                              rayset_warnings)
   target_sources(rayset_cli_test PRIVATE cli_util.cc)
   target_link_libraries(rayset_cli_test PRIVATE rayset_morph)
   target_link_libraries(rayset_cli_test PRIVATE rayset_raysets)

@@ -7,14 +7,12 @@
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
-#include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "apps/rayset/cli_util.h"
 #include "apps/rayset/subcommands.h"
 #include "rayset/core/error.h"
-#include "rayset/core/io/atomic_file.h"
 #include "rayset/core/io/image_io.h"
+#include "rayset/core/io/video_io.h"
 #include "rayset/core/progress.h"
 #include "rayset/morph/cross_dissolve.h"
 #include "rayset/morph/feature_morph.h"
@@ -53,28 +51,6 @@ class Morpher {
   std::optional<morph::MorphRegions> regions_;
   std::optional<morph::LayerMorph> layer_;
 };
-
-// Writes the frames as an MP4 with the first codec this OpenCV build can encode; returns the
-// codec's name, or nothing when none works.
-std::optional<std::string> WriteMp4(const std::string& path, const std::vector<ImageU8>& frames,
-                                    double fps) {
-  for (const char* codec : {"avc1", "mp4v"}) {
-    AtomicFile file(path);
-    cv::VideoWriter writer(file.temp_path(),
-                           cv::VideoWriter::fourcc(codec[0], codec[1], codec[2], codec[3]), fps,
-                           cv::Size(frames[0].width(), frames[0].height()));
-    if (!writer.isOpened()) continue;
-    cv::Mat bgr;
-    for (const ImageU8& frame : frames) {
-      cv::cvtColor(ToMat(frame), bgr, cv::COLOR_RGB2BGR);
-      writer.write(bgr);
-    }
-    writer.release();
-    file.Commit();
-    return std::string(codec);
-  }
-  return std::nullopt;
-}
 
 void RunMorph(const MorphArgs& args) {
   std::vector<std::string> inputs = {args.a, args.b};
@@ -127,11 +103,9 @@ void RunMorph(const MorphArgs& args) {
     progress.Advance();
   }
   const std::string video = JoinPath(args.output, "morph.mp4");
-  const std::optional<std::string> codec = WriteMp4(video, frames, args.fps);
-  std::printf("%s: %d frames (%s morph, t = 0 to 1); %s\n", args.output.c_str(), args.frames,
-              args.method.c_str(),
-              codec ? fmt::format("{} ({})", video, *codec).c_str()
-                    : "no MP4: this OpenCV build encodes neither avc1 nor mp4v");
+  const std::string codec = WriteMp4(video, frames, args.fps);
+  std::printf("%s: %d frames (%s morph, t = 0 to 1); %s (%s)\n", args.output.c_str(), args.frames,
+              args.method.c_str(), video.c_str(), codec.c_str());
 }
 
 }  // namespace

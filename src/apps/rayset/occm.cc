@@ -13,12 +13,12 @@
 #include "rayset/core/error.h"
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/io/transforms.h"
+#include "rayset/core/io/video_io.h"
 #include "rayset/core/parallel.h"
 #include "rayset/core/progress.h"
 #include "rayset/occm/occm_build.h"
 #include "rayset/occm/occm_orbit.h"
 #include "rayset/raysets/occm_file.h"
-#include "rayset/render/field_eval.h"
 #include "rayset/render/occm_renderer.h"
 #include "rayset/scene/scene_loader.h"
 #include "rayset/scene/scene_objects.h"
@@ -71,7 +71,7 @@ std::vector<std::string> WriteOccmVideo(const raysets::Occm& occm,
     WriteImage(paths.back(), view.color);
     if (!video_name.empty()) frames.push_back(view.color.Clone());
   }
-  if (!video_name.empty()) render::WriteMp4(JoinPath(dir, video_name), frames, fps);
+  if (!video_name.empty()) WriteMp4(JoinPath(dir, video_name), frames, fps);
   return paths;
 }
 

@@ -15,6 +15,7 @@
 #include "rayset/core/error.h"
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/io/transforms.h"
+#include "rayset/core/io/video_io.h"
 #include "rayset/core/parallel.h"
 #include "rayset/core/progress.h"
 #include "rayset/render/camera_field_render.h"
@@ -152,7 +153,7 @@ void RunRender(const RenderArgs& args) {
     if (!args.path.empty()) video.push_back(color);
     progress.Advance();
   }
-  if (!video.empty()) render::WriteMp4(video_path, video, args.fps);
+  if (!video.empty()) WriteMp4(video_path, video, args.fps);
   std::printf("%s: %zu frames by %s (%.2f%% no data, %.2f%% holes)%s\n", args.output.c_str(),
               cameras.size(), ToString(options.method), 100.0 * double(no_data) / double(pixels),
               100.0 * double(holes) / double(pixels), video.empty() ? "" : ", path.mp4");

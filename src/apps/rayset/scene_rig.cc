@@ -22,10 +22,10 @@
 #include "rayset/core/error.h"
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/io/transforms.h"
+#include "rayset/core/io/video_io.h"
 #include "rayset/core/io/wav.h"
 #include "rayset/core/parallel.h"
 #include "rayset/core/progress.h"
-#include "rayset/render/field_eval.h"
 #include "rayset/scene/checkerboard.h"
 #include "rayset/scene/click_track.h"
 #include "rayset/scene/scene_loader.h"
@@ -269,7 +269,7 @@ void RunRig(const RigArgs& args) {
       progress.Advance();
     }
     if (mp4) {
-      render::WriteMp4(JoinPath(dir, name + ".mp4"), video, args.fps);
+      WriteMp4(JoinPath(dir, name + ".mp4"), video, args.fps);
       entry["video"] = name + ".mp4";
     } else {
       entry["images"] = name + "/*.png";

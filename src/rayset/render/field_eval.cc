@@ -7,12 +7,9 @@
 
 #include <fmt/format.h>
 #include <Eigen/Geometry>
-#include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "rayset/core/error.h"
 #include "rayset/core/image_metrics.h"
-#include "rayset/core/io/atomic_file.h"
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/io/transforms.h"
 #include "rayset/core/progress.h"
@@ -245,22 +242,6 @@ std::vector<PinholeCamera> FieldOrbitPath(const CameraField& field, int frames,
     path.emplace_back(intrinsics, pose);
   }
   return path;
-}
-
-void WriteMp4(const std::string& path, const std::vector<ImageU8>& frames, double fps) {
-  CheckInput(!frames.empty(), "{}: no frames to write", path);
-  CheckInput(std::isfinite(fps) && fps > 0, "{}: frame rate {} must be positive", path, fps);
-  AtomicFile file(path);
-  cv::VideoWriter writer(file.temp_path(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps,
-                         cv::Size(frames[0].width(), frames[0].height()));
-  CheckInput(writer.isOpened(), "{}: cannot open for writing an MP4", path);
-  cv::Mat bgr;
-  for (const ImageU8& frame : frames) {
-    cv::cvtColor(ToMat(frame), bgr, cv::COLOR_RGB2BGR);
-    writer.write(bgr);
-  }
-  writer.release();
-  file.Commit();
 }
 
 }  // namespace rayset::render

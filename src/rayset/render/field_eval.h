@@ -95,8 +95,4 @@ std::vector<PinholeCamera> InterpolateCameraPath(const std::vector<PinholeCamera
 std::vector<PinholeCamera> FieldOrbitPath(const CameraField& field, int frames,
                                           const Intrinsics& intrinsics);
 
-// Writes frames (8-bit RGB, one size) as an MP4 (OpenCV's VideoWriter, codec mp4v). Throws
-// InputError when the file cannot be opened for writing.
-void WriteMp4(const std::string& path, const std::vector<ImageU8>& frames, double fps);
-
 }  // namespace rayset::render

@@ -23,7 +23,6 @@ rayset_library(scene
     rayset_core
   PRIVATE_DEPS
     embree
-    assimp::assimp
   TESTS
     camera_render_test.cc
     camera_rig_test.cc
@@ -40,3 +39,14 @@ rayset_library(scene
     synthetic_rig_test.cc
     texture_test.cc
 )
+
+# assimp is loaded on first use, from this module (mesh_import.h, core/module_loader.h), so that
+# a command that reads no mesh file does not load and relocate it.
+add_library(rayset_mesh_import MODULE mesh_import_module.cc)
+target_include_directories(rayset_mesh_import PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(rayset_mesh_import PRIVATE assimp::assimp Eigen3::Eigen rayset_warnings)
+set_target_properties(rayset_mesh_import PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+add_dependencies(rayset_scene rayset_mesh_import)
+set_source_files_properties(
+  mesh_io.cc PROPERTIES COMPILE_DEFINITIONS
+                        RAYSET_MESH_IMPORT_MODULE="$<TARGET_FILE:rayset_mesh_import>")

@@ -2,54 +2,26 @@
 
 #include <filesystem>
 
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-#include <assimp/Importer.hpp>
-
 #include "rayset/core/error.h"
+#include "rayset/core/module_loader.h"
+#include "rayset/scene/mesh_import.h"
 
 namespace rayset::scene {
+
+const MeshImport& LoadMeshImport() {
+  using Entry = const MeshImport* (*)();
+  static const MeshImport* const import = reinterpret_cast<Entry>(
+      LoadModuleSymbol(RAYSET_MESH_IMPORT_MODULE, "rayset_mesh_import", "reading mesh files"))();
+  return *import;
+}
 
 TriangleMesh LoadMesh(const std::string& path) {
   std::error_code error;
   CheckInput(std::filesystem::is_regular_file(path, error), "mesh {}: no such file", path);
-  Assimp::Importer importer;
-  // Points and lines are dropped: only triangles are ray traced.
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
-                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
-                aiProcess_SortByPType | aiProcess_PreTransformVertices);
-  CheckInput(scene != nullptr && scene->mRootNode != nullptr, "mesh {}: cannot be read ({})", path,
-             importer.GetErrorString());
   TriangleMesh mesh;
-  bool all_have_uvs = true;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    all_have_uvs = all_have_uvs && scene->mMeshes[m]->HasTextureCoords(0);
-  }
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* part = scene->mMeshes[m];
-    if (!(part->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
-    const int base = int(mesh.vertices.size());
-    for (unsigned v = 0; v < part->mNumVertices; ++v) {
-      const aiVector3D& p = part->mVertices[v];
-      mesh.vertices.emplace_back(p.x, p.y, p.z);
-      if (part->HasNormals()) {
-        const aiVector3D& n = part->mNormals[v];
-        mesh.normals.emplace_back(Vec3(n.x, n.y, n.z).normalized());
-      }
-      if (all_have_uvs) {
-        const aiVector3D& uv = part->mTextureCoords[0][v];
-        mesh.uvs.emplace_back(uv.x, uv.y);
-      }
-    }
-    for (unsigned f = 0; f < part->mNumFaces; ++f) {
-      const aiFace& face = part->mFaces[f];
-      if (face.mNumIndices != 3) continue;
-      mesh.triangles.emplace_back(base + int(face.mIndices[0]), base + int(face.mIndices[1]),
-                                  base + int(face.mIndices[2]));
-    }
-  }
+  std::string reason;
+  CheckInput(LoadMeshImport().read(path, &mesh, &reason), "mesh {}: cannot be read ({})", path,
+             reason);
   // Normals that assimp could not give for every part are recomputed for all.
   if (mesh.normals.size() != mesh.vertices.size()) mesh.ComputeVertexNormals();
   for (Vec3& n : mesh.normals)

@@ -1,39 +1,72 @@
 #include "rayset/core/io/image_io.h"
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <span>
 #include <system_error>
-#include <vector>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "rayset/core/io/atomic_file.h"
+#include "rayset/core/io/image_codecs.h"
 #include "rayset/core/io/image_integrity.h"
+#include "rayset/core/io/opencv_media.h"
 
 namespace rayset {
 namespace {
 
-cv::Mat ReadMat(const std::string& path, int flags) {
+std::string FileBytes(const std::string& path) {
   CheckInput(std::filesystem::is_regular_file(path), "{}: no such file", path);
   std::error_code error;
-  std::vector<std::uint8_t> bytes(std::filesystem::file_size(path, error));
+  std::string bytes(std::filesystem::file_size(path, error), '\0');
   std::ifstream file(path, std::ios::binary);
-  file.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(bytes.size()));
+  file.read(bytes.data(), std::streamsize(bytes.size()));
   CheckInput(!error && file.gcount() == std::streamsize(bytes.size()), "{}: cannot read", path);
   // Checked here, so that the codec is handed only whole files of a bounded size.
-  CheckImageFile(bytes, path);
-  cv::Mat mat;
+  CheckImageFile(std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()),
+                 path);
+  return bytes;
+}
+
+bool StartsWith(const std::string& bytes, std::string_view prefix) {
+  return bytes.compare(0, prefix.size(), prefix) == 0;
+}
+
+// PNG and JPEG, told by their first bytes, are decoded here; other formats by OpenCV.
+cv::Mat ReadMat(const std::string& path, PixelRequest request) {
+  const std::string bytes = FileBytes(path);
   try {
-    mat = cv::imdecode(bytes, flags);
-  } catch (const cv::Exception& e) {
-    throw InputError(path + ": not a readable image (" + e.err + ")");
+    if (StartsWith(bytes, "\x89PNG")) return DecodePng(bytes, request);
+    if (StartsWith(bytes, "\xFF\xD8\xFF")) return DecodeJpeg(bytes, request);
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
   }
+  const int flags = request == PixelRequest::kRgb8    ? cv::IMREAD_COLOR
+                    : request == PixelRequest::kGray8 ? cv::IMREAD_GRAYSCALE
+                                                      : cv::IMREAD_ANYDEPTH;
+  cv::Mat mat = LoadOpenCvMedia().read_image(path, flags);
   CheckInput(!mat.empty(), "{}: not a readable image", path);
+  if (request == PixelRequest::kRgb8) cv::cvtColor(mat, mat, cv::COLOR_BGR2RGB);
   return mat;
+}
+
+std::string LowerExtension(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return extension;
+}
+
+void WriteBytes(const std::string& path, const std::string& bytes) {
+  AtomicFile output(path);
+  output.OpenStream().write(bytes.data(), std::streamsize(bytes.size()));
+  output.Commit();
 }
 
 template <typename T>
@@ -41,21 +74,21 @@ void WriteMat(const std::string& path, const Image<T>& image) {
   CheckInput(image.channels() == 1 || image.channels() == 3,
              "{}: images are written with 1 or 3 channels, not {}", path, image.channels());
   CheckInput(!image.empty(), "{}: cannot write an empty image", path);
-  // ToMat shares the caller's pixels: convert into a new buffer, never in place.
-  cv::Mat mat = ToMat(image);
-  if (image.channels() == 3) {
-    cv::Mat bgr;
-    cv::cvtColor(mat, bgr, cv::COLOR_RGB2BGR);
-    mat = bgr;
+  const cv::Mat mat = ToMat(image);
+  const std::string extension = LowerExtension(path);
+  if (extension == ".png") return WriteBytes(path, EncodePng(mat));
+  if (extension == ".jpg" || extension == ".jpeg") {
+    CheckInput(mat.depth() == CV_8U, "{}: JPEGs hold 8-bit images", path);
+    return WriteBytes(path, EncodeJpeg(mat));
   }
+  // Another format: OpenCV's BGR order, converted into a new buffer (ToMat shares the
+  // caller's pixels).
+  cv::Mat bgr = mat;
+  if (image.channels() == 3) cv::cvtColor(mat, bgr, cv::COLOR_RGB2BGR);
   AtomicFile output(path);
-  bool written = false;
-  try {
-    written = cv::imwrite(output.temp_path(), mat);
-  } catch (const cv::Exception& e) {
-    throw InputError(path + ": " + e.err);
-  }
-  CheckInput(written, "{}: cannot write image", path);
+  std::string error;
+  CheckInput(LoadOpenCvMedia().write_image(output.temp_path(), bgr, &error),
+             "{}: cannot write image ({})", path, error);
   output.Commit();
 }
 
@@ -71,18 +104,15 @@ float LinearToSrgb(float v) {
 }  // namespace
 
 ImageU8 ReadImageRgb(const std::string& path) {
-  cv::Mat bgr = ReadMat(path, cv::IMREAD_COLOR);
-  cv::Mat rgb;
-  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-  return FromMat<std::uint8_t>(rgb);
+  return FromMat<std::uint8_t>(ReadMat(path, PixelRequest::kRgb8));
 }
 
 ImageU8 ReadImageGray(const std::string& path) {
-  return FromMat<std::uint8_t>(ReadMat(path, cv::IMREAD_GRAYSCALE));
+  return FromMat<std::uint8_t>(ReadMat(path, PixelRequest::kGray8));
 }
 
 ImageU16 ReadImageU16(const std::string& path) {
-  cv::Mat mat = ReadMat(path, cv::IMREAD_ANYDEPTH);
+  cv::Mat mat = ReadMat(path, PixelRequest::kGrayAnyDepth);
   CheckInput(mat.channels() == 1, "{}: expected a single-channel image", path);
   if (mat.depth() != CV_16U) mat.convertTo(mat, CV_16U);
   return FromMat<std::uint16_t>(mat);
