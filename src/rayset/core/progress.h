@@ -8,9 +8,11 @@
 
 namespace rayset {
 
-// Progress of long work, printed to stderr as "label: 42% (1.3 s)" at most every half second,
-// and only once the work has run for a second. Thread-safe; silent unless enabled (the CLI
-// enables it, tests and library users do not see it).
+// Progress of long work on stderr. On a terminal: "label: 42% (1.3 s)", rewritten in place at
+// most every half second once the work has run for a second, and a final line. Into a file or
+// a pipe (a log): only the final line, "label: 100% (12.3 s)", for work that ran a second or
+// more. Thread-safe; silent unless enabled (the CLI enables it, tests and library users do not
+// see it).
 class Progress {
  public:
   Progress(std::string label, std::int64_t total);
