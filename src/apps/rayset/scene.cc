@@ -30,6 +30,7 @@ struct SceneArgs {
   std::string scene = "default";
   std::string output_dir;
   std::string mesh_up = "y";
+  bool as_is = false;
   bool no_shadows = false;
   // Rays per pixel along each axis, box-filtered: a camera integrates over its pixels, and one
   // ray per pixel aliases fine textures differently in every view.
@@ -57,7 +58,8 @@ struct FieldArgs : SceneArgs {
 scene::SceneSetup LoadSceneArg(const SceneArgs& args) {
   CheckInput(args.mesh_up.size() == 1, "--mesh-up '{}' must be x, y or z", args.mesh_up);
   SetNumThreads(args.threads);
-  return scene::LoadScene(args.scene, args.mesh_up[0]);
+  return scene::LoadScene(args.scene, args.mesh_up[0],
+                          args.as_is ? scene::MeshStaging::kAsIs : scene::MeshStaging::kOnFloor);
 }
 
 std::vector<std::string> InputsOf(const SceneArgs& args) {
@@ -211,9 +213,14 @@ void RunField(const FieldArgs& args) {
 
 void AddSceneOptions(CLI::App* cmd, SceneArgs* args) {
   cmd->add_option("-o,--output", args->output_dir, "Output folder")->required();
-  cmd->add_option("--mesh-up", args->mesh_up, "Up axis of a mesh file: x, y or z")
-      ->check(CLI::IsMember({"x", "y", "z"}))
-      ->capture_default_str();
+  CLI::Option* mesh_up =
+      cmd->add_option("--mesh-up", args->mesh_up, "Up axis of a mesh file: x, y or z")
+          ->check(CLI::IsMember({"x", "y", "z"}))
+          ->capture_default_str();
+  cmd->add_flag("--as-is", args->as_is,
+                "Show a mesh file where it is, in its own coordinates: no floor, no wall, no "
+                "rescaling (by default it stands on a floor, 1 m tall)")
+      ->excludes(mesh_up);
   cmd->add_flag("--no-shadows", args->no_shadows, "Do not trace shadow rays");
   cmd->add_option("--supersampling", args->supersampling,
                   "Colour of a pixel: the mean of NxN rays over it (1: one ray through its "

@@ -108,6 +108,38 @@ TEST(SceneCliTest, RendersAMeshFile) {
   EXPECT_TRUE(fs::exists(dir + "/out/0000.png"));
 }
 
+// A 0.2 m cube centred on (5, −3, 2): --as-is puts the field's camera in front of it, in the
+// file's coordinates, and renders nothing else (depth +inf off the cube: no floor, no wall).
+TEST(SceneCliTest, AsIsRendersAMeshInItsOwnCoordinates) {
+  const std::string dir = FreshTempDir("scene_as_is");
+  std::ofstream obj(dir + "/cube.obj");
+  for (int i = 0; i < 8; ++i)
+    obj << "v " << 5 + ((i & 1) ? 0.1 : -0.1) << " " << -3 + ((i & 2) ? 0.1 : -0.1) << " "
+        << 2 + ((i & 4) ? 0.1 : -0.1) << "\n";
+  obj << "f 1 2 4 3\nf 5 7 8 6\nf 1 5 6 2\nf 3 4 8 7\nf 1 3 7 5\nf 2 6 8 4\n";
+  obj.close();
+  const CommandResult field = RunRayset("scene field " + dir + "/cube.obj --as-is -o " + dir +
+                                        "/field --grid 1x1 --size 33x25 --focal 30");
+  ASSERT_EQ(field.exit_code, 0) << field.output;
+  // The scene's suggested distance for an extent e is 1.5 + 2.5 e = 2 m from the centre.
+  const CameraSet cameras = ReadTransforms(dir + "/field/transforms.json");
+  ASSERT_EQ(cameras.frames.size(), 1u);
+  EXPECT_TRUE(cameras.frames[0].camera.center().isApprox(Vec3(5, -5, 2), 1e-6))
+      << cameras.frames[0].camera.center().transpose();
+  const CommandResult render = RunRayset("scene render " + dir + "/cube.obj --as-is --cameras " +
+                                         dir + "/field/transforms.json -o " + dir + "/render");
+  ASSERT_EQ(render.exit_code, 0) << render.output;
+  const ImageF depth = ReadPfm(dir + "/render/0000_depth.pfm");
+  EXPECT_NEAR(depth.at(16, 12), 1.9, 1e-6);
+  EXPECT_TRUE(std::isinf(depth.at(0, 0)));
+  EXPECT_TRUE(std::isinf(depth.at(16, 24)));
+  // Staged, the same file is a 1 m cube on the floor: the same camera sees something else.
+  const CommandResult staged = RunRayset("scene render " + dir + "/cube.obj --cameras " + dir +
+                                         "/field/transforms.json -o " + dir + "/staged");
+  ASSERT_EQ(staged.exit_code, 0) << staged.output;
+  EXPECT_GT(std::abs(ReadPfm(dir + "/staged/0000_depth.pfm").at(16, 12) - 1.9), 0.5);
+}
+
 TEST(SceneCliTest, BadInputIsOneLineAndExitCodeTwo) {
   const std::string dir = FreshTempDir("scene_bad");
   ExpectOneLineError(RunRayset("scene render " + dir + "/missing.ply --cameras " + dir +
@@ -128,6 +160,11 @@ TEST(SceneCliTest, BadInputIsOneLineAndExitCodeTwo) {
   ExpectOneLineError(RunRayset("scene field -o " + dir + "/out --spacing -1"), "spacing");
   ExpectOneLineError(RunRayset("scene field -o " + dir + "/out --outward"), "--cylinder");
   ExpectOneLineError(RunRayset("scene field -o " + dir + "/out --mesh-up w"), "mesh-up");
+  ExpectOneLineError(RunRayset("scene field -o " + dir + "/out --as-is"),
+                     "showing a scene as is applies to mesh files, not to 'default'");
+  ExpectOneLineError(
+      RunRayset("scene field " + dir + "/corrupt.ply --as-is --mesh-up z -o " + dir + "/out"),
+      "--mesh-up excludes --as-is");
   ExpectOneLineError(RunRayset("scene field -o " + dir + "/out --supersampling 0"),
                      "supersampling");
   // The output folder must not be an input.

@@ -34,6 +34,7 @@ rayset_library(scene
     motion_test.cc
     rayset_sampler_test.cc
     scene_json_test.cc
+    scene_loader_test.cc
     scene_objects_test.cc
     scene_test.cc
     synthetic_rig_test.cc

@@ -10,6 +10,30 @@
 
 namespace rayset::scene {
 
+namespace {
+
+// The mesh in clay under a sun and a point light placed from its bounds, and a view framing
+// it; what both ways of showing a mesh share.
+void AddLitMesh(TriangleMesh mesh, const std::string& name, SceneSetup* setup) {
+  const Bounds3 box = mesh.bounds();
+  const double extent = box.sizes().maxCoeff();
+  Scene& scene = setup->scene;
+  Material clay;
+  clay.diffuse = Texture::Noise(Vec3(0.5, 0.42, 0.34), Vec3(0.85, 0.8, 0.7), 0.05 * extent, 3);
+  clay.specular = Vec3::Constant(0.1);
+  clay.shininess = 30;
+  scene.AddMesh(std::move(mesh), clay, name);
+  scene.AddLight(Light::Directional(Vec3(0.4, 0.6, -1), Vec3::Constant(2.4)));
+  scene.AddLight(Light::Point(box.center() + extent * Vec3(-1.5, -2.5, 2),
+                              Vec3::Constant(6 * extent * extent)));
+  scene.SetAmbient(Vec3::Constant(0.1));
+  scene.Commit();
+  setup->view_target = box.center();
+  setup->view_distance_m = 1.5 + 2.5 * extent;
+}
+
+}  // namespace
+
 SceneSetup MakeMeshScene(TriangleMesh mesh, const MeshPlacement& placement,
                          const std::string& name) {
   PlaceMesh(placement, &mesh);
@@ -35,33 +59,33 @@ SceneSetup MakeMeshScene(TriangleMesh mesh, const MeshPlacement& placement,
   wall_material.diffuse =
       Texture::Noise(Vec3(0.25, 0.32, 0.5), Vec3(0.85, 0.78, 0.6), 0.4 * extent, 5);
   scene.AddRectangle(wall, wall_material, "back wall");
-  Material clay;
-  clay.diffuse = Texture::Noise(Vec3(0.5, 0.42, 0.34), Vec3(0.85, 0.8, 0.7), 0.05 * extent, 3);
-  clay.specular = Vec3::Constant(0.1);
-  clay.shininess = 30;
-  scene.AddMesh(std::move(mesh), clay, name);
-  scene.AddLight(Light::Directional(Vec3(0.4, 0.6, -1), Vec3::Constant(2.4)));
-  scene.AddLight(Light::Point(box.center() + extent * Vec3(-1.5, -2.5, 2),
-                              Vec3::Constant(6 * extent * extent)));
-  scene.SetAmbient(Vec3::Constant(0.1));
-  scene.Commit();
-  setup.view_target = box.center();
-  setup.view_distance_m = 1.5 + 2.5 * extent;
+  AddLitMesh(std::move(mesh), name, &setup);
   setup.description = "mesh " + name;
   return setup;
 }
 
-SceneSetup LoadScene(const std::string& spec, char mesh_up_axis) {
-  if (spec.empty() || spec == "default") return MakeDefaultScene();
-  if (spec == "moving") {
-    DefaultSceneOptions options;
-    options.moving = true;
-    return MakeDefaultScene(options);
-  }
+SceneSetup MakeMeshSceneAsIs(TriangleMesh mesh, const std::string& name) {
+  SceneSetup setup;
+  AddLitMesh(std::move(mesh), name, &setup);
+  setup.description = "mesh " + name + " as is";
+  return setup;
+}
+
+SceneSetup LoadScene(const std::string& spec, char mesh_up_axis, MeshStaging staging) {
+  const bool builtin = spec.empty() || spec == "default" || spec == "moving";
   std::string extension = std::filesystem::path(spec).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return char(std::tolower(c)); });
+  CheckInput(staging == MeshStaging::kOnFloor || (!builtin && extension != ".json"),
+             "showing a scene as is applies to mesh files, not to '{}'",
+             builtin ? (spec.empty() ? "default" : spec) : spec);
+  if (builtin) {
+    DefaultSceneOptions options;
+    options.moving = spec == "moving";
+    return MakeDefaultScene(options);
+  }
   if (extension == ".json") return ReadSceneJson(spec);
+  if (staging == MeshStaging::kAsIs) return MakeMeshSceneAsIs(LoadMesh(spec), spec);
   MeshPlacement placement;
   placement.up_axis = mesh_up_axis;
   placement.Check();
