@@ -89,6 +89,8 @@ async function watch({ rect, times }) {
     const seeked = next('seeked');
     video.currentTime = t;
     await seeked;
+    // 'seeked' can come before the compositor holds the new frame: give it two frames' time.
+    for (let i = 0; i < 2; ++i) await new Promise((resolve) => requestAnimationFrame(resolve));
     context.drawImage(video, 0, 0);
     const data = context.getImageData(x, y, w, h).data;
     const sum = [0, 0, 0];

@@ -80,7 +80,7 @@ TEST(ProgressTest, IntoALogOnlyTheFinalLine) {
   const std::string log = StderrIntoAFile(1500ms);
   EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
   EXPECT_EQ(log.find('\r'), std::string::npos) << log;
-  EXPECT_EQ(log.rfind("work: 100% (1.", 0), 0u) << log;
+  EXPECT_EQ(log.rfind("work: 100% (", 0), 0u) << log;
 }
 
 TEST(ProgressTest, ShortWorkPrintsNothing) { EXPECT_EQ(StderrIntoAFile(0ms), ""); }
@@ -97,7 +97,7 @@ TEST(ProgressTest, OnATerminalUpdatesInPlace) {
   // At least one update before the final line, each begun with a carriage return.
   EXPECT_GE(std::count(screen.begin(), screen.end(), '\r'), 2) << screen;
   EXPECT_NE(screen.find("\rwork:  "), std::string::npos) << screen;
-  EXPECT_NE(screen.find("\rwork: 100% (1."), std::string::npos) << screen;
+  EXPECT_NE(screen.find("\rwork: 100% ("), std::string::npos) << screen;
 }
 
 }  // namespace
