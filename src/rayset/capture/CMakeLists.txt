@@ -17,6 +17,9 @@ rayset_library(capture
     vanishing_points.cc
   PUBLIC_DEPS
     rayset_core
+  PRIVATE_DEPS
+    opencv_features2d
+    opencv_calib3d
   TESTS
     calibration_test.cc
     deinterlace_test.cc

@@ -7,6 +7,7 @@
 
 #include "rayset/core/error.h"
 #include "rayset/core/io/image_io.h"
+#include "rayset/core/io/opencv_media.h"
 
 namespace rayset::capture {
 
@@ -20,7 +21,8 @@ FrameReader::FrameReader(const RigCamera& camera) : name_(camera.Name()) {
     return;
   }
   source_ = camera.video;
-  video_ = std::make_unique<cv::VideoCapture>(source_, cv::CAP_FFMPEG);
+  // From the module that links videoio (core/io/opencv_media.h): only virtual members are used.
+  video_.reset(LoadOpenCvMedia().open_video(source_));
   CheckInput(video_->isOpened(), "{}: cannot open the video {}", name_, source_);
   num_frames_ = int(std::lround(video_->get(cv::CAP_PROP_FRAME_COUNT)));
   width_ = int(video_->get(cv::CAP_PROP_FRAME_WIDTH));

@@ -5,6 +5,10 @@
 
 #include <opencv2/core/mat.hpp>
 
+namespace cv {
+class VideoCapture;
+}
+
 namespace rayset {
 
 // OpenCV's imgcodecs and videoio, reached through a module (librayset_opencv_media.so, loaded on
@@ -20,6 +24,9 @@ struct OpenCvMedia {
   // cv::VideoWriter: false, with the reason in *error, when the writer cannot be opened.
   bool (*write_video)(const std::string& path, const char* fourcc, double fps,
                       const std::vector<cv::Mat>& frames, std::string* error);
+  // A new cv::VideoCapture of `path` through FFmpeg (never null; isOpened() says whether it
+  // opened). Its members are virtual, so a caller uses and deletes it without linking videoio.
+  cv::VideoCapture* (*open_video)(const std::string& path);
 };
 
 // Loads the module on the first call (thread-safe) and returns its functions. Throws Error

@@ -43,7 +43,11 @@ bool WriteVideo(const std::string& path, const char* fourcc, double fps,
   }
 }
 
-constexpr rayset::OpenCvMedia kMedia{ReadImage, WriteImage, WriteVideo};
+cv::VideoCapture* OpenVideo(const std::string& path) {
+  return new cv::VideoCapture(path, cv::CAP_FFMPEG);
+}
+
+constexpr rayset::OpenCvMedia kMedia{ReadImage, WriteImage, WriteVideo, OpenVideo};
 
 }  // namespace
 
