@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "rayset/core/error.h"
+#include "rayset/core/input_error_message.h"
 #include "rayset/edit/light_slab_filters.h"
 
 namespace rayset::edit {
@@ -21,15 +22,6 @@ Params Point(double u, double v, double s, double t) {
   Params p(4);
   p << u, v, s, t;
   return p;
-}
-
-std::string MessageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 TEST(ParseFilterSpecTest, ReadsNameAndParameters) {
@@ -53,11 +45,11 @@ TEST(ParseFilterSpecTest, RejectsMalformedSpecs) {
 TEST(MakeDistortionFilterTest, UnknownNamesAndKeysListTheKnownOnes) {
   const Lattice lattice = SlabLattice();
   const std::string unknown =
-      MessageOf([&] { MakeDistortionFilter(ParseFilterSpec("swirl"), lattice); });
+      InputErrorMessage([&] { MakeDistortionFilter(ParseFilterSpec("swirl"), lattice); });
   EXPECT_NE(unknown.find("unknown distortion filter 'swirl'"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("ripple-circular"), std::string::npos) << unknown;
-  const std::string key =
-      MessageOf([&] { MakeDistortionFilter(ParseFilterSpec("ripple-v:k=1,phase=2"), lattice); });
+  const std::string key = InputErrorMessage(
+      [&] { MakeDistortionFilter(ParseFilterSpec("ripple-v:k=1,phase=2"), lattice); });
   EXPECT_NE(key.find("no parameter 'phase'"), std::string::npos) << key;
   EXPECT_NE(key.find("k, lambda"), std::string::npos) << key;
   EXPECT_THROW(MakeDistortionFilter(ParseFilterSpec("ripple-h:k=abc"), lattice), InputError);
@@ -109,7 +101,7 @@ TEST(MakeDistortionFilterTest, TwoDimensionalRaysetsTakeTheImageFilters) {
   EXPECT_NO_THROW(MakeDistortionFilter(ParseFilterSpec("ripple-circular"), image));
   EXPECT_NO_THROW(MakeDistortionFilter(ParseFilterSpec("random"), image));
   const std::string wide =
-      MessageOf([&] { MakeDistortionFilter(ParseFilterSpec("wide-angle"), image); });
+      InputErrorMessage([&] { MakeDistortionFilter(ParseFilterSpec("wide-angle"), image); });
   EXPECT_NE(wide.find("does not apply to a 2D rayset"), std::string::npos) << wide;
   EXPECT_THROW(MakeDistortionFilter(ParseFilterSpec("ripple-v"), image), InputError);
 }
@@ -153,7 +145,7 @@ TEST(MakeDistortionFilterTest, ConcentricMosaicsRippleTheirColumnsByHeight) {
 TEST(MakeReshadingFilterTest, NamesKeysAndValuesAreChecked) {
   const Lattice lattice = SlabLattice();
   const std::string unknown =
-      MessageOf([&] { MakeReshadingFilter(ParseFilterSpec("sepia"), lattice); });
+      InputErrorMessage([&] { MakeReshadingFilter(ParseFilterSpec("sepia"), lattice); });
   EXPECT_NE(unknown.find("unknown re-shading filter 'sepia'"), std::string::npos) << unknown;
   EXPECT_THROW(MakeReshadingFilter(ParseFilterSpec("gamma:g=2"), lattice), InputError);
   EXPECT_THROW(MakeReshadingFilter(ParseFilterSpec("gamma:gamma=-1"), lattice), InputError);

@@ -39,6 +39,8 @@ rayset_library(scene
     scene_test.cc
     synthetic_rig_test.cc
     texture_test.cc
+  TEST_DEPS
+    opencv_calib3d
 )
 
 # assimp is loaded on first use, from this module (mesh_import.h, core/module_loader.h), so that

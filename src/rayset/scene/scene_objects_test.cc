@@ -6,18 +6,10 @@
 #include <gtest/gtest.h>
 
 #include "rayset/core/error.h"
+#include "rayset/core/input_error_message.h"
 
 namespace rayset::scene {
 namespace {
-
-std::string MessageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 // A floor sphere (top at z = −2), then a ball mesh named "ball", under one point light.
 Scene BallOnSphere() {
@@ -35,7 +27,7 @@ TEST(SceneObjectsTest, FindsAnObjectByNameIdOrAsTheOnlyMesh) {
   EXPECT_EQ(FindObject(scene, "ball"), 1);
   EXPECT_EQ(FindObject(scene, "0"), 0);
   EXPECT_EQ(FindObject(scene, ""), 1);
-  EXPECT_EQ(MessageOf([&] { FindObject(scene, "teapot"); }),
+  EXPECT_EQ(InputErrorMessage([&] { FindObject(scene, "teapot"); }),
             "the scene has no object 'teapot' (objects: 0 'floor', 1 'ball')");
 }
 
@@ -44,16 +36,17 @@ TEST(SceneObjectsTest, AnEmptyNameIsAmbiguousWithTwoMeshes) {
   scene.AddMesh(MakeDisplacedSphere(Vec3::Zero(), 1.0, 8, 16, 0), Material(), "a");
   scene.AddMesh(MakeDisplacedSphere(Vec3(3, 0, 0), 1.0, 8, 16, 0), Material(), "b");
   scene.Commit();
-  EXPECT_EQ(MessageOf([&] { FindObject(scene, ""); }),
+  EXPECT_EQ(InputErrorMessage([&] { FindObject(scene, ""); }),
             "the scene has 2 meshes; name the object (objects: 0 'a', 1 'b')");
 }
 
 TEST(SceneObjectsTest, ObjectMeshRefusesOtherKinds) {
   const Scene scene = BallOnSphere();
   EXPECT_EQ(ObjectMesh(scene, 1, "").triangles.size(), scene.meshes()[0].triangles.size());
-  EXPECT_EQ(MessageOf([&] { ObjectMesh(scene, 0, "an OCCM is built around a mesh object"); }),
-            "object 0 ('floor') is not a mesh; an OCCM is built around a mesh object");
-  EXPECT_EQ(MessageOf([&] { ObjectMesh(scene, 2, ""); }),
+  EXPECT_EQ(
+      InputErrorMessage([&] { ObjectMesh(scene, 0, "an OCCM is built around a mesh object"); }),
+      "object 0 ('floor') is not a mesh; an OCCM is built around a mesh object");
+  EXPECT_EQ(InputErrorMessage([&] { ObjectMesh(scene, 2, ""); }),
             "object 2 is not in the scene (2 objects)");
 }
 

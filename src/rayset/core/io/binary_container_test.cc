@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "rayset/core/error.h"
+#include "rayset/core/input_error_message.h"
 
 namespace rayset {
 namespace {
@@ -72,15 +73,6 @@ std::string ReadPayload(const std::string& path, std::size_t piece, std::string*
   return payload;
 }
 
-std::string MessageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 TEST(BinaryContainerTest, LittleEndianIntegers) {
   unsigned char bytes[8];
   StoreLittleEndian<std::uint32_t>(0x01020304u, bytes);
@@ -118,17 +110,17 @@ TEST(BinaryContainerTest, ReadsAHandMadeFileInAnyPieces) {
 
 TEST(BinaryContainerTest, ForeignMissingAndOtherVersionsAreRefused) {
   const std::string path = TempPath("bad.bin");
-  EXPECT_EQ(MessageOf([&] { ContainerReader(TempPath("missing.bin"), kTestKind, 4); }),
+  EXPECT_EQ(InputErrorMessage([&] { ContainerReader(TempPath("missing.bin"), kTestKind, 4); }),
             "cannot read '" + TempPath("missing.bin") + "': no such file");
   WriteAll(path, "\x89PNG\r\n\x1a\n" + std::string(64, '\0'));
-  EXPECT_EQ(MessageOf([&] { ContainerReader(path, kTestKind, 4); }),
+  EXPECT_EQ(InputErrorMessage([&] { ContainerReader(path, kTestKind, 4); }),
             "'" + path + "' is not a test container (wrong magic bytes)");
   EXPECT_FALSE(HasContainerMagic(path, kTestKind));
   WriteAll(path, "");
-  EXPECT_EQ(MessageOf([&] { ContainerReader(path, kTestKind, 4); }),
+  EXPECT_EQ(InputErrorMessage([&] { ContainerReader(path, kTestKind, 4); }),
             "'" + path + "' is not a test container (wrong magic bytes)");
   WriteAll(path, HandMade(3, "{}", Payload()));
-  EXPECT_EQ(MessageOf([&] { ContainerReader(path, kTestKind, 4); }),
+  EXPECT_EQ(InputErrorMessage([&] { ContainerReader(path, kTestKind, 4); }),
             "'" + path + "' is a test container of version 3; this build reads version 4");
 }
 
@@ -137,7 +129,7 @@ TEST(BinaryContainerTest, EveryTruncationIsRefused) {
   const std::string path = TempPath("cut.bin");
   for (std::size_t size = 8; size < whole.size(); size += size < 80 ? 1 : 61) {
     WriteAll(path, whole.substr(0, size));
-    const std::string message = MessageOf([&] {
+    const std::string message = InputErrorMessage([&] {
       ContainerReader in(path, kTestKind, 4);
       in.ExpectPayloadBytes(Payload().size());
     });
@@ -152,27 +144,27 @@ TEST(BinaryContainerTest, CorruptionIsRefused) {
   std::string flipped = whole;
   flipped[40] ^= 0x20;
   WriteAll(path, flipped);
-  EXPECT_NE(MessageOf([&] { ReadPayload(path, 64); }).find("checksum does not match"),
+  EXPECT_NE(InputErrorMessage([&] { ReadPayload(path, 64); }).find("checksum does not match"),
             std::string::npos);
   // A header length past the end of the file.
   std::string header = whole;
   header[23] = '\x7f';
   WriteAll(path, header);
-  EXPECT_NE(MessageOf([&] { ContainerReader(path, kTestKind, 4); }).find("truncated"),
+  EXPECT_NE(InputErrorMessage([&] { ContainerReader(path, kTestKind, 4); }).find("truncated"),
             std::string::npos);
   // Bytes after what the header implies, a read past the payload, a payload left unread.
   WriteAll(path, whole);
-  EXPECT_NE(MessageOf([&] {
+  EXPECT_NE(InputErrorMessage([&] {
               ContainerReader(path, kTestKind, 4).ExpectPayloadBytes(999);
             }).find("trailing bytes"),
             std::string::npos);
-  EXPECT_NE(MessageOf([&] {
+  EXPECT_NE(InputErrorMessage([&] {
               ContainerReader in(path, kTestKind, 4);
               std::string buffer(1001, '\0');
               in.Read(buffer.data(), buffer.size());
             }).find("payload ends early"),
             std::string::npos);
-  EXPECT_NE(MessageOf([&] {
+  EXPECT_NE(InputErrorMessage([&] {
               ContainerReader in(path, kTestKind, 4);
               char byte;
               in.Read(&byte, 1);

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "rayset/core/error.h"
+#include "rayset/core/input_error_message.h"
 
 namespace rayset {
 namespace {
@@ -111,38 +112,33 @@ TEST(ImageCodecsTest, JpegEncodesAtOpenCvsDefaultQuality) {
   EXPECT_GT(cv::PSNR(OpenCvDecoded(EncodeJpeg(smooth), cv::IMREAD_COLOR), smooth), 40.0);
 }
 
-std::string MessageOf(const std::function<void()>& decode) {
-  try {
-    decode();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no InputError";
-}
-
 TEST(ImageCodecsTest, TruncatedAndCorruptFilesAreRefused) {
   const std::string png = EncodePng(TestPicture());
   const std::string jpeg = EncodeJpeg(TestPicture());
-  EXPECT_EQ(MessageOf([&] { DecodePng(png.substr(0, png.size() / 2), PixelRequest::kRgb8); }),
-            "not a readable PNG (the file ends early)");
-  EXPECT_EQ(MessageOf([&] { DecodePng("GIF89a", PixelRequest::kRgb8); }),
+  EXPECT_EQ(
+      InputErrorMessage([&] { DecodePng(png.substr(0, png.size() / 2), PixelRequest::kRgb8); }),
+      "not a readable PNG (the file ends early)");
+  EXPECT_EQ(InputErrorMessage([&] { DecodePng("GIF89a", PixelRequest::kRgb8); }),
             "not a PNG (no PNG signature)");
   std::string bad_crc = png;
   bad_crc[50] ^= 0x55;  // inside the first IDAT chunk's data
-  EXPECT_NE(MessageOf([&] { DecodePng(bad_crc, PixelRequest::kRgb8); }).find("not a readable PNG"),
+  EXPECT_NE(InputErrorMessage([&] {
+              DecodePng(bad_crc, PixelRequest::kRgb8);
+            }).find("not a readable PNG"),
             std::string::npos);
-  EXPECT_EQ(MessageOf([&] { DecodeJpeg(jpeg.substr(0, jpeg.size() / 2), PixelRequest::kRgb8); }),
-            "not a readable JPEG (Premature end of JPEG file)");
-  EXPECT_NE(MessageOf([&] {
+  EXPECT_EQ(
+      InputErrorMessage([&] { DecodeJpeg(jpeg.substr(0, jpeg.size() / 2), PixelRequest::kRgb8); }),
+      "not a readable JPEG (Premature end of JPEG file)");
+  EXPECT_NE(InputErrorMessage([&] {
               DecodeJpeg(jpeg.substr(0, 100), PixelRequest::kGray8);
             }).find("not a readable JPEG"),
             std::string::npos);
 }
 
 TEST(ImageCodecsTest, EncodersRefuseOtherTypes) {
-  EXPECT_EQ(MessageOf([] { EncodePng(cv::Mat(2, 2, CV_32FC1)); }),
+  EXPECT_EQ(InputErrorMessage([] { EncodePng(cv::Mat(2, 2, CV_32FC1)); }),
             "PNGs are encoded from non-empty 8- or 16-bit images with 1 or 3 channels");
-  EXPECT_EQ(MessageOf([] { EncodeJpeg(cv::Mat(2, 2, CV_16UC3)); }),
+  EXPECT_EQ(InputErrorMessage([] { EncodeJpeg(cv::Mat(2, 2, CV_16UC3)); }),
             "JPEGs are encoded from non-empty 8-bit images with 1 or 3 channels");
 }
 

@@ -12,6 +12,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "rayset/core/error.h"
+#include "rayset/core/input_error_message.h"
 
 namespace rayset {
 namespace {
@@ -126,26 +127,17 @@ TEST(VideoIoTest, PlaysInChromiumShowingEachFrame) {
           << "frame " << k << ", channel " << c;
 }
 
-std::string MessageOf(const std::function<void()>& write) {
-  try {
-    write();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no InputError";
-}
-
 TEST(VideoIoTest, RefusesWhatCannotBeAVideo) {
   const std::string path = TempPath("bad.mp4");
-  EXPECT_EQ(MessageOf([&] { WriteMp4(path, {}, 10); }), path + ": no frames to write");
-  EXPECT_EQ(MessageOf([&] { WriteMp4(path, TestFrames(8, 8, 2), 0); }),
+  EXPECT_EQ(InputErrorMessage([&] { WriteMp4(path, {}, 10); }), path + ": no frames to write");
+  EXPECT_EQ(InputErrorMessage([&] { WriteMp4(path, TestFrames(8, 8, 2), 0); }),
             path + ": frame rate 0 must be positive");
   std::vector<ImageU8> mixed = TestFrames(8, 8, 1);
   mixed.push_back(ImageU8(8, 6, 3));
-  EXPECT_EQ(MessageOf([&] { WriteMp4(path, mixed, 10); }),
+  EXPECT_EQ(InputErrorMessage([&] { WriteMp4(path, mixed, 10); }),
             path + ": frames must be non-empty RGB images of one size (8x8, got 8x6x3)");
   const std::string nowhere = TempPath("no_such_folder/x.mp4");
-  EXPECT_NE(MessageOf([&] {
+  EXPECT_NE(InputErrorMessage([&] {
               WriteMp4(nowhere, TestFrames(8, 8, 2), 10);
             }).find(nowhere + ": cannot write an MP4"),
             std::string::npos);
