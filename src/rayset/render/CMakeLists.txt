@@ -40,3 +40,7 @@ rayset_library(render
   TEST_DEPS
     rayset_scene
 )
+# Disparity searching sets up four references at once (AVX2) with the scalar set-up's
+# operations lane by lane; the compiler fuses multiply-adds in scalar code only, so without
+# contraction both give the same walks bit for bit (disparity_search_test).
+set_source_files_properties(disparity_search.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
