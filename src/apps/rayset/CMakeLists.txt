@@ -30,6 +30,7 @@ target_link_libraries(rayset PRIVATE rayset_raysets)
 target_link_libraries(rayset PRIVATE rayset_spiral)
 target_link_libraries(rayset PRIVATE rayset_render)
 target_link_libraries(rayset PRIVATE rayset_capture)
+target_link_libraries(rayset PRIVATE rayset_video)
 target_link_libraries(rayset PRIVATE rayset_occm)
 set_target_properties(rayset PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 

@@ -64,6 +64,25 @@ std::array<int, 2> ParseGrid(const std::string& text, const std::string& option)
   return {int(columns), int(rows)};
 }
 
+std::array<int, 2> ParseRange(const std::string& text, int count, const std::string& option) {
+  const std::size_t colon = text.find(':');
+  const auto bound = [&](std::string_view part, int otherwise) {
+    if (part.empty()) return otherwise;
+    int value = -1;
+    const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), value);
+    CheckInput(error == std::errc() && end == part.data() + part.size() && value >= 0,
+               "{} '{}' must look like A:B (steps A to B - 1; either may be left out)", option,
+               text);
+    return value;
+  };
+  const std::string_view all(text);
+  const int begin = bound(all.substr(0, colon), 0);
+  const int end = colon == std::string::npos ? begin + 1 : bound(all.substr(colon + 1), count);
+  CheckInput(begin < end, "{} '{}' is empty", option, text);
+  CheckInput(end <= count, "{} '{}' runs past the {} there are (0:{})", option, text, count, count);
+  return {begin, end};
+}
+
 void AddThreadsOption(CLI::App* command, int* threads) {
   command->add_option("--threads", *threads, "Worker threads (0: one per core)")
       ->check(CLI::Range(0, kMaxThreads))

@@ -17,6 +17,12 @@ std::array<int, 2> ParseSize(const std::string& text, const std::string& option)
 // "COLSxROWS" → {COLS, ROWS} the same way, a grid of at most kMaxCameras cameras.
 std::array<int, 2> ParseGrid(const std::string& text, const std::string& option);
 
+// "A:B" → the half-open range [A, B) of items 0 … count − 1 (A left out: 0, B left out:
+// count; "K" alone: [K, K + 1)); throws InputError naming `option` for a malformed range, an
+// empty one, or one that runs past `count`. Ranges like 0:50 and 50:100 split a recording's
+// time steps into jobs.
+std::array<int, 2> ParseRange(const std::string& text, int count, const std::string& option);
+
 // Adds --threads (0: one per core) to `command`, bounded by kMaxThreads (core/limits.h).
 void AddThreadsOption(CLI::App* command, int* threads);
 // Adds --frames (a camera path's or a sequence's, at least `minimum`) and --fps (of its video),

@@ -3,6 +3,7 @@ rayset_library(capture
     background.cc
     calibration.cc
     deinterlace.cc
+    field_steps.cc
     frame_reader.cc
     normal_equations.cc
     picture_sequence.cc
@@ -23,6 +24,7 @@ rayset_library(capture
   TESTS
     calibration_test.cc
     deinterlace_test.cc
+    field_steps_test.cc
     rig_test.cc
     rectified_view_test.cc
     rotations_from_matches_test.cc

@@ -50,7 +50,32 @@ RigFieldWriter::RigFieldWriter(const Rig& rig, const RigCalibration& calibration
   timeline_ = CommonTimeline(rig, counts, sync.offset_s);
 }
 
-FieldStep RigFieldWriter::WriteStep(int step, const std::string& dir) {
+std::string StepDir(const std::string& field_dir, int step) {
+  return (fs::path(field_dir) / fmt::format("{:04d}", step)).string();
+}
+
+int RigFieldWriter::PictureOf(int camera, int step) const {
+  return NearestPicture(timeline_.Time(step), sync_.offset_s[camera], rig_.PictureRate(),
+                        (*pictures_)[camera].num_pictures());
+}
+
+FieldSteps RigFieldWriter::Steps(const std::string& field_dir) const {
+  FieldSteps steps;
+  steps.fps = timeline_.fps;
+  steps.begin_s = timeline_.begin_s;
+  for (int k = 0; k < timeline_.steps; ++k) {
+    FieldStep step;
+    step.step = k;
+    step.time_s = timeline_.Time(k);
+    for (std::size_t i = 0; i < rig_.cameras.size(); ++i)
+      step.pictures.push_back(PictureOf(int(i), k));
+    step.transforms = (fs::path(StepDir(field_dir, k)) / "transforms.json").string();
+    steps.steps.push_back(std::move(step));
+  }
+  return steps;
+}
+
+void RigFieldWriter::WriteStep(int step, const std::string& dir) {
   CheckInput(step >= 0 && step < timeline_.steps, "time step {} is outside [0, {})", step,
              timeline_.steps);
   const std::string image_dir = (fs::path(dir) / "images").string();
@@ -59,9 +84,6 @@ FieldStep RigFieldWriter::WriteStep(int step, const std::string& dir) {
   CheckInput(!error, "{}: cannot create ({})", image_dir, error.message());
 
   const int n = int(rig_.cameras.size());
-  FieldStep record;
-  record.time_s = timeline_.Time(step);
-  record.pictures.resize(n);
   CameraSet field;
   field.base_dir = dir;
   field.intrinsics = rectified_;
@@ -70,9 +92,7 @@ FieldStep RigFieldWriter::WriteStep(int step, const std::string& dir) {
   ParallelFor(0, n, [&](std::int64_t i) {
     PictureSequence& pictures = (*pictures_)[i];
     const RigCamera& camera = rig_.cameras[i];
-    const int j = NearestPicture(record.time_s, sync_.offset_s[i], rig_.PictureRate(),
-                                 pictures.num_pictures());
-    record.pictures[i] = j;
+    const int j = PictureOf(int(i), step);
     const std::string name = fmt::format("c{}_r{}", camera.grid[0], camera.grid[1]);
     CameraFrame& frame = field.frames[i];
     frame.image_path = (fs::path(image_dir) / (name + ".png")).string();
@@ -89,7 +109,6 @@ FieldStep RigFieldWriter::WriteStep(int step, const std::string& dir) {
     frame.grid = camera.grid;
   });
   WriteTransforms((fs::path(dir) / "transforms.json").string(), field);
-  return record;
 }
 
 }  // namespace rayset::capture

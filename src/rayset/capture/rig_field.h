@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "rayset/capture/field_steps.h"
 #include "rayset/capture/picture_sequence.h"
 #include "rayset/capture/rectified_view.h"
 #include "rayset/capture/rig.h"
@@ -25,16 +26,13 @@ RigTimeline CommonTimeline(const Rig& rig, const std::vector<int>& num_pictures,
 // The picture of a camera nearest rig time `time_s`, clamped to its pictures.
 int NearestPicture(double time_s, double offset_s, double rate, int num_pictures);
 
-// One time step as written: its time and the picture each camera gave.
-struct FieldStep {
-  double time_s = 0;
-  std::vector<int> pictures;
-};
-
 // The rectified planar camera field of each time step (section 6.5.3 output, the input of
 // section 6.5.4): every camera's nearest picture, undistorted and rotated onto the rig's
 // common image plane (RectificationMap), at its grid position in the rig frame (DESIGN.md:
 // camera (c, r) at (c·sx, −r·sy, 0), x right, y up, looking along −z).
+// The folder of time step `step` in a field folder: `field_dir`/NNNN.
+std::string StepDir(const std::string& field_dir, int step);
+
 class RigFieldWriter {
  public:
   RigFieldWriter(const Rig& rig, const RigCalibration& calibration,
@@ -45,9 +43,12 @@ class RigFieldWriter {
   const Intrinsics& rectified() const { return rectified_; }
   const std::vector<RectificationMap>& maps() const { return maps_; }
 
-  // Writes `dir`/transforms.json, `dir`/images/cC_rR.png and the no-data masks
-  // `dir`/images/cC_rR_mask.png (255 where the camera saw the pixel) for step `step`.
-  FieldStep WriteStep(int step, const std::string& dir);
+  // Every time step of the timeline, each in `field_dir`/NNNN (StepDir), nothing written.
+  FieldSteps Steps(const std::string& field_dir) const;
+  // Writes `dir`/images/cC_rR.png, the no-data masks `dir`/images/cC_rR_mask.png (255 where the
+  // camera saw the pixel) and, last, `dir`/transforms.json for step `step`: a step whose
+  // transforms.json exists is complete.
+  void WriteStep(int step, const std::string& dir);
 
  private:
   const Rig& rig_;
@@ -56,6 +57,9 @@ class RigFieldWriter {
   Intrinsics rectified_;
   std::vector<RectificationMap> maps_;
   RigTimeline timeline_;
+
+  // The picture camera i gives for step `step`.
+  int PictureOf(int camera, int step) const;
 };
 
 }  // namespace rayset::capture

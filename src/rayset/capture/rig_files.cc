@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rayset/core/error.h"
+#include "rayset/core/io/atomic_file.h"
 
 namespace rayset::capture {
 namespace {
@@ -62,17 +63,12 @@ std::string Method(const std::string& path) {
 }  // namespace
 
 void WriteTextFile(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".partial";
-  {
-    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    CheckInput(file.good(), "{}: cannot write", temporary);
-    file << text;
-    file.close();
-    CheckInput(!file.fail(), "{}: cannot write", temporary);
+  std::ifstream existing(path, std::ios::binary);
+  if (existing) {
+    const std::string earlier((std::istreambuf_iterator<char>(existing)), {});
+    if (earlier == text) return;
   }
-  std::error_code error;
-  fs::rename(temporary, path, error);
-  CheckInput(!error, "{}: cannot write ({})", path, error.message());
+  WriteFileAtomically(path, text);
 }
 
 void WriteRigCalibration(const std::string& path, const Rig& rig, const RigCalibration& calib) {

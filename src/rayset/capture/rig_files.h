@@ -43,7 +43,9 @@ void WriteRigRectification(const std::string& path, const Rig& rig, const RigRec
 RigRectification ReadRigRectification(const std::string& path, const Rig& rig);
 
 // Writes `text` to `path` through a temporary file renamed over it, so that a failed step never
-// leaves a half-written file. Throws InputError when the file cannot be written.
+// leaves a half-written file; a file that already holds `text` is left as it is (its time
+// too, so that the steps made from it stay current). Throws InputError when the file cannot be
+// written.
 void WriteTextFile(const std::string& path, const std::string& text);
 
 }  // namespace rayset::capture

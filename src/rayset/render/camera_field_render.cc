@@ -88,12 +88,30 @@ void LinearRay(const FieldRay& ray, float* rgb) {
   for (int c = 0; c < 3; ++c) rgb[c] = total > 0 ? float(sum[c] / total) : 0.f;
 }
 
+// Copies pixel x of row y of `from` into `to` (x < 0: the whole row).
+void KeepPixels(const FieldRendering& from, int y, int x, FieldRendering* to) {
+  const int begin = x < 0 ? 0 : x, end = x < 0 ? from.color.width() : x + 1;
+  for (int i = begin; i < end; ++i) {
+    for (int c = 0; c < 3; ++c) to->color.at(i, y, c) = from.color.at(i, y, c);
+    to->holes.at(i, y) = from.holes.at(i, y);
+    to->no_data.at(i, y) = from.no_data.at(i, y);
+  }
+}
+
+// The search methods; with `redraw`, only its non-zero pixels, the others from `previous`.
 FieldRendering RenderSearch(const CameraField& field, const PinholeCamera& camera,
-                            const FieldRenderOptions& options, const DisparityRange& range) {
+                            const FieldRenderOptions& options, const DisparityRange& range,
+                            const ImageU8* redraw = nullptr,
+                            const FieldRendering* previous = nullptr) {
   const int w = camera.width(), h = camera.height();
   FieldRendering out{ImageF(w, h, 3, 0.f), ImageU8(w, h, 1, 0), ImageU8(w, h, 1, 0)};
   const FieldRayBuilder builder(field, camera);
   ParallelFor(0, h, [&](std::int64_t y) {
+    const std::uint8_t* wanted = redraw ? redraw->row(int(y)) : nullptr;
+    if (wanted && std::none_of(wanted, wanted + w, [](std::uint8_t v) { return v != 0; })) {
+      KeepPixels(*previous, int(y), -1, &out);
+      return;
+    }
     const FieldRay* rays = builder.Row(int(y));
     float* dst = out.color.row(int(y));
     std::uint8_t* holes = out.holes.row(int(y));
@@ -105,6 +123,10 @@ FieldRendering RenderSearch(const CameraField& field, const PinholeCamera& camer
       DisparitySearchRow(rays, w, range, options.disparity, dst, found.data());
     }
     for (int x = 0; x < w; ++x) {
+      if (wanted && !wanted[x]) {
+        KeepPixels(*previous, int(y), x, &out);
+        continue;
+      }
       const FieldRay& ray = rays[x];
       float* rgb = dst + 3 * x;
       if (!ray.in_field) {
@@ -159,6 +181,27 @@ FieldRendering RenderCameraField(const CameraField& field, const PinholeCamera& 
     default:
       return RenderSearch(field, camera, options, range);
   }
+}
+
+FieldRendering RenderCameraFieldWhere(const CameraField& field, const PinholeCamera& camera,
+                                      const FieldRenderOptions& options, const ImageU8& redraw,
+                                      const FieldRendering& previous) {
+  const int w = camera.width(), h = camera.height();
+  CheckInput(redraw.width() == w && redraw.height() == h && previous.color.width() == w &&
+                 previous.color.height() == h,
+             "a partial re-rendering needs the mask and the previous rendering at the camera's "
+             "size {}x{}",
+             w, h);
+  const bool search = options.method == FieldMethod::kColorMatching ||
+                      options.method == FieldMethod::kDisparitySearch ||
+                      options.method == FieldMethod::kCombined;
+  if (!search) return RenderCameraField(field, camera, options);
+  options.Check();
+  CheckInput(!NeedsDisparities(options.method) || field.has_disparities(),
+             "the {} method needs disparity maps: the field's frames name none",
+             ToString(options.method));
+  return RenderSearch(field, camera, options, ResolveDisparityRange(field, options), &redraw,
+                      &previous);
 }
 
 ImageU8 FieldDebugImage(const FieldRendering& rendering) {

@@ -65,6 +65,16 @@ struct FieldRendering {
 FieldRendering RenderCameraField(const CameraField& field, const PinholeCamera& camera,
                                  const FieldRenderOptions& options);
 
+// Temporal coherence (thesis 7.2.2, last paragraph): a rendering of the same camera as
+// `previous` with only the pixels where `redraw` is non-zero rendered again, the others kept —
+// for a camera that has not moved, on a field whose views changed only where the rays of the
+// `redraw` pixels can see it. The searches run only on rows with such a pixel. The search methods
+// (color, disparity, combined) only; the others render every pixel. Throws as
+// RenderCameraField, and InputError when `redraw` or `previous` is not the camera's size.
+FieldRendering RenderCameraFieldWhere(const CameraField& field, const PinholeCamera& camera,
+                                      const FieldRenderOptions& options, const ImageU8& redraw,
+                                      const FieldRendering& previous);
+
 // The picture of Fig. 6-10: the colour as 8-bit RGB with holes in green and no data in black.
 ImageU8 FieldDebugImage(const FieldRendering& rendering);
 

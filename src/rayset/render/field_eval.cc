@@ -201,6 +201,13 @@ ImageU8 SideBySide(const std::vector<ImageU8>& images, int gap) {
   return out;
 }
 
+PathPosition PathPositionOf(int frame, int frames, int keys) {
+  const int segments = keys - 1;
+  const double t = frames > 1 ? double(frame) * segments / (frames - 1) : 0;
+  const int segment = std::min(int(t), segments - 1);
+  return {segment, t - segment};
+}
+
 std::vector<PinholeCamera> InterpolateCameraPath(const std::vector<PinholeCamera>& keys,
                                                  int frames) {
   CheckInput(keys.size() >= 2, "a camera path needs at least 2 keyframes, not {}", keys.size());
@@ -209,9 +216,7 @@ std::vector<PinholeCamera> InterpolateCameraPath(const std::vector<PinholeCamera
   auto key = [&](int i) { return keys[std::clamp(i, 0, segments)]; };
   std::vector<PinholeCamera> path;
   for (int f = 0; f < frames; ++f) {
-    const double t = double(f) * segments / (frames - 1);
-    const int i = std::min(int(t), segments - 1);
-    const double a = t - i;
+    const auto [i, a] = PathPositionOf(f, frames, int(keys.size()));
     // Catmull-Rom through keys i and i + 1, with their neighbours as tangents.
     const Vec3 p0 = key(i - 1).center(), p1 = key(i).center(), p2 = key(i + 1).center(),
                p3 = key(i + 2).center();

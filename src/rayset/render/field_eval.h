@@ -85,6 +85,14 @@ std::string FormatFieldEvaluation(const FieldEvaluation& evaluation);
 // Images side by side (all of one height), `gap` black pixels apart.
 ImageU8 SideBySide(const std::vector<ImageU8>& images, int gap = 4);
 
+// Where frame `frame` of `frames` lies on a path through `keys` keyframes spread evenly: between
+// key `segment` and the next, `fraction` ∈ [0, 1] of the way.
+struct PathPosition {
+  int segment = 0;
+  double fraction = 0;
+};
+PathPosition PathPositionOf(int frame, int frames, int keys);
+
 // A smooth camera path through keyframes: positions by a Catmull-Rom spline, orientations by
 // spherical interpolation, intrinsics of the first key; `frames` cameras in all. Throws
 // InputError for fewer than 2 keys or frames.
