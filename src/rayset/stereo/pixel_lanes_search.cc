@@ -9,23 +9,27 @@ namespace {
 
 namespace stdx = std::experimental;
 
-// 32 × 32 codes as GCC vectors, whose two-source shuffles compile to the target's best
-// permutes (one instruction each with AVX-512) and to correct code on any other.
+// 32 × 32 codes as vectors of the GCC/clang vector extension, whose two-source shuffles
+// compile to the target's best permutes (one instruction each with AVX-512) and to correct code
+// on any other.
 constexpr int kTile = 32;
 using TileRow = std::uint16_t __attribute__((vector_size(2 * kTile)));
 
 // Transposes rows r[0 .. 31] in place: five perfect shuffles, each interleaving the first and
 // second halves of rows i and i + 16 into rows 2 i and 2 i + 1, move bit s of the column index
 // into the row index, so that after all five row and column have traded places.
+// (__builtin_shufflevector: GCC 12 and clang both have it; GCC's __builtin_shuffle clang lacks.)
 void TransposeTile(TileRow* r) {
-  constexpr TileRow kLow = {0, 32, 1, 33, 2,  34, 3,  35, 4,  36, 5,  37, 6,  38, 7,  39,
-                            8, 40, 9, 41, 10, 42, 11, 43, 12, 44, 13, 45, 14, 46, 15, 47};
-  constexpr TileRow kHigh = kLow + std::uint16_t(kTile / 2);
   TileRow shuffled[kTile];
   for (int stage = 0; stage < 5; ++stage) {
     for (int i = 0; i < kTile / 2; ++i) {
-      shuffled[2 * i] = __builtin_shuffle(r[i], r[i + kTile / 2], kLow);
-      shuffled[2 * i + 1] = __builtin_shuffle(r[i], r[i + kTile / 2], kHigh);
+      const TileRow a = r[i], b = r[i + kTile / 2];
+      shuffled[2 * i] =
+          __builtin_shufflevector(a, b, 0, 32, 1, 33, 2, 34, 3, 35, 4, 36, 5, 37, 6, 38, 7, 39, 8,
+                                  40, 9, 41, 10, 42, 11, 43, 12, 44, 13, 45, 14, 46, 15, 47);
+      shuffled[2 * i + 1] = __builtin_shufflevector(a, b, 16, 48, 17, 49, 18, 50, 19, 51, 20, 52,
+                                                    21, 53, 22, 54, 23, 55, 24, 56, 25, 57, 26, 58,
+                                                    27, 59, 28, 60, 29, 61, 30, 62, 31, 63);
     }
     std::copy(shuffled, shuffled + kTile, r);
   }
