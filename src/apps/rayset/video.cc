@@ -33,12 +33,12 @@
 #include "rayset/core/io/atomic_file.h"
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/io/transforms.h"
+#include "rayset/core/io/video_io.h"
 #include "rayset/core/limits.h"
 #include "rayset/core/parallel.h"
 #include "rayset/core/progress.h"
 #include "rayset/render/camera_field_render.h"
 #include "rayset/render/camera_field_views.h"
-#include "rayset/render/field_eval.h"
 #include "rayset/video/novel_video.h"
 #include "rayset/video/space_time_path.h"
 #include "rayset/video/step_disparities.h"
@@ -485,7 +485,7 @@ void WriteNovelVideo(Session& s, const VideoArgs& args, const FieldSteps& steps,
     if (!fs::exists(path)) return;
   std::vector<ImageU8> frames;
   for (const std::string& path : paths) frames.push_back(ReadImageRgb(path));
-  render::WriteMp4(video_path, frames, args.fps > 0 ? args.fps : steps.fps);
+  WriteMp4(video_path, frames, args.fps > 0 ? args.fps : steps.fps);
   std::printf("%s: %zu frames\n", video_path.c_str(), frames.size());
 }
 
