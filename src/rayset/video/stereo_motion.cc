@@ -5,9 +5,9 @@
 #include <limits>
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/video/tracking.hpp>
 
 #include "rayset/core/error.h"
+#include "rayset/video/optical_flow.h"
 
 namespace rayset::video {
 namespace {
@@ -24,10 +24,10 @@ cv::Mat Gray(const ImageU8& image) {
 // Where each pixel of `from` goes in `to`, NaN where the flow back misses the pixel by more than
 // `round_trip_px`.
 cv::Mat ConsistentFlow(const cv::Mat& from, const cv::Mat& to, double round_trip_px) {
-  cv::Ptr<cv::DISOpticalFlow> dis = cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_MEDIUM);
+  const OpticalFlow& flow = LoadOpticalFlow();
   cv::Mat forward, backward;
-  dis->calc(from, to, forward);
-  dis->calc(to, from, backward);
+  flow.dense(from, to, &forward);
+  flow.dense(to, from, &backward);
   const float nan = std::numeric_limits<float>::quiet_NaN();
   for (int y = 0; y < forward.rows; ++y)
     for (int x = 0; x < forward.cols; ++x) {
