@@ -5,21 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include "rayset/morph/random_star_testing.h"
+
 #include "rayset/core/error.h"
 
 namespace rayset::morph {
 namespace {
 
-Polygon2 RandomStar(std::mt19937& rng, const Point2& centre, double r_min, double r_max,
-                    int vertices) {
-  std::uniform_real_distribution<double> radius(r_min, r_max);
-  Polygon2 polygon;
-  for (int k = 0; k < vertices; ++k) {
-    const double angle = 2 * M_PI * k / vertices;
-    polygon.push_back(centre + radius(rng) * Point2(std::cos(angle), std::sin(angle)));
-  }
-  return polygon;
-}
+using testing::RandomStar;
 
 TEST(FieldWarpTest, SegmentsMovedRigidlyGiveThatMotion) {
   // Beier–Neely keeps (u, v) of every segment; when all segments move by one rotation and

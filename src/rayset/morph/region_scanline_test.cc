@@ -5,20 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include "rayset/morph/random_star_testing.h"
+
 namespace rayset::morph {
 namespace {
 
-// A star-shaped polygon around `centre` (never self-intersecting), radii in [r_min, r_max].
-Polygon2 RandomStar(std::mt19937& rng, const Point2& centre, double r_min, double r_max,
-                    int vertices) {
-  std::uniform_real_distribution<double> radius(r_min, r_max);
-  Polygon2 polygon;
-  for (int k = 0; k < vertices; ++k) {
-    const double angle = 2 * M_PI * k / vertices;
-    polygon.push_back(centre + radius(rng) * Point2(std::cos(angle), std::sin(angle)));
-  }
-  return polygon;
-}
+using testing::RandomStar;
 
 // Independent truth: every region tested at every pixel centre.
 ImageI32 BruteForce(const std::vector<PolygonWithHoles>& shapes, const std::vector<int>& priority,
