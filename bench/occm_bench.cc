@@ -91,12 +91,8 @@ const raysets::Occm& BuddhaSizedOccm() {
           u[2] = rayset.Height(k);
           Vec3 color;
           const double depth = TraceSpheres(rayset.Support(u), &color);
-          const std::uint16_t code = raysets::QuantizeDepth(depth, rayset.ChordLength(u[0]), 8);
-          result.set_depth_code(i, int(j), k, code);
-          if (code == 0) continue;
-          for (int ch = 0; ch < 3; ++ch)
-            result.color_column(i, int(j))[3 * k + ch] =
-                raysets::LinearToSrgbCode(float(color[ch]));
+          const float rgb[3] = {float(color[0]), float(color[1]), float(color[2])};
+          result.set_sample(i, int(j), k, rgb, depth);
         }
       }
     });

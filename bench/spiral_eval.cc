@@ -12,6 +12,7 @@
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/parallel.h"
 #include "rayset/scene/camera_render.h"
+#include "rayset/spiral/shiny_object.h"
 #include "rayset/spiral/spiral_build.h"
 #include "rayset/spiral/spiral_compress.h"
 #include "rayset/spiral/spiral_render.h"

@@ -21,10 +21,12 @@
 #include "rayset/scene/camera_render.h"
 #include "rayset/scene/scene_loader.h"
 #include "rayset/scene/scene_objects.h"
+#include "rayset/spiral/shiny_object.h"
 #include "rayset/spiral/spiral_build.h"
 #include "rayset/spiral/spiral_compress.h"
 #include "rayset/spiral/spiral_file.h"
 #include "rayset/spiral/spiral_render.h"
+#include "rayset/spiral/support_rect_json.h"
 
 namespace rayset::cli {
 namespace {
@@ -85,7 +87,8 @@ double ParseK(const std::string& text) {
 
 // The object of `SCENE|MESH`: a scene ("default" or a .json description, scene_loader.h) gives
 // its mesh object `object` (by name or id; default its only mesh) with the scene's lights, made
-// glossy (ShinyMaterial) when `glossy`; a mesh file gives the shiny object of spiral_build.h.
+// glossy (ShinyMaterial) when `glossy`; a mesh file gives the shiny object of
+// spiral/shiny_object.h.
 scene::Scene LoadObject(const std::string& spec, const std::string& object,
                         const std::string& mesh_up, bool glossy) {
   CheckInput(mesh_up.size() == 1, "--mesh-up '{}' must be x, y or z", mesh_up);

@@ -8,6 +8,7 @@ rayset_library(core
     parallel.cc
     progress.cc
     rayset.cc
+    srgb.cc
     taxonomy.cc
     io/binary_container.cc
     io/image_io.cc
@@ -38,6 +39,7 @@ rayset_library(core
     image_test.cc
     lattice_test.cc
     progress_test.cc
+    srgb_test.cc
     io/binary_container_test.cc
     io/image_codecs_test.cc
     io/image_io_test.cc

@@ -8,6 +8,7 @@
 #include "rayset/core/error.h"
 #include "rayset/core/parallel.h"
 #include "rayset/core/progress.h"
+#include "rayset/raysets/occm_depth_parallel.h"
 #include "rayset/scene/scene_objects.h"
 
 namespace rayset::occm {
@@ -76,12 +77,9 @@ Occm BuildOccmFromScene(const scene::Scene& scene, const OccmRayset& rayset,
       return true;
     };
     auto store = [&](int i, int k, const Vec3& color, double depth) {
-      std::uint8_t* rgb = occm.color_column(i, int(j)) + 3 * k;
-      for (int ch = 0; ch < 3; ++ch) rgb[ch] = raysets::LinearToSrgbCode(float(color[ch]));
-      const double chord = rayset.ChordLength(rayset.Radius(i));
-      occm.set_depth_code(
-          i, int(j), k,
-          raysets::QuantizeDepth(std::clamp(depth, 0.0, chord), chord, options.depth_bits));
+      const float rgb[3] = {float(color[0]), float(color[1]), float(color[2])};
+      occm.set_sample(i, int(j), k, rgb,
+                      std::clamp(depth, 0.0, rayset.ChordLength(rayset.Radius(i))));
     };
     std::vector<std::uint8_t> hits(std::size_t(size.mosaics) * rows, 0);
     for (int i = 0; i < size.mosaics; ++i) {

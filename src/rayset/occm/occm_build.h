@@ -47,7 +47,8 @@ raysets::OccmRayset OccmRaysetForObject(const scene::Scene& scene, int object_id
 raysets::Occm BuildOccmFromScene(const scene::Scene& scene, const raysets::OccmRayset& rayset,
                                  const OccmBuildOptions& options);
 
-// The parallel camera of the depth parallel image for angle index j (DepthParallelImage, with
+// The parallel camera of the depth parallel image for angle index j (raysets::DepthParallelImage
+// of raysets/occm_depth_parallel.h, with
 // its image plane `plane_distance_m` before the axis), at `pixels_per_cell`² pixels a cell. Needs
 // square cells.
 scene::ParallelCamera DepthParallelCamera(const raysets::OccmRayset& rayset, int j,

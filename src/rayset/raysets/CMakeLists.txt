@@ -9,6 +9,8 @@ rayset_library(raysets
     light_slab.cc
     object_image.cc
     occm.cc
+    occm_cylinder.cc
+    occm_depth_parallel.cc
     occm_file.cc
     panorama.cc
     parallel.cc
@@ -27,6 +29,8 @@ rayset_library(raysets
     geometry_test.cc
     light_slab_test.cc
     object_image_test.cc
+    occm_cylinder_test.cc
+    occm_depth_parallel_test.cc
     occm_file_test.cc
     occm_test.cc
     panorama_test.cc

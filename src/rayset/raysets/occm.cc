@@ -1,118 +1,20 @@
 #include "rayset/raysets/occm.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstring>
 #include <numbers>
-#include <random>
 
 #include <nlohmann/json.hpp>
 
 #include "rayset/core/error.h"
-#include "rayset/core/io/atomic_file.h"
 #include "rayset/core/parallel.h"
+#include "rayset/core/srgb.h"
 
 namespace rayset::raysets {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-// The frame of a cylinder with the given axis: z along the axis, x along the world axis least
-// aligned with it projected off the axis, so the choice is deterministic.
-Mat3 FrameFromAxis(const Vec3& axis) {
-  const Vec3 z = axis.normalized();
-  Vec3 helper = Vec3::UnitX();
-  if (std::abs(z.x()) > std::abs(z.y()) || std::abs(z.x()) > std::abs(z.z())) {
-    helper = std::abs(z.y()) < std::abs(z.z()) ? Vec3::UnitY() : Vec3::UnitZ();
-  }
-  const Vec3 x = (helper - helper.dot(z) * z).normalized();
-  Mat3 frame;
-  frame.col(0) = x;
-  frame.col(1) = z.cross(x);
-  frame.col(2) = z;
-  return frame;
-}
-
-struct Circle {
-  Vec2 center = Vec2::Zero();
-  double radius = 0;
-  bool Contains(const Vec2& p, double tolerance) const {
-    return (p - center).norm() <= radius + tolerance;
-  }
-};
-
-Circle CircleOfTwo(const Vec2& a, const Vec2& b) { return {(a + b) / 2, (a - b).norm() / 2}; }
-
-Circle CircleOfThree(const Vec2& a, const Vec2& b, const Vec2& c) {
-  const Vec2 ab = b - a, ac = c - a;
-  const double det = 2 * (ab.x() * ac.y() - ab.y() * ac.x());
-  if (std::abs(det) <= 1e-14 * ab.squaredNorm() * ac.squaredNorm() + 1e-300) {
-    // Collinear: the circle on the two points farthest apart.
-    Circle best = CircleOfTwo(a, b);
-    for (const Circle& other : {CircleOfTwo(a, c), CircleOfTwo(b, c)})
-      if (other.radius > best.radius) best = other;
-    return best;
-  }
-  const double ab2 = ab.squaredNorm(), ac2 = ac.squaredNorm();
-  const Vec2 offset((ac.y() * ab2 - ab.y() * ac2) / det, (ab.x() * ac2 - ac.x() * ab2) / det);
-  return {a + offset, offset.norm()};
-}
-
-// Welzl's smallest enclosing circle, in its iterative form (expected linear time after a
-// shuffle with a fixed seed, so the result is deterministic).
-Circle SmallestEnclosingCircle(std::vector<Vec2> points) {
-  std::mt19937 random(12345);
-  std::shuffle(points.begin(), points.end(), random);
-  double scale = 0;
-  for (const Vec2& p : points) scale = std::max(scale, p.cwiseAbs().maxCoeff());
-  const double tolerance = 1e-12 * std::max(scale, 1e-300);
-  Circle circle{points[0], 0};
-  for (std::size_t i = 1; i < points.size(); ++i) {
-    if (circle.Contains(points[i], tolerance)) continue;
-    circle = {points[i], 0};
-    for (std::size_t j = 0; j < i; ++j) {
-      if (circle.Contains(points[j], tolerance)) continue;
-      circle = CircleOfTwo(points[i], points[j]);
-      for (std::size_t k = 0; k < j; ++k) {
-        if (!circle.Contains(points[k], tolerance))
-          circle = CircleOfThree(points[i], points[j], points[k]);
-      }
-    }
-  }
-  return circle;
-}
-
-// Exact 8-bit sRGB encoding of linear [0, 1] values, as core's LinearToSrgb8 computes it: the
-// code is the number of decision boundaries (the linear values of codes c + 1/2) below v.
-class SrgbEncoder {
- public:
-  SrgbEncoder() {
-    for (int c = 0; c < 255; ++c) {
-      const double s = (c + 0.5) / 255.0;
-      boundaries_[c] = float(s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4));
-    }
-  }
-  std::uint8_t operator()(float v) const {
-    return std::uint8_t(std::upper_bound(boundaries_.begin(), boundaries_.end(), v) -
-                        boundaries_.begin());
-  }
-
- private:
-  std::array<float, 255> boundaries_;
-};
-
-const SrgbEncoder& Srgb() {
-  static const SrgbEncoder encoder;
-  return encoder;
-}
-
-// Stores one sample: black and code 0 where nothing was hit (Eq. 4-2).
-void StoreSample(const SrgbEncoder& srgb, const float* linear, double depth_m, double chord_m,
-                 int bits, std::uint8_t* rgb, std::uint16_t* code) {
-  *code = QuantizeDepth(depth_m, chord_m, bits);
-  for (int ch = 0; ch < 3; ++ch) rgb[ch] = *code == 0 ? 0 : srgb(linear[ch]);
-}
 
 double WrapAngle(double alpha_rad) {
   const double wrapped = std::fmod(alpha_rad, 2 * kPi);
@@ -120,46 +22,6 @@ double WrapAngle(double alpha_rad) {
 }
 
 }  // namespace
-
-std::uint8_t LinearToSrgbCode(float linear) { return Srgb()(linear); }
-
-void OccmCylinder::Check() const {
-  CheckInput(std::isfinite(radius_m) && radius_m > 0, "OCCM cylinder radius {} is not positive",
-             radius_m);
-  CheckInput(std::isfinite(height_m) && height_m > 0, "OCCM cylinder height {} is not positive",
-             height_m);
-  RigidFromMatrix(world_from_cylinder.matrix(), "OCCM cylinder frame");
-}
-
-OccmCylinder BoundingCylinder(const std::vector<Vec3>& points_world, const Vec3& axis_world,
-                              double margin) {
-  CheckInput(!points_world.empty(), "the object has no points to bound");
-  CheckInput(axis_world.allFinite() && axis_world.norm() > 0, "the cylinder axis is zero");
-  CheckInput(std::isfinite(margin) && margin >= 0, "cylinder margin {} is negative", margin);
-  const Mat3 frame = FrameFromAxis(axis_world);
-  std::vector<Vec2> projected;
-  projected.reserve(points_world.size());
-  double z_min = INFINITY, z_max = -INFINITY;
-  for (const Vec3& p : points_world) {
-    CheckInput(p.allFinite(), "the object has a point that is not finite");
-    const Vec3 local = frame.transpose() * p;
-    projected.emplace_back(local.x(), local.y());
-    z_min = std::min(z_min, local.z());
-    z_max = std::max(z_max, local.z());
-  }
-  const Circle circle = SmallestEnclosingCircle(std::move(projected));
-  const double scale = std::max({circle.radius, z_max - z_min, 1e-300});
-  CheckInput(circle.radius > 1e-9 * scale && z_max - z_min > 1e-9 * scale,
-             "the object is flat (radius {} m, height {} m): it has no bounding cylinder",
-             circle.radius, z_max - z_min);
-  OccmCylinder cylinder;
-  cylinder.world_from_cylinder.linear() = frame;
-  cylinder.world_from_cylinder.translation() =
-      frame * Vec3(circle.center.x(), circle.center.y(), (z_min + z_max) / 2);
-  cylinder.radius_m = circle.radius * (1 + margin);
-  cylinder.height_m = (z_max - z_min) * (1 + margin);
-  return cylinder;
-}
 
 void OccmSamplingOptions::Check() const {
   CheckInput(mosaics >= 0, "number of mosaics {} is negative", mosaics);
@@ -352,6 +214,15 @@ void Occm::set_coverage(int i, int j, int k, std::uint8_t coverage) {
   coverage_[ColumnOffset(i, j) + k] = coverage;
 }
 
+void Occm::set_sample(int i, int j, int k, const float linear_rgb[3], double depth_m) {
+  // Eq. 4-2 over the ray's chord; black where nothing was hit.
+  const std::uint16_t code =
+      QuantizeDepth(depth_m, rayset_.ChordLength(rayset_.Radius(i)), depth_bits_);
+  std::uint8_t* rgb = color_column(i, j) + 3 * k;
+  for (int ch = 0; ch < 3; ++ch) rgb[ch] = code == 0 ? 0 : LinearToSrgb8(linear_rgb[ch]);
+  set_depth_code(i, j, k, code);
+}
+
 void Occm::StoreSamples(const OccmRayset& slab, const AttributeStore& samples) {
   const OccmSize& size = rayset_.size();
   CheckInput(slab.size().mosaics == size.mosaics && slab.size().angles == size.angles &&
@@ -367,19 +238,13 @@ void Occm::StoreSamples(const OccmRayset& slab, const AttributeStore& samples) {
   CheckInput(color.components == 3 && depth.components == 1,
              "OCCM samples need 3 colour and 1 depth component");
   const int count = slab.lattice().axis(1).count;
-  const SrgbEncoder& srgb = Srgb();
   ParallelFor(0, std::int64_t(count) * size.mosaics, [&](std::int64_t column) {
     const int i = int(column % size.mosaics), local_j = int(column / size.mosaics);
     const int j = slab.first_angle() + local_j;
-    const double chord = rayset_.ChordLength(rayset_.Radius(i));
-    std::uint8_t* rgb = color_column(i, j);
     for (int k = 0; k < size.rows; ++k) {
       const std::int64_t index =
           i + std::int64_t(size.mosaics) * (local_j + std::int64_t(count) * k);
-      std::uint16_t code = 0;
-      StoreSample(srgb, color.at(index), depth.at(index)[0], chord, depth_bits_, rgb + 3 * k,
-                  &code);
-      set_depth_code(i, j, k, code);
+      set_sample(i, j, k, color.at(index), depth.at(index)[0]);
     }
   });
 }
@@ -402,62 +267,6 @@ ImageU16 Occm::MosaicDepth(int i) const {
   for (int j = 0; j < size.angles; ++j)
     for (int k = 0; k < size.rows; ++k) image.at(j, k) = depth_code(i, j, k);
   return image;
-}
-
-Ray DepthParallelRay(const OccmRayset& rayset, int j, int c, int k, double plane_distance_m) {
-  const OccmSize& size = rayset.size();
-  const double alpha = rayset.Angle(j), r = rayset.Radius(size.mosaics - 1 - c);
-  const Vec3 direction(std::sin(alpha), -std::cos(alpha), 0);  // θ = α − π/2
-  const Vec3 origin = -plane_distance_m * direction +
-                      r * Vec3(std::cos(alpha), std::sin(alpha), 0) + Vec3(0, 0, rayset.Height(k));
-  const Isometry3& world_from_cylinder = rayset.cylinder().world_from_cylinder;
-  return Ray(world_from_cylinder * origin, world_from_cylinder.linear() * direction);
-}
-
-Occm OccmFromDepthParallelImages(const OccmRayset& rayset,
-                                 const std::vector<DepthParallelImage>& images, int depth_bits) {
-  const OccmSize& size = rayset.size();
-  CheckInput(int(images.size()) == size.angles, "{} depth parallel images for {} angles",
-             images.size(), size.angles);
-  const double radius = rayset.cylinder().radius_m;
-  for (std::size_t j = 0; j < images.size(); ++j) {
-    const DepthParallelImage& image = images[j];
-    CheckInput(image.color.width() == size.mosaics && image.color.height() == size.rows &&
-                   image.color.channels() == 3 && image.depth.width() == size.mosaics &&
-                   image.depth.height() == size.rows && image.depth.channels() == 1,
-               "depth parallel image {} is not {}x{} RGB + depth", j, size.mosaics, size.rows);
-    CheckInput(image.plane_distance_m >= radius,
-               "depth parallel image {}: image plane {} m from the axis lies inside the cylinder "
-               "of radius {} m",
-               j, image.plane_distance_m, radius);
-  }
-  Occm occm(rayset, depth_bits);
-  const SrgbEncoder& srgb = Srgb();
-  const double tolerance = 1e-6 * radius;
-  bool outside = false;
-  ParallelFor(0, size.angles, [&](std::int64_t j) {
-    const DepthParallelImage& image = images[j];
-    for (int c = 0; c < size.mosaics; ++c) {
-      // Column c of the image is mosaic i's column j (image x runs against r).
-      const int i = size.mosaics - 1 - c;
-      const double chord = rayset.ChordLength(rayset.Radius(i));
-      // Section 4.1.2: move the depth origin from the image plane to the cylinder.
-      const double plane_to_cylinder = image.plane_distance_m - chord / 2;
-      std::uint8_t* rgb = occm.color_column(i, int(j));
-      for (int k = 0; k < size.rows; ++k) {
-        double depth = double(image.depth.at(c, k)) - plane_to_cylinder;
-        if (depth < -tolerance) outside = true;
-        if (depth > chord + tolerance) depth = INFINITY;
-        std::uint16_t code = 0;
-        StoreSample(srgb, image.color.pixel(c, k), depth, chord, depth_bits, rgb + 3 * k, &code);
-        occm.set_depth_code(i, int(j), k, code);
-      }
-    }
-  });
-  CheckInput(!outside,
-             "a depth parallel image sees something between its image plane and the bounding "
-             "cylinder: the object does not fit in the cylinder");
-  return occm;
 }
 
 }  // namespace rayset::raysets

@@ -8,37 +8,14 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "rayset/core/attributes.h"
-#include "rayset/core/camera.h"
 #include "rayset/core/image.h"
 #include "rayset/core/rayset.h"
+#include "rayset/raysets/occm_cylinder.h"
 
 namespace rayset::raysets {
 
-// Object centred concentric mosaics (Section 4.1).
-//
-// The bounding cylinder surrounds the object; in its own frame (origin O at its geometric centre,
-// z its axis) every ray starts on the cylinder and travels parallel to the x-y plane. The ray
-// (r, α, v) is tangent to the circle of radius |r| at the point r·(cos α, sin α), where r is
-// signed: r ∈ [−R, R] covers the lines that pass O on either side, so that r over [−R, R] and α
-// over [0, 2π) hold every horizontal line through the cylinder once, in both directions.
-struct OccmCylinder {
-  // The cylinder's frame in the world: its origin is O, its z axis the cylinder's axis.
-  Isometry3 world_from_cylinder = Isometry3::Identity();
-  // R, the radius, and the height; the cylinder spans z ∈ [−height/2, height/2] in its frame.
-  double radius_m = 1;
-  double height_m = 1;
-
-  // Throws InputError unless radius and height are positive and finite and the transform is
-  // rigid.
-  void Check() const;
-};
-
-// The tightest cylinder around `points_world` whose axis has direction `axis_world`: the
-// smallest enclosing circle of the points projected along the axis, and their extent along it,
-// both grown by `margin` (a fraction; the rays must start outside the object). Throws InputError
-// when there are no points, a point is not finite, or the points have no extent.
-OccmCylinder BoundingCylinder(const std::vector<Vec3>& points_world, const Vec3& axis_world,
-                              double margin = 1e-3);
+// Object centred concentric mosaics (Section 4.1): the rayset of a bounding cylinder
+// (occm_cylinder.h) and its samples.
 
 // How the support function is sampled (Section 4.1.2): uniformly in r over [−R, R] (not the
 // √-spacing of the original concentric mosaics) and in α over [0, 2π), and uniformly in v.
@@ -132,9 +109,6 @@ class OccmRayset final : public Rayset {
 std::uint16_t QuantizeDepth(double depth_m, double chord_m, int bits);
 double DequantizeDepth(std::uint16_t code, double chord_m, int bits);
 
-// The 8-bit sRGB code of a linear [0, 1] value, exactly as core's LinearToSrgb8 rounds it.
-std::uint8_t LinearToSrgbCode(float linear);
-
 // A sampled OCCM: the rayset and, per sample, an sRGB colour, a depth code of Eq. 4-2 and a
 // coverage. Columns (fixed r and α, all v from the top down) are contiguous, column (i, j) at
 // index j · N + i, because rendering reads one column per output column (Section 4.1.3).
@@ -181,6 +155,10 @@ class Occm {
   std::uint8_t coverage(int i, int j, int k) const { return coverage_column(i, j)[k]; }
   // Throws InputError for a coverage of 0 on a hit or above 0 on a miss (set the depth first).
   void set_coverage(int i, int j, int k, std::uint8_t coverage);
+  // Stores one sample: the sRGB code of the linear colour and the depth code of Eq. 4-2 of
+  // `depth_m` (along the ray from its start on the cylinder), black and code 0 where it is not
+  // finite (nothing hit); the coverage as set_depth_code sets it.
+  void set_sample(int i, int j, int k, const float linear_rgb[3], double depth_m);
 
   // Stores what a renderer sampled for `slab` (an AngleSlab of this rayset, or the rayset
   // itself): channel::kColor (linear RGB, encoded to sRGB here) and channel::kDepth (distance
@@ -216,32 +194,5 @@ class Occm {
   std::vector<std::uint16_t> depth16_;
   std::vector<std::uint8_t> coverage_;
 };
-
-// One depth parallel image of the turntable capture of Section 4.1.2, for angle α_j: all rays
-// travel along (cos(α_j − π/2), sin(α_j − π/2), 0) in the cylinder's frame (the object turned by
-// −α_j before a fixed parallel-projection range scanner, or the scanner turned around it).
-// The image plane is perpendicular to the rays, at `plane_distance_m` before the axis; image x
-// runs along the camera's right (OpenCV convention, y down = −z), which is −(cos α_j, sin α_j):
-// column c holds r = R − (c + 1/2) · 2R / N, row k holds v = height/2 − (k + 1/2) · height / V.
-struct DepthParallelImage {
-  // N × V linear RGB (3 channels) and depth (1 channel: distance from the image plane along the
-  // ray; +inf where the ray hits nothing).
-  ImageF color;
-  ImageF depth;
-  double plane_distance_m = 0;
-};
-
-// The world ray of pixel (c, k) of the parallel image for angle index j (the camera a scene
-// renders the parallel image with); its origin lies on the image plane.
-Ray DepthParallelRay(const OccmRayset& rayset, int j, int c, int k, double plane_distance_m);
-
-// Section 4.1.2: the OCCM from M depth parallel images at the angles α_j, by re-indexing the
-// pixels (column c of image j is mosaic N − 1 − c's column j) and moving the depth origin from
-// the image plane to the cylinder (depth − plane_distance + √(R² − r²)); no resampling. What lies
-// beyond the cylinder's far side is background: "no intersection", stored black. Throws
-// InputError when the count or the image sizes do not match the rayset, or something is seen
-// between the image plane and the cylinder (the object does not fit in it).
-Occm OccmFromDepthParallelImages(const OccmRayset& rayset,
-                                 const std::vector<DepthParallelImage>& images, int depth_bits);
 
 }  // namespace rayset::raysets

@@ -58,4 +58,14 @@ double DistanceToLine(const Ray& ray, const Vec3& point) {
   return (w - w.dot(ray.direction) * ray.direction).norm();
 }
 
+OccmCylinder TiltedOccmCylinder() {
+  OccmCylinder cylinder;
+  cylinder.world_from_cylinder.linear() =
+      Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  cylinder.world_from_cylinder.translation() = Vec3(0.3, -1.2, 2.0);
+  cylinder.radius_m = 0.8;
+  cylinder.height_m = 1.5;
+  return cylinder;
+}
+
 }  // namespace rayset::raysets::testing

@@ -3,6 +3,7 @@
 #include <random>
 
 #include "rayset/core/rayset.h"
+#include "rayset/raysets/occm_cylinder.h"
 
 namespace rayset::raysets::testing {
 
@@ -19,5 +20,9 @@ void ExpectSameRay(const Ray& expected, const Ray& actual, double tolerance);
 
 // The distance from `point` to the line of `ray`.
 double DistanceToLine(const Ray& ray, const Vec3& point);
+
+// A cylinder of radius 0.8 m and height 1.5 m, turned and moved off the origin: no axis of its
+// frame is a world axis.
+OccmCylinder TiltedOccmCylinder();
 
 }  // namespace rayset::raysets::testing

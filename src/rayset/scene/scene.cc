@@ -276,6 +276,7 @@ struct Scene::Impl {
   SurfaceHit RefineAtRest(const Ray& ray, const RTCRayHit& candidate) const {
     SurfaceHit hit;
     hit.object_id = int(candidate.hit.geomID);
+    hit.primitive_id = int(candidate.hit.primID);
     const Object& object = objects[hit.object_id];
     const double embree_distance = double(candidate.ray.tfar);
     hit.distance = embree_distance;

@@ -27,6 +27,9 @@ struct SurfaceHit {
   TexturePoint texture;
   // Index into Scene::objects().
   int object_id = -1;
+  // The primitive hit within the object: a mesh's triangle (index into TriangleMesh::triangles),
+  // a rectangle's or a box's triangle (two per face); 0 for a sphere.
+  int primitive_id = -1;
 };
 
 // How rays are shaded.

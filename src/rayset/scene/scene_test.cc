@@ -153,6 +153,23 @@ TEST(SceneTest, MeshHitsAreExactAndSmoothlyShaded) {
   EXPECT_LT(left.normal.x(), -0.1);
 }
 
+TEST(SceneTest, MeshHitsNameTheTriangleHit) {
+  // A ray from outside through a triangle's centroid meets that triangle first (a convex mesh).
+  const TriangleMesh mesh = MakeDisplacedSphere(Vec3(0.2, -0.1, 0.3), 1.0, 8, 12, 0);
+  Scene scene;
+  scene.AddMesh(mesh, Diffuse(0.5), "ball");
+  scene.Commit();
+  for (int t = 0; t < int(mesh.triangles.size()); ++t) {
+    const Eigen::Vector3i& tri = mesh.triangles[t];
+    const Vec3 centroid =
+        (mesh.vertices[tri[0]] + mesh.vertices[tri[1]] + mesh.vertices[tri[2]]) / 3;
+    const Vec3 outward = (centroid - Vec3(0.2, -0.1, 0.3)).normalized();
+    const SurfaceHit hit = scene.Intersect(Ray(centroid + 3 * outward, -outward));
+    ASSERT_EQ(hit.object_id, 0);
+    EXPECT_EQ(hit.primitive_id, t);
+  }
+}
+
 TEST(SceneTest, CheckerTextureFollowsTheFloorsCells) {
   Scene scene;
   Material material;

@@ -1,20 +1,28 @@
 # Spiral texture mapping (4.2): creation from a mesh and photos, rendering, compression, files.
 rayset_library(spiral
   SRCS
+    photo_rig.cc
+    shiny_object.cc
     spiral_build.cc
     spiral_compress.cc
     spiral_file.cc
     spiral_object.cc
     spiral_render.cc
+    support_rect.cc
+    support_rect_json.cc
   PUBLIC_DEPS
     rayset_core
     rayset_raysets
     rayset_scene
   TESTS
     spiral_test_scene.cc
+    photo_rig_test.cc
+    shiny_object_test.cc
     spiral_build_test.cc
     spiral_compress_test.cc
     spiral_file_test.cc
     spiral_object_test.cc
     spiral_render_test.cc
+    support_rect_json_test.cc
+    support_rect_test.cc
 )

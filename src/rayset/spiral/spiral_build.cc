@@ -1,94 +1,20 @@
 #include "rayset/spiral/spiral_build.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <fstream>
-#include <numbers>
-#include <random>
-
-#include <nlohmann/json.hpp>
+#include <limits>
 
 #include "rayset/core/error.h"
-#include "rayset/core/io/image_io.h"
 #include "rayset/core/parallel.h"
 #include "rayset/core/progress.h"
 #include "rayset/raysets/spiral_texture.h"
-#include "rayset/scene/camera_render.h"
-#include "rayset/scene/mesh_io.h"
-#include "rayset/scene/mesh_placement.h"
 
 namespace rayset::spiral {
 namespace {
 
 using scene::Bounds3;
 using scene::TriangleMesh;
-
-// Finds the triangle of a mesh through a point (a uniform grid over the triangles' boxes) and
-// returns its winding normal: the scene reports normals turned towards the ray, so the
-// front-facing test of 4.2.4 needs the mesh's own orientation.
-class WindingLookup {
- public:
-  explicit WindingLookup(const TriangleMesh& mesh) : mesh_(&mesh), bounds_(mesh.bounds()) {
-    const int side = std::clamp(int(std::cbrt(double(mesh.triangles.size()))) * 2, 1, 128);
-    const Vec3 size = bounds_.sizes().cwiseMax(1e-9);
-    cell_m_ = size / side;
-    dims_ = Eigen::Vector3i::Constant(side);
-    cells_.resize(std::size_t(side) * side * side);
-    for (int t = 0; t < int(mesh.triangles.size()); ++t) {
-      Bounds3 box;
-      for (int c = 0; c < 3; ++c) box.extend(mesh.vertices[mesh.triangles[t][c]]);
-      const Eigen::Vector3i lo = Cell(box.min()), hi = Cell(box.max());
-      for (int z = lo.z(); z <= hi.z(); ++z)
-        for (int y = lo.y(); y <= hi.y(); ++y)
-          for (int x = lo.x(); x <= hi.x(); ++x) cells_[Index(x, y, z)].push_back(t);
-    }
-    tolerance_m_ = 1e-6 * std::max(1.0, bounds_.diagonal().norm());
-  }
-
-  // The unit winding normal (v1 − v0) × (v2 − v0) of the triangle through `point`; zero when
-  // no triangle passes within the tolerance.
-  Vec3 NormalAt(const Vec3& point) const {
-    const Eigen::Vector3i c = Cell(point);
-    double best = tolerance_m_ * 10;
-    Vec3 normal = Vec3::Zero();
-    for (int t : cells_[Index(c.x(), c.y(), c.z())]) {
-      const Eigen::Vector3i& tri = mesh_->triangles[t];
-      const Vec3 &a = mesh_->vertices[tri[0]], &b = mesh_->vertices[tri[1]],
-                 &d = mesh_->vertices[tri[2]];
-      const Vec3 n = (b - a).cross(d - a);
-      const double area2 = n.squaredNorm();
-      if (area2 == 0) continue;
-      const double distance = std::abs(n.dot(point - a)) / std::sqrt(area2);
-      if (distance >= best) continue;
-      // Barycentric coordinates of the point's projection.
-      const double w1 = (point - a).cross(d - a).dot(n) / area2;
-      const double w2 = (b - a).cross(point - a).dot(n) / area2;
-      const double slack = 1e-6;
-      if (w1 < -slack || w2 < -slack || w1 + w2 > 1 + slack) continue;
-      best = distance;
-      normal = n.normalized();
-    }
-    return normal;
-  }
-
- private:
-  Eigen::Vector3i Cell(const Vec3& p) const {
-    Eigen::Vector3i c;
-    for (int i = 0; i < 3; ++i)
-      c[i] = std::clamp(int((p[i] - bounds_.min()[i]) / cell_m_[i]), 0, dims_[i] - 1);
-    return c;
-  }
-  std::size_t Index(int x, int y, int z) const {
-    return (std::size_t(z) * dims_.y() + y) * dims_.x() + x;
-  }
-
-  const TriangleMesh* mesh_;
-  Bounds3 bounds_;
-  Vec3 cell_m_;
-  Eigen::Vector3i dims_;
-  std::vector<std::vector<int>> cells_;
-  double tolerance_m_ = 0;
-};
 
 // One front-facing intersection of a layered-depth-image ray.
 struct Layer {
@@ -105,11 +31,6 @@ class Builder {
     const Bounds3 bounds = scene.bounds();
     scale_m_ = std::max(1e-6, bounds.diagonal().norm());
     epsilon_m_ = 1e-5 * scale_m_;
-    for (const scene::Scene::Object& object : scene.objects()) {
-      lookups_.emplace_back();
-      if (object.kind == scene::Scene::ObjectKind::kMesh)
-        lookups_.back() = std::make_unique<WindingLookup>(scene.meshes()[object.index]);
-    }
   }
 
   SpiralObject Build() {
@@ -145,10 +66,16 @@ class Builder {
   }
 
  private:
-  // The winding normal at a hit, oriented; zero for analytic objects.
+  // The unit winding normal (v1 − v0) × (v2 − v0) of the mesh triangle hit, oriented; zero for
+  // analytic objects. The scene reports normals turned towards the ray, so the front-facing test
+  // of 4.2.4 needs the mesh's own orientation.
   Vec3 WindingNormal(const scene::SurfaceHit& hit) const {
-    const std::unique_ptr<WindingLookup>& lookup = lookups_[hit.object_id];
-    return lookup ? Vec3(orientation_ * lookup->NormalAt(hit.point)) : Vec3::Zero();
+    const scene::Scene::Object& object = scene_.objects()[hit.object_id];
+    if (object.kind != scene::Scene::ObjectKind::kMesh) return Vec3::Zero();
+    const TriangleMesh& mesh = scene_.meshes()[object.index];
+    const Eigen::Vector3i& t = mesh.triangles[hit.primitive_id];
+    const Vec3& a = mesh.vertices[t[0]];
+    return orientation_ * (mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a).normalized();
   }
 
   // Meshes from scans are wound either way: orient them so that most first hits of the
@@ -394,205 +321,12 @@ class Builder {
   const std::vector<SupportRect>& rects_;
   const std::vector<Photo>& photos_;
   BuildOptions options_;
-  std::vector<std::unique_ptr<WindingLookup>> lookups_;
   double orientation_ = 1;
   double scale_m_ = 1;
   double epsilon_m_ = 1e-6;
 };
 
-Vec3 ReadCorner(const nlohmann::json& node, const std::string& where) {
-  CheckInput(node.is_array() && node.size() == 3 && node[0].is_number() && node[1].is_number() &&
-                 node[2].is_number(),
-             "{}: a corner must be [x, y, z]", where);
-  return {node[0].get<double>(), node[1].get<double>(), node[2].get<double>()};
-}
-
 }  // namespace
-
-std::vector<SupportRect> BoxSupportRects(const Bounds3& bounds, double margin,
-                                         double pixels_per_m) {
-  CheckInput(!bounds.isEmpty() && margin >= 0 && pixels_per_m > 0,
-             "box support rectangles need a non-empty box, margin {} >= 0 and {} px/m > 0", margin,
-             pixels_per_m);
-  const double grow = margin * bounds.diagonal().norm();
-  const Vec3 lo = bounds.min() - Vec3::Constant(grow), hi = bounds.max() + Vec3::Constant(grow);
-  const Vec3 size = hi - lo;
-  std::vector<SupportRect> rects;
-  for (int axis = 0; axis < 3; ++axis) {
-    const int a = (axis + 1) % 3, b = (axis + 2) % 3;
-    for (int side = 0; side < 2; ++side) {
-      // Face on the +axis side: a × b = +axis; on the −axis side swap the edges.
-      Vec3 origin = lo;
-      if (side == 0) origin[axis] = hi[axis];
-      Vec3 edge_a = Vec3::Zero(), edge_b = Vec3::Zero();
-      edge_a[side == 0 ? a : b] = size[side == 0 ? a : b];
-      edge_b[side == 0 ? b : a] = size[side == 0 ? b : a];
-      SupportRect rect;
-      rect.rectangle = {origin, edge_a, edge_b};
-      const double width_px = edge_a.norm() * pixels_per_m,
-                   height_px = edge_b.norm() * pixels_per_m;
-      CheckInput(std::max(width_px, height_px) <= raysets::kMaxSpiralTextureSide,
-                 "{} px/m makes a {:.0f} x {:.0f} px rectangle, beyond the limit of {} px a side",
-                 pixels_per_m, width_px, height_px, raysets::kMaxSpiralTextureSide);
-      rect.width_px = std::max(1, int(std::lround(width_px)));
-      rect.height_px = std::max(1, int(std::lround(height_px)));
-      rects.push_back(rect);
-    }
-  }
-  return rects;
-}
-
-void SetPerspectiveCentres(double distance_m, std::vector<SupportRect>* rects) {
-  CheckInput(std::isfinite(distance_m) && distance_m > 0,
-             "perspective centre distance {} m must be positive", distance_m);
-  for (SupportRect& rect : *rects)
-    rect.centre_of_projection = rect.rectangle.At(0.5, 0.5) + distance_m * rect.rectangle.normal();
-}
-
-std::vector<SupportRect> ReadSupportRects(const std::string& path) {
-  std::ifstream file(path);
-  CheckInput(file.good(), "{}: cannot open the support rectangles", path);
-  nlohmann::json json;
-  try {
-    file >> json;
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(fmt::format("{}: malformed JSON: {}", path, e.what()));
-  }
-  CheckInput(json.is_object() && json.contains("rectangles") && json["rectangles"].is_array() &&
-                 !json["rectangles"].empty(),
-             "{}: expected {{\"rectangles\": [...]}} with at least one rectangle", path);
-  std::vector<SupportRect> rects;
-  for (std::size_t r = 0; r < json["rectangles"].size(); ++r) {
-    const nlohmann::json& node = json["rectangles"][r];
-    const std::string where = fmt::format("{}: rectangle {}", path, r);
-    CheckInput(node.is_object() && node.contains("corners") && node["corners"].is_array() &&
-                   node["corners"].size() == 4,
-               "{}: needs \"corners\": four [x, y, z]", where);
-    std::array<Vec3, 4> p;
-    for (int c = 0; c < 4; ++c) p[c] = ReadCorner(node["corners"][c], where);
-    SupportRect rect;
-    rect.rectangle = {p[0], p[1] - p[0], p[3] - p[0]};
-    rect.rectangle.Check(where);
-    const double size = std::max(rect.rectangle.a_axis.norm(), rect.rectangle.b_axis.norm());
-    CheckInput(
-        (p[2] - (p[1] + p[3] - p[0])).norm() <= 1e-6 * size &&
-            std::abs(rect.rectangle.a_axis.normalized().dot(rect.rectangle.b_axis.normalized())) <=
-                1e-6,
-        "{}: corners are not a rectangle (p2 must be p1 + p3 - p0, edges perpendicular)", where);
-    CheckInput(node.contains("resolution") && node["resolution"].is_array() &&
-                   node["resolution"].size() == 2 && node["resolution"][0].is_number_integer() &&
-                   node["resolution"][1].is_number_integer(),
-               "{}: needs \"resolution\": [M, N] in pixels", where);
-    if (node.contains("centre_of_projection"))
-      rect.centre_of_projection = ReadCorner(node["centre_of_projection"], where);
-    rect.width_px = node["resolution"][0].get<int>();
-    rect.height_px = node["resolution"][1].get<int>();
-    CheckInput(
-        rect.width_px > 0 && rect.height_px > 0 && rect.width_px <= 8192 && rect.height_px <= 8192,
-        "{}: resolution {}x{} must lie in [1, 8192]", where, rect.width_px, rect.height_px);
-    rects.push_back(rect);
-  }
-  return rects;
-}
-
-void CheckEnclosesObject(const std::vector<SupportRect>& rects, const scene::Scene& scene) {
-  CheckInput(!rects.empty(), "no support rectangles");
-  const double tolerance = 1e-6 * std::max(1.0, scene.bounds().diagonal().norm());
-  for (std::size_t r = 0; r < rects.size(); ++r) {
-    const raysets::ParametricPlane& rect = rects[r].rectangle;
-    const Vec3 normal = rect.normal();
-    const double a2 = rect.a_axis.squaredNorm(), b2 = rect.b_axis.squaredNorm();
-    const std::optional<Vec3>& centre = rects[r].centre_of_projection;
-    const double centre_height = centre ? normal.dot(*centre - rect.origin) : 1;
-    CheckInput(centre_height > tolerance,
-               "support rectangle {}: the centre of projection lies {:.4g} m behind it, it must "
-               "lie in front",
-               r, -centre_height);
-    for (const TriangleMesh& mesh : scene.meshes()) {
-      for (const Vec3& v : mesh.vertices) {
-        const double in_front = normal.dot(v - rect.origin);
-        // The vertex's point on the rectangle's plane along its layered-depth-image ray.
-        const Vec3 on_plane =
-            centre ? Vec3(*centre + centre_height / (centre_height - in_front) * (v - *centre)) : v;
-        const Vec3 offset = on_plane - rect.origin;
-        const double a = rect.a_axis.dot(offset) / a2, b = rect.b_axis.dot(offset) / b2;
-        const double slack = tolerance / std::sqrt(std::min(a2, b2));
-        CheckInput(
-            in_front <= tolerance && a >= -slack && a <= 1 + slack && b >= -slack && b <= 1 + slack,
-            "support rectangle {} does not enclose the object: vertex ({:.4g}, {:.4g}, "
-            "{:.4g}) lies {:.4g} m in front of it at rectangle coordinates ({:.3g}, {:.3g})",
-            r, v.x(), v.y(), v.z(), std::max(0.0, in_front), a, b);
-      }
-    }
-  }
-}
-
-void PhotoRigOptions::Check() const {
-  CheckInput(count > 0 && width > 0 && height > 0 && distance_factor > 1,
-             "photo rig: {} photos of {}x{} at {} radii need positive sizes and a factor > 1",
-             count, width, height, distance_factor);
-}
-
-std::vector<PinholeCamera> CamerasAround(const Bounds3& bounds, const PhotoRigOptions& options) {
-  options.Check();
-  const Vec3 centre = bounds.center();
-  const double radius = 0.5 * bounds.diagonal().norm();
-  const double distance = options.distance_factor * radius;
-  // The bounding sphere's half-angle, with 5 % room.
-  const double half_angle = 1.05 * std::asin(1 / options.distance_factor);
-  Intrinsics intrinsics;
-  intrinsics.width = options.width;
-  intrinsics.height = options.height;
-  intrinsics.fx = intrinsics.fy =
-      0.5 * std::min(options.width, options.height) / std::tan(half_angle);
-  intrinsics.cx = 0.5 * options.width;
-  intrinsics.cy = 0.5 * options.height;
-  std::vector<PinholeCamera> cameras;
-  const double golden = std::numbers::pi * (3 - std::sqrt(5.0));
-  for (int i = 0; i < options.count; ++i) {
-    const double z = 1 - (2 * i + 1.0) / options.count;
-    const double r = std::sqrt(std::max(0.0, 1 - z * z));
-    const Vec3 direction(r * std::cos(golden * i), r * std::sin(golden * i), z);
-    const Vec3 up = std::abs(z) > 0.99 ? Vec3::UnitY() : Vec3::UnitZ();
-    const Vec3 position = centre + distance * direction;
-    cameras.emplace_back(intrinsics, LookAt(position, centre, up));
-  }
-  return cameras;
-}
-
-std::vector<Photo> RenderPhotosAround(const scene::Scene& scene, const PhotoRigOptions& options) {
-  std::vector<Photo> photos;
-  const scene::ShadingOptions shading;
-  Progress progress("spiral: photos", options.count);
-  for (const PinholeCamera& camera : CamerasAround(scene.bounds(), options)) {
-    const scene::RenderedView view = scene::RenderPinhole(scene, camera, shading);
-    photos.push_back({camera, LinearToSrgb8(view.color)});
-    progress.Advance();
-  }
-  return photos;
-}
-
-std::vector<PinholeCamera> HeldOutCameras(const Bounds3& bounds, int count, int size_px,
-                                          unsigned seed) {
-  CheckInput(count > 0 && size_px > 0, "held-out views: {} views of {} px must be positive", count,
-             size_px);
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> normal;
-  const Vec3 centre = bounds.center();
-  const double radius = 0.5 * bounds.diagonal().norm();
-  Intrinsics intrinsics;
-  intrinsics.width = intrinsics.height = size_px;
-  intrinsics.fx = intrinsics.fy = 0.5 * size_px / std::tan(1.1 * std::asin(1 / 2.5));
-  intrinsics.cx = intrinsics.cy = 0.5 * size_px;
-  std::vector<PinholeCamera> cameras;
-  for (int i = 0; i < count; ++i) {
-    const Vec3 d = Vec3(normal(rng), normal(rng), normal(rng)).normalized();
-    cameras.emplace_back(intrinsics,
-                         LookAt(centre + 2.5 * radius * d, centre,
-                                std::abs(d.z()) > 0.99 ? Vec3::UnitY() : Vec3::UnitZ()));
-  }
-  return cameras;
-}
 
 void BuildOptions::Check() const {
   raysets::CheckSpiralK(k);
@@ -607,30 +341,6 @@ SpiralObject BuildSpiralObject(const scene::Scene& scene, const std::vector<Supp
   CheckInput(!photos.empty(), "spiral textures need at least one photo of the object");
   CheckEnclosesObject(rects, scene);
   return Builder(scene, rects, photos, options).Build();
-}
-
-scene::Material ShinyMaterial() {
-  scene::Material material;
-  material.diffuse = scene::Texture::Noise(Vec3(0.75, 0.45, 0.2), Vec3(0.3, 0.45, 0.7), 0.25, 3);
-  material.specular = Vec3::Constant(0.35);
-  material.shininess = 60;
-  return material;
-}
-
-scene::Scene MakeShinyObjectScene(const std::string& mesh_path, char up_axis) {
-  TriangleMesh mesh = scene::LoadMesh(mesh_path);
-  scene::MeshPlacement placement;
-  placement.up_axis = up_axis;
-  placement.height_m = 1.0;
-  scene::PlaceMesh(placement, &mesh);
-  scene::Scene scene;
-  scene.AddMesh(std::move(mesh), ShinyMaterial(), "object");
-  scene.AddLight(scene::Light::Point(Vec3(2.5, -3, 3), Vec3::Constant(30)));
-  scene.AddLight(scene::Light::Point(Vec3(-3, 1.5, 2), Vec3::Constant(15)));
-  scene.AddLight(scene::Light::Directional(Vec3(0.3, 0.6, -1), Vec3::Constant(1.2)));
-  scene.SetAmbient(Vec3::Constant(0.12));
-  scene.Commit();
-  return scene;
 }
 
 }  // namespace rayset::spiral

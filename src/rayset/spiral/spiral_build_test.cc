@@ -1,8 +1,6 @@
 #include "rayset/spiral/spiral_build.h"
 
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -11,46 +9,6 @@
 
 namespace rayset::spiral {
 namespace {
-
-TEST(BoxSupportRects, FacesPointOutwardAndEncloseTheObject) {
-  const scene::Scene scene = testing::MakeTestSphereScene(0);
-  const std::vector<SupportRect> rects = BoxSupportRects(scene.bounds(), 0.02, 40);
-  ASSERT_EQ(rects.size(), 6u);
-  for (const SupportRect& rect : rects) {
-    const Vec3 centre = rect.rectangle.At(0.5, 0.5);
-    EXPECT_GT(rect.rectangle.normal().dot(centre - scene.bounds().center()), 0.5);
-    EXPECT_EQ(rect.width_px, int(std::lround(rect.rectangle.a_axis.norm() * 40)));
-  }
-  EXPECT_NO_THROW(CheckEnclosesObject(rects, scene));
-  // A face moved into the sphere no longer encloses it.
-  std::vector<SupportRect> cut = rects;
-  cut[0].rectangle.origin -= 0.3 * cut[0].rectangle.normal();
-  EXPECT_THROW(CheckEnclosesObject(cut, scene), InputError);
-}
-
-TEST(ReadSupportRects, ReadsCornersAndRejectsNonRectangles) {
-  const std::string path = ::testing::TempDir() + "/spiral_rects.json";
-  {
-    std::ofstream out(path);
-    out << R"({"rectangles": [{"corners": [[0,0,1],[2,0,1],[2,1,1],[0,1,1]], "resolution": [20, 10]}]})";
-  }
-  const std::vector<SupportRect> rects = ReadSupportRects(path);
-  ASSERT_EQ(rects.size(), 1u);
-  EXPECT_EQ(rects[0].width_px, 20);
-  EXPECT_NEAR((rects[0].rectangle.normal() - Vec3::UnitZ()).norm(), 0, 1e-12);
-  {
-    std::ofstream out(path);
-    out << R"({"rectangles": [{"corners": [[0,0,1],[2,0,1],[2,1.5,1],[0,1,1]], "resolution": [20, 10]}]})";
-  }
-  EXPECT_THROW(ReadSupportRects(path), InputError);
-  {
-    std::ofstream out(path);
-    out << R"({"rectangles": [{"corners": [[0,0,1],[2,0,1],[2,1,1],[0,1,1]]}]})";
-  }
-  EXPECT_THROW(ReadSupportRects(path), InputError);
-  EXPECT_THROW(ReadSupportRects(path + ".missing"), InputError);
-  std::remove(path.c_str());
-}
 
 class SpiralBuildTest : public ::testing::Test {
  protected:

@@ -17,6 +17,7 @@
 #include "rayset/core/io/image_codecs.h"
 #include "rayset/core/io/image_integrity.h"
 #include "rayset/core/io/opencv_media.h"
+#include "rayset/core/srgb.h"
 
 namespace rayset {
 namespace {
@@ -96,11 +97,6 @@ float SrgbToLinear(float v) {
   return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
 }
 
-float LinearToSrgb(float v) {
-  v = std::clamp(v, 0.f, 1.f);
-  return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1 / 2.4f) - 0.055f;
-}
-
 }  // namespace
 
 ImageU8 ReadImageRgb(const std::string& path) {
@@ -126,8 +122,7 @@ ImageU8 LinearToSrgb8(const ImageF& linear) {
   for (int y = 0; y < linear.height(); ++y) {
     const float* src = linear.row(y);
     std::uint8_t* dst = out.row(y);
-    for (int i = 0; i < linear.width() * linear.channels(); ++i)
-      dst[i] = std::uint8_t(std::lround(255.f * LinearToSrgb(src[i])));
+    for (int i = 0; i < linear.width() * linear.channels(); ++i) dst[i] = LinearToSrgb8(src[i]);
   }
   return out;
 }

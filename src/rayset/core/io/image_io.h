@@ -19,7 +19,7 @@ ImageU16 ReadImageU16(const std::string& path);
 void WriteImage(const std::string& path, const ImageU8& image);
 void WriteImage(const std::string& path, const ImageU16& image);
 
-// Linear [0, 1] floats to 8-bit sRGB and back (the scene renders in linear light).
+// Linear [0, 1] floats to 8-bit sRGB (core/srgb.h) and back (the scene renders in linear light).
 ImageU8 LinearToSrgb8(const ImageF& linear);
 ImageF Srgb8ToLinear(const ImageU8& srgb);
 

@@ -1,0 +1,34 @@
+#include "rayset/spiral/shiny_object.h"
+
+#include <utility>
+
+#include "rayset/scene/mesh_io.h"
+#include "rayset/scene/mesh_placement.h"
+
+namespace rayset::spiral {
+
+scene::Material ShinyMaterial() {
+  scene::Material material;
+  material.diffuse = scene::Texture::Noise(Vec3(0.75, 0.45, 0.2), Vec3(0.3, 0.45, 0.7), 0.25, 3);
+  material.specular = Vec3::Constant(0.35);
+  material.shininess = 60;
+  return material;
+}
+
+scene::Scene MakeShinyObjectScene(const std::string& mesh_path, char up_axis) {
+  scene::TriangleMesh mesh = scene::LoadMesh(mesh_path);
+  scene::MeshPlacement placement;
+  placement.up_axis = up_axis;
+  placement.height_m = 1.0;
+  scene::PlaceMesh(placement, &mesh);
+  scene::Scene scene;
+  scene.AddMesh(std::move(mesh), ShinyMaterial(), "object");
+  scene.AddLight(scene::Light::Point(Vec3(2.5, -3, 3), Vec3::Constant(30)));
+  scene.AddLight(scene::Light::Point(Vec3(-3, 1.5, 2), Vec3::Constant(15)));
+  scene.AddLight(scene::Light::Directional(Vec3(0.3, 0.6, -1), Vec3::Constant(1.2)));
+  scene.SetAmbient(Vec3::Constant(0.12));
+  scene.Commit();
+  return scene;
+}
+
+}  // namespace rayset::spiral
