@@ -12,15 +12,12 @@
 
 #include "apps/rayset/cli_util.h"
 #include "apps/rayset/subcommands.h"
-#include "rayset/core/disparity.h"
 #include "rayset/core/error.h"
-#include "rayset/core/io/image_io.h"
-#include "rayset/core/io/pfm.h"
 #include "rayset/core/io/transforms.h"
 #include "rayset/core/parallel.h"
 #include "rayset/core/progress.h"
-#include "rayset/scene/camera_render.h"
 #include "rayset/scene/camera_rig.h"
+#include "rayset/scene/field_dataset.h"
 #include "rayset/scene/scene_loader.h"
 
 namespace rayset::cli {
@@ -69,44 +66,12 @@ std::vector<std::string> InputsOf(const SceneArgs& args) {
   return inputs;
 }
 
-std::string FrameName(std::size_t index, const char* suffix) {
-  return fmt::format("{:04d}{}", index, suffix);
-}
-
-// Renders one camera and writes its colour (sRGB PNG) and z-depth (PFM); returns the view.
-scene::RenderedView WriteView(const scene::SceneSetup& setup, const PinholeCamera& camera,
-                              const scene::ShadingOptions& shading, int supersampling,
-                              const std::string& dir, std::size_t index,
-                              const std::vector<std::string>& inputs) {
-  const std::string png = JoinPath(dir, FrameName(index, ".png"));
-  const std::string depth = JoinPath(dir, FrameName(index, "_depth.pfm"));
-  CheckNotAnInput(png, inputs);
-  CheckNotAnInput(depth, inputs);
-  scene::RenderedView view = scene::RenderPinhole(setup.scene, camera, shading, "", supersampling);
-  WriteImage(png, LinearToSrgb8(view.color));
-  WritePfm(depth, view.depth_z);
-  return view;
-}
-
-// 255 where the pixel shows a purely diffuse surface (no Blinn-Phong highlight: its colour is
-// the same from every direction), 0 elsewhere and where nothing is hit.
-ImageU8 DiffuseMask(const scene::Scene& scene, const scene::RenderedView& view) {
-  const Image<std::int32_t>& ids = view.object_id;
-  ImageU8 mask(ids.width(), ids.height(), 1, 0);
-  for (int y = 0; y < ids.height(); ++y)
-    for (int x = 0; x < ids.width(); ++x) {
-      const std::int32_t id = ids.at(x, y);
-      if (id >= 0 && scene.objects()[std::size_t(id)].material.specular.isZero())
-        mask.at(x, y) = 255;
-    }
-  return mask;
-}
-
-scene::ShadingOptions Shading(const SceneArgs& args) {
-  scene::ShadingOptions shading;
-  shading.shadows = !args.no_shadows;
-  shading.background = Vec3(0.03, 0.03, 0.05);
-  return shading;
+scene::ViewRenderOptions ViewOptions(const SceneArgs& args) {
+  scene::ViewRenderOptions options;
+  options.shading.shadows = !args.no_shadows;
+  options.shading.background = Vec3(0.03, 0.03, 0.05);
+  options.supersampling = args.supersampling;
+  return options;
 }
 
 void RunRender(const RenderArgs& args) {
@@ -119,13 +84,16 @@ void RunRender(const RenderArgs& args) {
   std::vector<std::string> inputs = InputsOf(args);
   for (const std::string& file : CameraSetFiles(args.cameras, cameras)) inputs.push_back(file);
   PrepareOutputDir(args.output_dir, inputs);
-  const scene::ShadingOptions shading = Shading(args);
+  const scene::ViewRenderOptions options = ViewOptions(args);
   Progress progress("scene render", std::int64_t(cameras.frames.size()));
   for (std::size_t i = 0; i < cameras.frames.size(); ++i) {
     if (setup.scene.has_motion())
       setup.scene.SetTime(cameras.frames[i].time_s.value_or(args.time_s));
-    WriteView(setup, cameras.frames[i].camera, shading, args.supersampling, args.output_dir, i,
-              inputs);
+    const std::string png = JoinPath(args.output_dir, fmt::format("{:04d}.png", i));
+    const std::string depth = JoinPath(args.output_dir, fmt::format("{:04d}_depth.pfm", i));
+    CheckNotAnInput(png, inputs);
+    CheckNotAnInput(depth, inputs);
+    scene::WriteView(setup.scene, cameras.frames[i].camera, options, png, depth);
     progress.Advance();
   }
   std::printf("%s: %zu views of the %s (colour PNG, z-depth PFM)\n", args.output_dir.c_str(),
@@ -154,60 +122,16 @@ void RunField(const FieldArgs& args) {
   options.target = setup.view_target;
   options.distance_m = args.distance_m > 0 ? args.distance_m : setup.view_distance_m;
   const scene::CameraRig rig = scene::MakeCameraRig(options);
-  const scene::ShadingOptions shading = Shading(args);
-
-  CameraSet field;
-  field.base_dir = args.output_dir;
-  field.intrinsics = rig.cameras.front().intrinsics();
-  field.field = rig.surface;
-  CameraSet heldout;
+  for (const std::string& file : scene::FieldDatasetFiles(rig, args.output_dir))
+    CheckNotAnInput(file, inputs);
   const std::string heldout_dir = JoinPath(args.output_dir, "heldout");
-  heldout.base_dir = heldout_dir;
-  heldout.intrinsics = field.intrinsics;
   if (!rig.heldout.empty()) PrepareOutputDir(heldout_dir, inputs);
-
-  Progress progress("scene field", std::int64_t(rig.cameras.size() + rig.heldout.size()));
-  for (std::size_t i = 0; i < rig.cameras.size(); ++i) {
-    const scene::RenderedView view =
-        WriteView(setup, rig.cameras[i], shading, args.supersampling, args.output_dir, i, inputs);
-    // Stereo disparity towards the horizontal neighbours, d = f_px · baseline / z.
-    ImageF disparity(width, height, 1);
-    for (int y = 0; y < height; ++y)
-      for (int x = 0; x < width; ++x)
-        disparity.at(x, y) =
-            float(StereoDisparityFromDepth(view.depth_z.at(x, y), args.focal_px, rig.baseline_m));
-    const std::string disparity_path = JoinPath(args.output_dir, FrameName(i, "_disparity.pfm"));
-    CheckNotAnInput(disparity_path, inputs);
-    WritePfm(disparity_path, disparity);
-    CameraFrame frame;
-    frame.image_path = JoinPath(args.output_dir, FrameName(i, ".png"));
-    frame.camera = rig.cameras[i];
-    frame.grid = rig.grid[i];
-    frame.disparity_path = disparity_path;
-    field.frames.push_back(frame);
-    progress.Advance();
-  }
-  for (std::size_t i = 0; i < rig.heldout.size(); ++i) {
-    const scene::RenderedView view =
-        WriteView(setup, rig.heldout[i], shading, args.supersampling, heldout_dir, i, inputs);
-    CameraFrame frame;
-    frame.image_path = JoinPath(heldout_dir, FrameName(i, ".png"));
-    frame.mask_path = JoinPath(heldout_dir, FrameName(i, "_diffuse.png"));
-    CheckNotAnInput(frame.mask_path, inputs);
-    WriteImage(frame.mask_path, DiffuseMask(setup.scene, view));
-    frame.camera = rig.heldout[i];
-    heldout.frames.push_back(frame);
-    progress.Advance();
-  }
-  const std::string transforms = JoinPath(args.output_dir, "transforms.json");
-  CheckNotAnInput(transforms, inputs);
-  WriteTransforms(transforms, field);
-  if (!heldout.frames.empty()) WriteTransforms(JoinPath(heldout_dir, "transforms.json"), heldout);
+  scene::WriteFieldDataset(setup.scene, rig, ViewOptions(args), args.output_dir);
   std::printf(
       "%s: %dx%d %s camera field of the %s (baseline %.4g m, f %.4g px), %zu held-out "
       "views in %s\n",
       args.output_dir.c_str(), cols, rows, args.cylinder ? "cylindrical" : "planar",
-      setup.description.c_str(), rig.baseline_m, args.focal_px, heldout.frames.size(),
+      setup.description.c_str(), rig.baseline_m, args.focal_px, rig.heldout.size(),
       heldout_dir.c_str());
 }
 

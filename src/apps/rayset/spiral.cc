@@ -235,33 +235,8 @@ void RunInfo(const std::string& path) {
   const spiral::SpiralObject object = spiral::ReadSpiralFile(path);
   std::printf("%s: spiral textures, format version %u, %lld bytes\n", path.c_str(),
               spiral::kSpiralFileVersion, static_cast<long long>(std::filesystem::file_size(path)));
-  std::printf("zero-difference colour: %d %d %d\n", object.zero_rgb[0], object.zero_rgb[1],
-              object.zero_rgb[2]);
-  double two_plane = 0;
-  std::int64_t samples = 0;
-  for (std::size_t t = 0; t < object.textures.size(); ++t) {
-    const spiral::SpiralTextureData& texture = object.textures[t];
-    const raysets::SpiralTexture& g = texture.geometry;
-    const spiral::SpiralTextureStats stats = spiral::TextureStats(g);
-    const Vec3 n = g.rectangle().normal();
-    std::printf(
-        "texture %zu: normal (%.3f, %.3f, %.3f), %.4g x %.4g m, %dx%d px, k = %.5g, %d "
-        "directions, images %dx%d .. %dx%d, %lld view-dependent samples, %d layers (depth range "
-        "%.4g m), view-dependent %s %.1f KB\n",
-        t, n.x(), n.y(), n.z(), g.rectangle().a_axis.norm(), g.rectangle().b_axis.norm(),
-        g.width_px(), g.height_px(), g.directions().k(), g.directions().count(),
-        stats.min_image_width_px, stats.min_image_height_px, g.width_px(), g.height_px(),
-        static_cast<long long>(stats.samples), texture.ldi.num_layers(), texture.ldi.max_depth_m,
-        spiral::ToString(texture.code.encoding), texture.code.bytes() / 1e3);
-    samples += stats.samples;
-    two_plane += stats.two_plane_samples;
-  }
-  std::printf(
-      "total: view-independent %.1f KB, view-dependent %.1f KB; %lld view-dependent "
-      "samples, %.0f for two-plane light slabs of the same density (Eq. 4-12), ratio "
-      "%.3f\n",
-      object.ViewIndependentBytes() / 1e3, object.ViewDependentBytes() / 1e3,
-      static_cast<long long>(samples), two_plane, two_plane / double(samples));
+  for (const std::string& line : spiral::DescribeSpiralObject(object))
+    std::printf("%s\n", line.c_str());
 }
 
 }  // namespace

@@ -48,9 +48,8 @@ raysets::Occm BuildOccmFromScene(const scene::Scene& scene, const raysets::OccmR
                                  const OccmBuildOptions& options);
 
 // The parallel camera of the depth parallel image for angle index j (raysets::DepthParallelImage
-// of raysets/occm_depth_parallel.h, with
-// its image plane `plane_distance_m` before the axis), at `pixels_per_cell`² pixels a cell. Needs
-// square cells.
+// of raysets/occm_depth_parallel.h, with its image plane `plane_distance_m` before the axis), at
+// `pixels_per_cell`² pixels a cell. Needs square cells.
 scene::ParallelCamera DepthParallelCamera(const raysets::OccmRayset& rayset, int j,
                                           double plane_distance_m, int pixels_per_cell = 1);
 

@@ -5,6 +5,7 @@ rayset_library(scene
     checkerboard.cc
     click_track.cc
     default_scene.cc
+    field_dataset.cc
     light.cc
     material.cc
     mesh_io.cc
@@ -29,6 +30,7 @@ rayset_library(scene
     checkerboard_test.cc
     click_track_test.cc
     default_scene_test.cc
+    field_dataset_test.cc
     material_test.cc
     mesh_io_test.cc
     motion_test.cc

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <fmt/format.h>
+
 #include "rayset/core/error.h"
 
 namespace rayset::spiral {
@@ -78,6 +80,37 @@ SpiralTextureStats TextureStats(const raysets::SpiralTexture& geometry) {
   stats.two_plane_samples = raysets::TwoPlaneSampleCount(geometry.directions().k(),
                                                          geometry.width_px(), geometry.height_px());
   return stats;
+}
+
+std::vector<std::string> DescribeSpiralObject(const SpiralObject& object) {
+  std::vector<std::string> lines;
+  lines.push_back(fmt::format("zero-difference colour: {} {} {}", object.zero_rgb[0],
+                              object.zero_rgb[1], object.zero_rgb[2]));
+  double two_plane = 0;
+  std::int64_t samples = 0;
+  for (std::size_t t = 0; t < object.textures.size(); ++t) {
+    const SpiralTextureData& texture = object.textures[t];
+    const raysets::SpiralTexture& g = texture.geometry;
+    const SpiralTextureStats stats = TextureStats(g);
+    const Vec3 n = g.rectangle().normal();
+    lines.push_back(fmt::format(
+        "texture {}: normal ({:.3f}, {:.3f}, {:.3f}), {:.4g} x {:.4g} m, {}x{} px, k = {:.5g}, {} "
+        "directions, images {}x{} .. {}x{}, {} view-dependent samples, {} layers (depth range "
+        "{:.4g} m), view-dependent {} {:.1f} KB",
+        t, n.x(), n.y(), n.z(), g.rectangle().a_axis.norm(), g.rectangle().b_axis.norm(),
+        g.width_px(), g.height_px(), g.directions().k(), g.directions().count(),
+        stats.min_image_width_px, stats.min_image_height_px, g.width_px(), g.height_px(),
+        stats.samples, texture.ldi.num_layers(), texture.ldi.max_depth_m,
+        ToString(texture.code.encoding), texture.code.bytes() / 1e3));
+    samples += stats.samples;
+    two_plane += stats.two_plane_samples;
+  }
+  lines.push_back(fmt::format(
+      "total: view-independent {:.1f} KB, view-dependent {:.1f} KB; {} view-dependent samples, "
+      "{:.0f} for two-plane light slabs of the same density (Eq. 4-12), ratio {:.3f}",
+      object.ViewIndependentBytes() / 1e3, object.ViewDependentBytes() / 1e3, samples, two_plane,
+      two_plane / double(samples)));
+  return lines;
 }
 
 VdCode EncodeRaw(const std::vector<ImageU8>& images) {

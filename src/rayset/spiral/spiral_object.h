@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "rayset/core/image.h"
@@ -93,6 +94,12 @@ struct SpiralTextureStats {
   double two_plane_samples = 0;
 };
 SpiralTextureStats TextureStats(const raysets::SpiralTexture& geometry);
+
+// What `rayset spiral info` prints of an object, one line each: the zero-difference colour; per
+// texture its rectangle, resolution, directions, view-dependent images and samples, layers and
+// storage; and the totals, with the samples two-plane light slabs of the same density would need
+// and their ratio (Eq. 4-12).
+std::vector<std::string> DescribeSpiralObject(const SpiralObject& object);
 
 // The stored form of raw images (kRaw), to start from before compression.
 VdCode EncodeRaw(const std::vector<ImageU8>& images);
