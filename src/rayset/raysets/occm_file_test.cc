@@ -11,6 +11,7 @@
 
 #include "rayset/core/error.h"
 #include "rayset/core/io/binary_container.h"
+#include "rayset/raysets/testing.h"
 
 namespace rayset::raysets {
 namespace {
@@ -21,13 +22,7 @@ std::string TempPath(const std::string& name) {
 
 // A tilted cylinder's OCCM with random colours, depth codes and coverages.
 Occm SmallOccm(int depth_bits) {
-  OccmCylinder cylinder;
-  cylinder.world_from_cylinder.linear() =
-      Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized()).toRotationMatrix();
-  cylinder.world_from_cylinder.translation() = Vec3(0.3, -1.2, 2.0);
-  cylinder.radius_m = 0.8;
-  cylinder.height_m = 1.5;
-  const OccmRayset rayset(cylinder, {5, 12, 7});
+  const OccmRayset rayset(testing::TiltedOccmCylinder(), {5, 12, 7});
   Occm occm(rayset, depth_bits);
   std::mt19937 rng(1);
   for (std::uint8_t& byte : occm.color_bytes()) byte = std::uint8_t(rng());
