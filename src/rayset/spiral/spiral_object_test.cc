@@ -53,8 +53,7 @@ TEST(DescribeSpiralObject, NamesEveryTextureAndTheTwoPlaneRatio) {
       << lines[1];
   EXPECT_NE(lines[2].find(fmt::format("{} directions", g.directions().count())), std::string::npos);
   // Eq. 4-12 over Eq. 4-10's count, for both textures together.
-  const double ratio =
-      raysets::TwoPlaneSampleCount(1.0 / 8, 64, 32) / double(g.SampleCount());
+  const double ratio = raysets::TwoPlaneSampleCount(1.0 / 8, 64, 32) / double(g.SampleCount());
   EXPECT_NE(lines[3].find(fmt::format("{} view-dependent samples", 2 * g.SampleCount())),
             std::string::npos)
       << lines[3];
