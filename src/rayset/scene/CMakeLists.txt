@@ -20,6 +20,7 @@ rayset_library(scene
     synthetic_rig.cc
     texture.cc
     triangle_mesh.cc
+    tube_mesh.cc
   PUBLIC_DEPS
     rayset_core
   PRIVATE_DEPS
@@ -41,6 +42,7 @@ rayset_library(scene
     scene_test.cc
     synthetic_rig_test.cc
     texture_test.cc
+    tube_mesh_test.cc
   TEST_DEPS
     opencv_calib3d
 )

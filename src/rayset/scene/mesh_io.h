@@ -12,4 +12,9 @@ namespace rayset::scene {
 // Throws InputError naming the file when it is missing, unreadable, or holds no triangles.
 TriangleMesh LoadMesh(const std::string& path);
 
+// Writes `mesh` as a Wavefront OBJ file (vertices, normals when it has them, triangles) at full
+// double precision, through an AtomicFile: what LoadMesh reads back. Throws InputError when the
+// file cannot be written.
+void WriteObjMesh(const std::string& path, const TriangleMesh& mesh);
+
 }  // namespace rayset::scene

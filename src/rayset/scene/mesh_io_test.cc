@@ -9,6 +9,7 @@
 #include "rayset/core/test_data.h"
 #include "rayset/scene/default_scene.h"
 #include "rayset/scene/mesh_placement.h"
+#include "rayset/scene/tube_mesh.h"
 
 namespace rayset::scene {
 namespace {
@@ -68,6 +69,24 @@ TEST(MeshIoTest, CorruptFileIsAnInputErrorNamingIt) {
   const std::string points = TempPath("points.obj");
   std::ofstream(points) << "v 0 0 0\nv 1 0 0\n";
   EXPECT_THROW(LoadMesh(points), InputError);
+}
+
+TEST(MeshIoTest, WrittenObjReadsBack) {
+  const TriangleMesh mesh = MakeKnotTube("trefoil");
+  const std::string path = TempPath("trefoil.obj");
+  WriteObjMesh(path, mesh);
+  const TriangleMesh back = LoadMesh(path);
+  // assimp reads single precision and may renumber vertices; the triangles keep their order.
+  ASSERT_EQ(back.triangles.size(), mesh.triangles.size());
+  EXPECT_EQ(back.vertices.size(), mesh.vertices.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_LT((back.vertices[back.triangles[t][k]] - mesh.vertices[mesh.triangles[t][k]]).norm(),
+                1e-6);
+      EXPECT_LT((back.normals[back.triangles[t][k]] - mesh.normals[mesh.triangles[t][k]]).norm(),
+                1e-6);
+    }
+  }
 }
 
 TEST(MeshPlacementTest, StandsAYUpMeshOnTheGround) {
