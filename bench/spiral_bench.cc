@@ -12,6 +12,7 @@
 
 #include "rayset/core/parallel.h"
 #include "rayset/scene/camera_render.h"
+#include "rayset/scene/default_scene.h"
 #include "rayset/spiral/shiny_object.h"
 #include "rayset/spiral/spiral_build.h"
 #include "rayset/spiral/spiral_render.h"
@@ -21,8 +22,7 @@ namespace {
 using namespace rayset;
 
 const scene::Scene& BunnyScene() {
-  static const scene::Scene scene =
-      spiral::MakeShinyObjectScene("/usr/share/doc/opencv-doc/examples/viz/data/bunny.ply");
+  static const scene::Scene scene = spiral::MakeShinyObjectScene(scene::kOpenCvDocBunnyPath);
   return scene;
 }
 

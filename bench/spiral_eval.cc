@@ -12,6 +12,7 @@
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/parallel.h"
 #include "rayset/scene/camera_render.h"
+#include "rayset/scene/default_scene.h"
 #include "rayset/spiral/shiny_object.h"
 #include "rayset/spiral/spiral_build.h"
 #include "rayset/spiral/spiral_compress.h"
@@ -61,7 +62,7 @@ int main(int argc, char** argv) {
   }
   if (meshes.empty()) {
     meshes = {
-        {"/usr/share/doc/opencv-doc/examples/viz/data/bunny.ply", 'y'},
+        {scene::kOpenCvDocBunnyPath, 'y'},
         {"/usr/share/doc/opencv-doc/examples/surface_matching/data/parasaurolophus_6700.ply", 'y'}};
   }
   const double pixels_per_m = 128;

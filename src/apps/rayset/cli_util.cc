@@ -83,6 +83,39 @@ std::array<int, 2> ParseRange(const std::string& text, int count, const std::str
   return {begin, end};
 }
 
+namespace {
+
+// A validator that accepts what `parse` accepts and refuses the rest with its message.
+CLI::Validator ValidatorOf(std::array<int, 2> (*parse)(const std::string&, const std::string&),
+                           const std::string& option, const std::string& form) {
+  return CLI::Validator(
+      [parse, option](std::string& text) {
+        try {
+          parse(text, option);
+          return std::string();
+        } catch (const InputError& e) {
+          return std::string(e.what());
+        }
+      },
+      form);
+}
+
+}  // namespace
+
+CLI::Validator SizeValidator(const std::string& option) {
+  return ValidatorOf(ParseSize, option, "WxH");
+}
+
+CLI::Validator GridValidator(const std::string& option) {
+  return ValidatorOf(ParseGrid, option, "COLSxROWS");
+}
+
+CLI::Option* AddMeshUpOption(CLI::App* command, std::string* mesh_up) {
+  return command->add_option("--mesh-up", *mesh_up, "Up axis of a mesh file")
+      ->check(CLI::IsMember({"x", "y", "z"}))
+      ->capture_default_str();
+}
+
 void AddThreadsOption(CLI::App* command, int* threads) {
   command->add_option("--threads", *threads, "Worker threads (0: one per core)")
       ->check(CLI::Range(0, kMaxThreads))

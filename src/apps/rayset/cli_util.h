@@ -23,6 +23,15 @@ std::array<int, 2> ParseGrid(const std::string& text, const std::string& option)
 // time steps into jobs.
 std::array<int, 2> ParseRange(const std::string& text, int count, const std::string& option);
 
+// CLI11 validators of the same: --help names the form ("WxH", "COLSxROWS") and a bad value is
+// refused, with ParseSize's / ParseGrid's message, while the command line is parsed.
+CLI::Validator SizeValidator(const std::string& option);
+CLI::Validator GridValidator(const std::string& option);
+
+// Adds --mesh-up (x, y or z; default y): the up axis of a mesh file, as scene::LoadScene and
+// scene::PlaceMesh take it (`(*mesh_up)[0]`).
+CLI::Option* AddMeshUpOption(CLI::App* command, std::string* mesh_up);
+
 // Adds --threads (0: one per core) to `command`, bounded by kMaxThreads (core/limits.h).
 void AddThreadsOption(CLI::App* command, int* threads);
 // Adds --frames (a camera path's or a sequence's, at least `minimum`) and --fps (of its video),

@@ -79,7 +79,6 @@ void RunBuild(const BuildArgs& args) {
   SetNumThreads(args.threads);
   const std::vector<std::string> inputs = {args.scene};
   CheckNotAnInput(args.output, inputs);
-  CheckInput(args.mesh_up.size() == 1, "--mesh-up '{}' must be x, y or z", args.mesh_up);
   const scene::SceneSetup setup = scene::LoadScene(args.scene, args.mesh_up[0]);
   const int object = scene::FindObject(setup.scene, args.object);
   const int open_edges = scene::CountBoundaryEdges(
@@ -128,7 +127,6 @@ void RunRender(const RenderArgs& args) {
   const raysets::Occm occm = raysets::ReadOccm(args.occm);
 
   if (!args.path.empty()) {
-    CheckInput(args.path == "orbit", "--path '{}': the one path is 'orbit'", args.path);
     occm::OrbitOptions orbit;
     orbit.frames = args.frames;
     const auto [width, height] = ParseSize(args.size, "--size");
@@ -198,10 +196,13 @@ void AddOccm(CLI::App& app) {
   build_cmd->add_option("--object", build->object,
                         "Name or id of the scene's object (default: its only mesh)");
   build_cmd->add_option("--mosaics", build->mosaics, "N, mosaics over [-R, R] (0: derived)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   build_cmd->add_option("--angles", build->angles, "M, angles over 360 degrees (0: about pi N)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   build_cmd->add_option("--rows", build->rows, "V, rows of a mosaic (0: derived)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   build_cmd
       ->add_option("--resolution", build->resolution, "The larger of N and V when neither is given")
@@ -214,9 +215,7 @@ void AddOccm(CLI::App& app) {
                    "Silhouette samples' coverage from N x N rays a cell (1: point samples)")
       ->check(CLI::Range(1, 16))
       ->capture_default_str();
-  build_cmd->add_option("--mesh-up", build->mesh_up, "Up axis of a mesh file: x, y or z")
-      ->check(CLI::IsMember({"x", "y", "z"}))
-      ->capture_default_str();
+  AddMeshUpOption(build_cmd, &build->mesh_up);
   build_cmd->add_flag("--allow-open", build->allow_open, "Build from a mesh with holes");
   build_cmd->add_flag("--from-parallel-images", build->from_parallel_images,
                       "Render depth parallel images and re-index them (4.1.2)");
@@ -230,10 +229,13 @@ void AddOccm(CLI::App& app) {
       "an orbit (--path orbit: DIR/frame_0000.png ... and DIR/orbit.mp4)");
   render_cmd->add_option("OCCM", render->occm, "The .occm file")->required();
   render_cmd->add_option("--cameras", render->cameras, "Cameras (transforms.json)");
-  render_cmd->add_option("--path", render->path, "A camera path instead of --cameras: orbit");
+  render_cmd->add_option("--path", render->path, "A camera path instead of --cameras")
+      ->check(CLI::IsMember({"orbit"}));
   render_cmd->add_option("-o,--output", render->output_dir, "Output folder")->required();
   AddFramesOption(render_cmd, &render->frames, "Orbit: number of frames");
-  render_cmd->add_option("--size", render->size, "Orbit: image size WxH")->capture_default_str();
+  render_cmd->add_option("--size", render->size, "Orbit: image size")
+      ->check(SizeValidator("--size"))
+      ->capture_default_str();
   render_cmd
       ->add_option("--distance", render->distance_radii,
                    "Orbit: distance from the axis in cylinder radii (> 1)")

@@ -14,13 +14,14 @@
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/io/transforms.h"
 #include "rayset/raysets/occm_file.h"
+#include "rayset/scene/default_scene.h"
 #include "rayset/scene/triangle_mesh.h"
 
 namespace rayset::cli {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr const char* kBunny = "/usr/share/doc/opencv-doc/examples/viz/data/bunny.ply";
+constexpr const char* kBunny = scene::kOpenCvDocBunnyPath;
 
 // An ASCII PLY of `mesh`.
 void WritePly(const std::string& path, const scene::TriangleMesh& mesh) {

@@ -17,15 +17,12 @@ void AddSceneBuildOptions(CLI::App* command, SceneBuildArgs* args, const std::st
                    "'default' (the built-in scene), a mesh (.ply, .obj, ...) or a .json")
       ->capture_default_str();
   command->add_option("-o,--output", args->output, output_help)->required();
-  command->add_option("--mesh-up", args->mesh_up, "Up axis of a mesh file: x, y or z")
-      ->check(CLI::IsMember({"x", "y", "z"}))
-      ->capture_default_str();
+  AddMeshUpOption(command, &args->mesh_up);
   command->add_flag("--no-shadows", args->no_shadows, "Do not trace shadow rays");
   AddThreadsOption(command, &args->threads);
 }
 
 scene::SceneSetup LoadBuildScene(const SceneBuildArgs& args) {
-  CheckInput(args.mesh_up.size() == 1, "--mesh-up '{}' must be x, y or z", args.mesh_up);
   std::vector<std::string> inputs;
   if (args.scene != "default" && !args.scene.empty()) inputs.push_back(args.scene);
   CheckNotAnInput(args.output, inputs);
@@ -40,7 +37,8 @@ void AddViewOptions(CLI::App* command, ViewArgs* args, const std::string& input_
   command->add_option("--cameras", args->cameras,
                       "Cameras (transforms.json; default: one " + default_camera + ")");
   command->add_option("-o,--output", args->output_dir, "Output folder")->required();
-  command->add_option("--size", args->size, "Size WxH of the default camera")
+  command->add_option("--size", args->size, "Size of the default camera")
+      ->check(SizeValidator("--size"))
       ->capture_default_str();
   AddThreadsOption(command, &args->threads);
 }

@@ -53,7 +53,6 @@ struct FieldArgs : SceneArgs {
 };
 
 scene::SceneSetup LoadSceneArg(const SceneArgs& args) {
-  CheckInput(args.mesh_up.size() == 1, "--mesh-up '{}' must be x, y or z", args.mesh_up);
   SetNumThreads(args.threads);
   return scene::LoadScene(args.scene, args.mesh_up[0],
                           args.as_is ? scene::MeshStaging::kAsIs : scene::MeshStaging::kOnFloor);
@@ -137,10 +136,7 @@ void RunField(const FieldArgs& args) {
 
 void AddSceneOptions(CLI::App* cmd, SceneArgs* args) {
   cmd->add_option("-o,--output", args->output_dir, "Output folder")->required();
-  CLI::Option* mesh_up =
-      cmd->add_option("--mesh-up", args->mesh_up, "Up axis of a mesh file: x, y or z")
-          ->check(CLI::IsMember({"x", "y", "z"}))
-          ->capture_default_str();
+  CLI::Option* mesh_up = AddMeshUpOption(cmd, &args->mesh_up);
   cmd->add_flag("--as-is", args->as_is,
                 "Show a mesh file where it is, in its own coordinates: no floor, no wall, no "
                 "rescaling (by default it stands on a floor, 1 m tall)")
@@ -185,11 +181,18 @@ void AddScene(CLI::App& app) {
   field_cmd->add_option("SCENE", field->scene, "'default', a mesh (.ply, .obj, ...) or a .json")
       ->capture_default_str();
   AddSceneOptions(field_cmd, field.get());
-  field_cmd->add_option("--grid", field->grid, "Cameras COLSxROWS")->capture_default_str();
-  field_cmd->add_option("--size", field->size, "Image size WxH in pixels")->capture_default_str();
-  field_cmd->add_option("--spacing", field->spacing_m, "Distance between neighbours (m)")
+  field_cmd->add_option("--grid", field->grid, "Cameras")
+      ->check(GridValidator("--grid"))
       ->capture_default_str();
-  field_cmd->add_option("--focal", field->focal_px, "Focal length (pixels)")->capture_default_str();
+  field_cmd->add_option("--size", field->size, "Image size in pixels")
+      ->check(SizeValidator("--size"))
+      ->capture_default_str();
+  field_cmd->add_option("--spacing", field->spacing_m, "Distance between neighbours (m)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  field_cmd->add_option("--focal", field->focal_px, "Focal length (pixels)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   field_cmd
       ->add_option("--distance", field->distance_m,
                    "Distance of the grid in front of the scene's view target (m; 0: the "
@@ -200,6 +203,7 @@ void AddScene(CLI::App& app) {
                       "Cylinder cameras face away from the axis (--outward) or towards it "
                       "(--inward, the default)");
   field_cmd->add_option("--radius", field->radius_m, "Cylinder radius (m; 0: the distance)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   field_cmd->callback([field] { RunField(*field); });
 

@@ -91,7 +91,6 @@ double ParseK(const std::string& text) {
 // spiral/shiny_object.h.
 scene::Scene LoadObject(const std::string& spec, const std::string& object,
                         const std::string& mesh_up, bool glossy) {
-  CheckInput(mesh_up.size() == 1, "--mesh-up '{}' must be x, y or z", mesh_up);
   const bool is_scene =
       spec == "default" || (spec.size() > 5 && spec.compare(spec.size() - 5, 5, ".json") == 0);
   if (!is_scene) {
@@ -129,8 +128,6 @@ void RunBuild(const BuildArgs& args) {
   options.k = ParseK(args.k);
   options.max_layers = args.max_layers;
   options.Check();
-  CheckInput(args.compress == "raw" || args.compress == "palette" || args.compress == "vq",
-             "--compress '{}' must be raw, palette or vq", args.compress);
   std::vector<std::string> inputs = {args.mesh};
   if (!args.photos.empty()) inputs.push_back(args.photos);
   if (!args.rects.empty()) inputs.push_back(args.rects);
@@ -200,8 +197,6 @@ void RunRender(const RenderArgs& args) {
 // alone) beside the ray-traced truth, with the PSNR over the truth's object pixels.
 void RunEval(const EvalArgs& args) {
   SetNumThreads(args.threads);
-  CheckInput(args.views > 0 && args.views <= 1000 && args.size > 0 && args.size <= 8192,
-             "--views {} must lie in [1, 1000] and --size {} in [1, 8192]", args.views, args.size);
   const spiral::SpiralObject object = spiral::ReadSpiralFile(args.input);
   const scene::Scene scene = LoadObject(args.mesh, args.object, args.mesh_up, args.glossy);
   PrepareOutputDir(args.output_dir, {args.input, args.mesh});
@@ -261,12 +256,23 @@ void AddSpiral(CLI::App& app) {
   build->add_option("--photos", build_args->photos,
                     "transforms.json of calibrated photos (default: ray traced around the mesh)");
   build->add_option("--k", build_args->k, "Spiral density k in [1/256, 1/4] (Eq. 4-4)")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            try {
+              ParseK(text);
+              return std::string();
+            } catch (const InputError& e) {
+              return std::string(e.what());
+            }
+          },
+          "K or 1/N"))
       ->capture_default_str();
   build->add_option("--rects", build_args->rects,
                     "Support rectangles JSON (default: the faces of a box around the mesh)");
   build
       ->add_option("--pixels-per-m", build_args->pixels_per_m,
                    "Box faces' resolution in the perpendicular direction")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   build->add_option("--perspective", build_args->perspective_m,
                     "Perspective layered depth images: centres of projection this many metres in "
@@ -278,13 +284,14 @@ void AddSpiral(CLI::App& app) {
       ->check(CLI::Range(1, kMaxImageSide))
       ->capture_default_str();
   build->add_option("--max-layers", build_args->max_layers, "Layers per depth-image pixel")
+      ->check(CLI::Range(1, 255))
       ->capture_default_str();
   build
       ->add_option("--compress", build_args->compress,
                    "View-dependent images: raw, palette (256 colours) or vq (12-D VQ)")
+      ->check(CLI::IsMember({"raw", "palette", "vq"}))
       ->capture_default_str();
-  build->add_option("--mesh-up", build_args->mesh_up, "The mesh's up axis: x, y or z")
-      ->capture_default_str();
+  AddMeshUpOption(build, &build_args->mesh_up);
   AddThreadsOption(build, &build_args->threads);
   build->callback([build_args] { RunBuild(*build_args); });
 
@@ -313,14 +320,16 @@ void AddSpiral(CLI::App& app) {
       ->required();
   eval->add_option("--object", eval_args->object, "The scene's mesh object (as for build)");
   eval->add_flag("--glossy", eval_args->glossy, "The object made glossy (as for build)");
-  eval->add_option("--mesh-up", eval_args->mesh_up, "The mesh's up axis: x, y or z")
-      ->capture_default_str();
+  AddMeshUpOption(eval, &eval_args->mesh_up);
   eval->add_option("-o,--output", eval_args->output_dir,
                    "Output folder: NN_spiral.png, NN_truth.png, NN_vi.png")
       ->required();
   eval->add_option("--views", eval_args->views, "Held-out views from random directions")
+      ->check(CLI::Range(1, 1000))
       ->capture_default_str();
-  eval->add_option("--size", eval_args->size, "Side of a view (px)")->capture_default_str();
+  eval->add_option("--size", eval_args->size, "Side of a view (px)")
+      ->check(CLI::Range(1, 8192))
+      ->capture_default_str();
   AddThreadsOption(eval, &eval_args->threads);
   eval->callback([eval_args] { RunEval(*eval_args); });
 

@@ -7,6 +7,7 @@
 #include "apps/rayset/cli_test_util.h"
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/io/transforms.h"
+#include "rayset/scene/default_scene.h"
 
 namespace rayset::cli {
 namespace {
@@ -18,7 +19,7 @@ using testing::ExpectOneLineError;
 using testing::FreshTempDir;
 using testing::RunRayset;
 
-constexpr const char* kBunny = "/usr/share/doc/opencv-doc/examples/viz/data/bunny.ply";
+constexpr const char* kBunny = scene::kOpenCvDocBunnyPath;
 
 // A small build shared by the tests: 8 photos of 48 px, 12 px/m box faces, k = 1/4.
 const std::string& SmallSpiral() {

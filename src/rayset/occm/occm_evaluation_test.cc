@@ -10,6 +10,7 @@
 #include "rayset/core/test_data.h"
 #include "rayset/occm/occm_build.h"
 #include "rayset/render/occm_renderer.h"
+#include "rayset/scene/default_scene.h"
 #include "rayset/scene/scene_loader.h"
 #include "rayset/scene/scene_objects.h"
 
@@ -66,8 +67,7 @@ void ExpectMeshMatchesRayTracing(const std::string& path, char up, const MeshTar
 }
 
 TEST(OccmEvaluationTest, BunnyViewsMatchRayTracing) {
-  ExpectMeshMatchesRayTracing("/usr/share/doc/opencv-doc/examples/viz/data/bunny.ply", 'y',
-                              {30, 0.98});
+  ExpectMeshMatchesRayTracing(scene::kOpenCvDocBunnyPath, 'y', {30, 0.98});
 }
 
 // A mesh the renderer was not tuned on (docs/occm.md: at resolution 200, about one sample a
