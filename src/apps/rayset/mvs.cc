@@ -80,11 +80,7 @@ render::FieldDisparityOptions MatchingOptions(
     const MvsArgs& args, const render::CameraField& field,
     std::optional<stereo::DisparityRangeEstimate>* estimate) {
   render::FieldDisparityOptions options = args.options;
-  const GivenDisparityRange given = ParseDisparityRange(args.range);
-  options.auto_min_disparity = !given.min;
-  options.auto_max_disparity = !given.max;
-  if (given.min) options.multiview.cost.min_disparity = *given.min;
-  if (given.max) options.multiview.cost.max_disparity = *given.max;
+  ApplyDisparityRange(args.range, options);
   options.multiview.vertical_pairs = args.vertical;
   options.multiview.fill = !args.no_fill;
   options = render::ResolveFieldDisparityRange(field, options, estimate);

@@ -123,13 +123,6 @@ std::string CameraName(const scene::SyntheticRigCamera& camera) {
 void RunRig(const RigArgs& args) {
   std::vector<std::string> inputs;
   if (args.scene != "default" && args.scene != "moving") inputs.push_back(args.scene);
-  CheckInput(args.mesh_up.size() == 1, "--mesh-up '{}' must be x, y or z", args.mesh_up);
-  CheckInput(args.supersampling >= 1 && args.supersampling <= 8,
-             "--supersampling {} must lie in [1, 8]", args.supersampling);
-  CheckInput(args.boards >= 0 && args.boards <= 100, "--boards {} must lie in [0, 100]",
-             args.boards);
-  CheckInput(args.frames >= 1 && args.frames <= 100000, "--frames {} must lie in [1, 100000]",
-             args.frames);
   CheckInput(std::isfinite(args.distance_m) && args.distance_m >= 0,
              "--distance {} must be >= 0 (0: the scene's suggestion)", args.distance_m);
   const auto [cols, rows] = ParseGrid(args.grid, "--grid");
@@ -338,11 +331,15 @@ void AddSceneRig(CLI::App& scene) {
                   ".json (with \"motion\" keys)")
       ->capture_default_str();
   cmd->add_option("-o,--output", args->output_dir, "Output folder (new or empty)")->required();
-  cmd->add_option("--grid", args->grid, "Cameras COLSxROWS")->capture_default_str();
+  cmd->add_option("--grid", args->grid, "Cameras COLSxROWS")
+      ->check(GridValidator("--grid"))
+      ->capture_default_str();
   cmd->add_option("--spacing", args->spacing,
                   "Metres between adjacent columns and rows: S, or SX,SY")
       ->capture_default_str();
-  cmd->add_option("--size", args->size, "Image size WxH in pixels")->capture_default_str();
+  cmd->add_option("--size", args->size, "Image size WxH in pixels")
+      ->check(SizeValidator("--size"))
+      ->capture_default_str();
   cmd->add_option("--focal", args->focal_px,
                   "Focal length in pixels (0: Appendix B's camcorder, scaled to the size)")
       ->capture_default_str();
@@ -351,7 +348,9 @@ void AddSceneRig(CLI::App& scene) {
   cmd->add_option("--k2", args->k2, "Radial distortion k2 (Zhang; Appendix B's)")
       ->capture_default_str();
   cmd->add_option("--fps", args->fps, "Frames per second")->capture_default_str();
-  cmd->add_option("--frames", args->frames, "Frames per camera")->capture_default_str();
+  cmd->add_option("--frames", args->frames, "Frames per camera")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
   cmd->add_option("--interlace", args->interlace,
                   "Interlaced fields, the first taken half a frame before the second")
       ->check(CLI::IsMember({"none", "top-first", "bottom-first"}))
@@ -368,8 +367,10 @@ void AddSceneRig(CLI::App& scene) {
   cmd->add_option("--seed", args->seed, "Seed of the offsets, turns, boards and audio")
       ->capture_default_str();
   cmd->add_option("--boards", args->boards, "Checkerboard images for calibration (0: none)")
+      ->check(CLI::Range(0, 100))
       ->capture_default_str();
   cmd->add_option("--board", args->board, "Inner corners of the checkerboard COLSxROWS")
+      ->check(GridValidator("--board"))
       ->capture_default_str();
   cmd->add_option("--square", args->square_m, "Side of a checkerboard square (m)")
       ->capture_default_str();
@@ -383,13 +384,11 @@ void AddSceneRig(CLI::App& scene) {
       ->capture_default_str();
   cmd->add_option("--supersampling", args->supersampling,
                   "Colour of a pixel: the mean of NxN rays over it")
+      ->check(CLI::Range(1, 8))
       ->capture_default_str();
   cmd->add_flag("--no-shadows", args->no_shadows, "Do not trace shadow rays");
-  cmd->add_option("--mesh-up", args->mesh_up, "Up axis of a mesh file: x, y or z")
-      ->check(CLI::IsMember({"x", "y", "z"}))
-      ->capture_default_str();
-  cmd->add_option("--threads", args->threads, "Worker threads (0: one per core)")
-      ->capture_default_str();
+  AddMeshUpOption(cmd, &args->mesh_up);
+  AddThreadsOption(cmd, &args->threads);
   cmd->callback([args] { RunRig(*args); });
 }
 

@@ -152,6 +152,12 @@ TEST(SceneRigCliTest, BadOptionsAreOneLineAndExitCodeTwo) {
   ExpectOneLineError("scene rig -o " + dir + "/a --fps 0", "fps 0 must lie in (0, 1000]");
   ExpectOneLineError("scene rig -o " + dir + "/a --interlace odd", "--interlace");
   ExpectOneLineError("scene rig -o " + dir + "/a --size 8x8", "image size 8x8");
+  ExpectOneLineError("scene rig -o " + dir + "/a --size 64", "--size '64'");
+  ExpectOneLineError("scene rig -o " + dir + "/a --board 0x5", "--board '0x5'");
+  ExpectOneLineError("scene rig -o " + dir + "/a --supersampling 9",
+                     "--supersampling: Value 9 not in range 1 to 8");
+  ExpectOneLineError("scene rig -o " + dir + "/a --threads 100000",
+                     "--threads: Value 100000 not in range 0 to 1024");
   ExpectOneLineError("scene rig " + dir + "/missing.json -o " + dir + "/a", "missing.json");
   EXPECT_FALSE(fs::exists(dir + "/a"));
   // An earlier rig is never written over.

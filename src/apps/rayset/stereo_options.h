@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "rayset/core/error.h"
+#include "rayset/render/field_disparities.h"
 #include "rayset/stereo/matching_cost.h"
 #include "rayset/stereo/relaxation_schedule.h"
 
@@ -39,6 +40,16 @@ inline GivenDisparityRange ParseDisparityRange(const DisparityRangeFlags& flags)
   GivenDisparityRange range{parse(flags.min, "--min-disp"), parse(flags.max, "--max-disp")};
   if (range.max && !range.min) range.min = 0;
   return range;
+}
+
+// Sets the ends of a field matching's range that the flags give; the others come from the data.
+inline void ApplyDisparityRange(const DisparityRangeFlags& flags,
+                                render::FieldDisparityOptions& options) {
+  const GivenDisparityRange given = ParseDisparityRange(flags);
+  options.auto_min_disparity = !given.min;
+  options.auto_max_disparity = !given.max;
+  if (given.min) options.multiview.cost.min_disparity = *given.min;
+  if (given.max) options.multiview.cost.max_disparity = *given.max;
 }
 
 // The options that `rayset stereo` and `rayset mvs` share: the disparity range, the matching

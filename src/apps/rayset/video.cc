@@ -321,11 +321,7 @@ void RunField(const VideoArgs& args) {
 // The matching options the flags give.
 video::StepDisparityOptions DepthOptions(const VideoArgs& args) {
   video::StepDisparityOptions options;
-  const GivenDisparityRange given = ParseDisparityRange(args.range);
-  options.matching.auto_min_disparity = !given.min;
-  options.matching.auto_max_disparity = !given.max;
-  if (given.min) options.matching.multiview.cost.min_disparity = *given.min;
-  if (given.max) options.matching.multiview.cost.max_disparity = *given.max;
+  ApplyDisparityRange(args.range, options.matching);
   options.stereo_motion = !args.no_stereo_motion;
   options.matching.Check();
   return options;
