@@ -527,8 +527,7 @@ void RunAll(const VideoArgs& args) {
 void AddCommon(CLI::App* cmd, VideoArgs& args, bool output) {
   cmd->add_option("RIG", args.rig, "The rig (RIG.json)")->required();
   if (output) cmd->add_option("-o,--output", args.output_dir, "Output folder")->required();
-  cmd->add_option("--threads", args.threads, "Worker threads (0: one per core)")
-      ->capture_default_str();
+  AddThreadsOption(cmd, &args.threads);
 }
 
 void AddCalibrationOptions(CLI::App* cmd, VideoArgs& args) {

@@ -73,6 +73,9 @@ TEST(VideoCliTest, BadRigsAreOneLineErrors) {
                               "camera [1, 0]'s frames are 80x60 but camera [0, 0]'s are 160x120");
   std::ofstream(dir + "/c1_r0/0000.png") << "not a png";
   testing::ExpectOneLineError("video info " + rig, "0000.png");
+  // 100000 threads crashed the OpenMP runtime in the other commands.
+  testing::ExpectOneLineError("video field " + rig + " -o " + dir + "/out --threads 100000",
+                              "--threads: Value 100000 not in range 0 to 1024");
 }
 
 // The whole capture chain on a moving 3x3 rig, and the field it writes read by `rayset mvs` and
