@@ -6,28 +6,19 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "apps/rayset/cli_util.h"
 #include "apps/rayset/subcommands.h"
 #include "rayset/core/error.h"
-#include "rayset/core/io/image_io.h"
-#include "rayset/core/io/transforms.h"
-#include "rayset/core/io/video_io.h"
-#include "rayset/core/io/wav.h"
 #include "rayset/core/parallel.h"
-#include "rayset/core/progress.h"
-#include "rayset/scene/checkerboard.h"
-#include "rayset/scene/click_track.h"
+#include "rayset/scene/rig_dataset.h"
 #include "rayset/scene/scene_loader.h"
 #include "rayset/scene/synthetic_rig.h"
 
@@ -35,7 +26,6 @@ namespace rayset::cli {
 namespace {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 
 struct RigArgs {
   std::string scene = "moving";
@@ -100,26 +90,6 @@ scene::Interlacing ParseInterlace(const std::string& text) {
   return scene::Interlacing::kNone;
 }
 
-json MatrixJson(const Eigen::MatrixXd& m) {
-  json rows = json::array();
-  for (int r = 0; r < m.rows(); ++r) {
-    json row = json::array();
-    for (int c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-void WriteJson(const std::string& path, const json& document) {
-  std::ofstream out(path);
-  out << document.dump(2) << "\n";
-  CheckInput(out.good(), "{}: cannot write", path);
-}
-
-std::string CameraName(const scene::SyntheticRigCamera& camera) {
-  return fmt::format("cam_{}_{}", camera.grid[0], camera.grid[1]);
-}
-
 void RunRig(const RigArgs& args) {
   std::vector<std::string> inputs;
   if (args.scene != "default" && args.scene != "moving") inputs.push_back(args.scene);
@@ -149,11 +119,18 @@ void RunRig(const RigArgs& args) {
   options.max_offset_s = args.max_offset_s;
   options.max_rotation_deg = args.max_rotation_deg;
   options.seed = args.seed;
-  scene::CheckerboardSpec board;
-  board.inner_cols = board_cols;
-  board.inner_rows = board_rows;
-  board.square_m = args.square_m;
-  board.Check();
+  scene::RigDatasetOptions dataset;
+  dataset.shading.shadows = !args.no_shadows;
+  dataset.shading.background = Vec3(0.03, 0.03, 0.05);
+  dataset.supersampling = args.supersampling;
+  dataset.mp4 = args.format == "mp4";
+  dataset.audio = !args.no_audio;
+  dataset.boards = args.boards;
+  dataset.board.inner_cols = board_cols;
+  dataset.board.inner_rows = board_rows;
+  dataset.board.square_m = args.square_m;
+  dataset.seed = args.seed;
+  dataset.board.Check();
 
   // Never write over an earlier rig: the folder must be new or empty.
   std::error_code error;
@@ -171,148 +148,19 @@ void RunRig(const RigArgs& args) {
     std::fprintf(stderr,
                  "rayset: note: nothing in the %s moves; the rig's videos are still pictures\n",
                  setup.description.c_str());
-  const std::vector<Isometry3> board_poses =
-      args.boards > 0 ? scene::MakeCheckerboardPoses(board, rig.intrinsics, args.boards, args.seed)
-                      : std::vector<Isometry3>{};
   PrepareOutputDir(args.output_dir, inputs);
-
-  scene::ShadingOptions shading;
-  shading.shadows = !args.no_shadows;
-  shading.background = Vec3(0.03, 0.03, 0.05);
-  const bool mp4 = args.format == "mp4";
-  const std::string dir = args.output_dir;
-  Progress progress("scene rig", std::int64_t(rig.cameras.size()) * args.frames + args.boards);
-
-  json rig_json;
-  rig_json["fps"] = args.fps;
-  rig_json["spacing"] = {spacing_x, spacing_y};
-  if (options.interlacing != scene::Interlacing::kNone) rig_json["interlaced"] = args.interlace;
-  rig_json["truth"] = "rig_truth.json";
-  json truth;
-  truth["format"] = "rayset synthetic rig truth";
-  truth["version"] = 1;
-  truth["scene"] = setup.description;
-  truth["fps"] = args.fps;
-  truth["frames"] = args.frames;
-  truth["frame_time"] = "frame k of a camera is taken at k / fps + offset_s (its first field)";
-  truth["size"] = {width, height};
-  truth["spacing"] = {spacing_x, spacing_y};
-  truth["interlaced"] = args.interlace;
-  const Intrinsics& k = rig.intrinsics;
-  truth["intrinsics"] = {{"fl_x", k.fx}, {"fl_y", k.fy}, {"cx", k.cx}, {"cy", k.cy},
-                         {"k1", k.k1},   {"k2", k.k2},   {"p1", 0.0},  {"p2", 0.0}};
-  truth["world_from_rig"] = MatrixJson(rig.world_from_rig.matrix());
-
-  // Checkerboards first: a failed placement leaves no videos behind.
-  json boards_json = json::array();
-  if (!board_poses.empty()) {
-    PrepareOutputDir(JoinPath(dir, "boards"), inputs);
-    for (std::size_t i = 0; i < board_poses.size(); ++i) {
-      const std::string name = fmt::format("boards/{:02d}.png", i);
-      WriteImage(JoinPath(dir, name),
-                 LinearToSrgb8(scene::RenderCheckerboard(board, rig.intrinsics, board_poses[i],
-                                                         std::max(4, args.supersampling))));
-      boards_json.push_back(
-          {{"image", name}, {"cam_from_board", MatrixJson(board_poses[i].matrix())}});
-      progress.Advance();
-    }
-    rig_json["calibration"] = {{"images", "boards/*.png"},
-                               {"board_inner_corners", {board.inner_cols, board.inner_rows}},
-                               {"square", board.square_m}};
-  }
-  truth["board"] = {{"inner_corners", {board.inner_cols, board.inner_rows}},
-                    {"square", board.square_m},
-                    {"corner_ij_at", "(i * square, j * square, 0) in the board frame"},
-                    {"images", boards_json}};
-
-  // Audio: clicks at known rig-clock times, heard by each camera from its own start.
-  const double duration_s = args.frames / args.fps;
-  double first_start = 0, last_end = 0;
-  for (const scene::SyntheticRigCamera& camera : rig.cameras) {
-    first_start = std::min(first_start, camera.offset_s);
-    last_end = std::max(last_end, camera.offset_s + duration_s);
-  }
-  const std::vector<double> clicks = scene::MakeClickTimes(first_start, last_end, args.seed);
-  const scene::ClickTrackOptions click_options;
-  if (!args.no_audio) {
-    PrepareOutputDir(JoinPath(dir, "audio"), inputs);
-    truth["audio"] = {
-        {"sample_rate_hz", click_options.sample_rate_hz},
-        {"events_s", clicks},
-        {"sample_time", "sample n of a camera's track is heard at offset_s + n / rate"}};
-  }
-
-  CameraSet true_cameras;
-  true_cameras.base_dir = dir;
-  true_cameras.intrinsics = rig.intrinsics;
-  json cameras_json = json::array(), truth_cameras = json::array();
-  for (std::size_t i = 0; i < rig.cameras.size(); ++i) {
-    const scene::SyntheticRigCamera& camera = rig.cameras[i];
-    const std::string name = CameraName(camera);
-    json entry;
-    std::vector<ImageU8> video;
-    if (!mp4) PrepareOutputDir(JoinPath(dir, name), inputs);
-    for (int f = 0; f < args.frames; ++f) {
-      ImageU8 frame = LinearToSrgb8(
-          scene::RenderRigFrame(&setup.scene, rig, int(i), f, shading, args.supersampling));
-      if (mp4)
-        video.push_back(std::move(frame));
-      else
-        WriteImage(JoinPath(dir, fmt::format("{}/{:04d}.png", name, f)), frame);
-      progress.Advance();
-    }
-    if (mp4) {
-      WriteMp4(JoinPath(dir, name + ".mp4"), video, args.fps);
-      entry["video"] = name + ".mp4";
-    } else {
-      entry["images"] = name + "/*.png";
-    }
-    entry["grid"] = camera.grid;
-    if (!args.no_audio) {
-      const std::string wav = "audio/" + name + ".wav";
-      MonoAudio audio;
-      audio.sample_rate_hz = click_options.sample_rate_hz;
-      audio.samples = scene::SynthesizeClickTrack(camera.offset_s, duration_s, clicks,
-                                                  click_options, args.seed + 1 + i);
-      WriteWav(JoinPath(dir, wav), audio);
-      entry["audio"] = wav;
-    }
-    cameras_json.push_back(entry);
-    const Eigen::AngleAxisd turn(camera.rig_from_cam);
-    truth_cameras.push_back(
-        {{"grid", camera.grid},
-         {"offset_s", camera.offset_s},
-         {"offset_frames", camera.offset_s * args.fps},
-         {"rotation", MatrixJson(camera.rig_from_cam)},
-         {"rotation_deg", turn.angle() * 180 / std::numbers::pi},
-         {"center_rig", {camera.grid[0] * spacing_x, -camera.grid[1] * spacing_y, 0.0}}});
-    CameraFrame frame;
-    frame.image_path = JoinPath(dir, mp4 ? name + ".mp4" : fmt::format("{}/0000.png", name));
-    frame.camera = camera.camera;
-    frame.grid = camera.grid;
-    true_cameras.frames.push_back(frame);
-  }
-  rig_json["cameras"] = cameras_json;
-  truth["cameras"] = truth_cameras;
-  truth["scene_cameras"] = "truth_cameras.json";
-  WriteTransforms(JoinPath(dir, "truth_cameras.json"), true_cameras);
-  WriteJson(JoinPath(dir, "rig_truth.json"), truth);
-  WriteJson(JoinPath(dir, "RIG.json"), rig_json);
-
-  double max_turn_deg = 0, min_offset = 0, max_offset = 0;
-  for (const scene::SyntheticRigCamera& camera : rig.cameras) {
-    max_turn_deg = std::max(
-        max_turn_deg, Eigen::AngleAxisd(camera.rig_from_cam).angle() * 180 / std::numbers::pi);
-    min_offset = std::min(min_offset, camera.offset_s);
-    max_offset = std::max(max_offset, camera.offset_s);
-  }
+  for (const std::string& folder : scene::RigDatasetFolders(rig, dataset, args.output_dir))
+    PrepareOutputDir(folder, inputs);
+  const scene::RigDatasetSummary summary =
+      scene::WriteRigDataset(&setup.scene, setup.description, rig, dataset, args.output_dir);
   std::printf(
       "%s: %dx%d rig of the %s: %d frames at %g fps per camera (%dx%d %s%s), offsets %.3f to "
-      "%.3f s, turns up to %.2f deg, %zu checkerboard images%s; RIG.json, truth in "
+      "%.3f s, turns up to %.2f deg, %d checkerboard images%s; RIG.json, truth in "
       "rig_truth.json\n",
-      dir.c_str(), cols, rows, setup.description.c_str(), args.frames, args.fps, width, height,
-      mp4 ? "MP4" : "PNG", options.interlacing == scene::Interlacing::kNone ? "" : ", interlaced",
-      min_offset, max_offset, max_turn_deg, board_poses.size(),
+      args.output_dir.c_str(), cols, rows, setup.description.c_str(), args.frames, args.fps, width,
+      height, dataset.mp4 ? "MP4" : "PNG",
+      options.interlacing == scene::Interlacing::kNone ? "" : ", interlaced", summary.min_offset_s,
+      summary.max_offset_s, summary.max_turn_deg, summary.boards,
       args.no_audio ? "" : ", a WAV per camera");
 }
 

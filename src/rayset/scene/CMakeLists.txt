@@ -6,6 +6,7 @@ rayset_library(scene
     click_track.cc
     default_scene.cc
     field_dataset.cc
+    rig_dataset.cc
     light.cc
     material.cc
     mesh_io.cc
@@ -32,6 +33,7 @@ rayset_library(scene
     click_track_test.cc
     default_scene_test.cc
     field_dataset_test.cc
+    rig_dataset_test.cc
     material_test.cc
     mesh_io_test.cc
     motion_test.cc
