@@ -22,7 +22,7 @@ namespace {
 using namespace rayset;
 
 const scene::Scene& BunnyScene() {
-  static const scene::Scene scene = spiral::MakeShinyObjectScene(scene::kOpenCvDocBunnyPath);
+  static const scene::Scene scene = spiral::MakeMeshObjectScene(scene::kOpenCvDocBunnyPath);
   return scene;
 }
 

@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
       "8 held-out random views of 320x320\n",
       NumThreads(), pixels_per_m);
   for (const auto& [path, up] : meshes) {
-    const scene::Scene scene = spiral::MakeShinyObjectScene(path, up);
+    const scene::Scene scene = spiral::MakeMeshObjectScene(path, up);
     spiral::PhotoRigOptions rig;
     rig.count = 100;
     rig.width = rig.height = 256;

@@ -38,6 +38,7 @@ struct BuildArgs {
   std::string mesh;
   std::string object;
   bool glossy = false;
+  bool matte = false;
   std::string photos;
   std::string k = "1/24";
   std::string rects;
@@ -57,6 +58,7 @@ struct EvalArgs {
   std::string mesh;
   std::string object;
   bool glossy = false;
+  bool matte = false;
   std::string mesh_up = "y";
   std::string output_dir;
   int views = 4;
@@ -87,18 +89,21 @@ double ParseK(const std::string& text) {
 
 // The object of `SCENE|MESH`: a scene ("default" or a .json description, scene_loader.h) gives
 // its mesh object `object` (by name or id; default its only mesh) with the scene's lights, made
-// glossy (ShinyMaterial) when `glossy`; a mesh file gives the shiny object of
-// spiral/shiny_object.h.
+// glossy (ShinyMaterial) when `glossy`; a mesh file gives the object of spiral/shiny_object.h,
+// shiny or, `matte`, without highlights.
 scene::Scene LoadObject(const std::string& spec, const std::string& object,
-                        const std::string& mesh_up, bool glossy) {
+                        const std::string& mesh_up, bool glossy, bool matte) {
   const bool is_scene =
       spec == "default" || (spec.size() > 5 && spec.compare(spec.size() - 5, 5, ".json") == 0);
   if (!is_scene) {
     CheckInput(object.empty() && !glossy,
                "--object and --glossy apply to a scene's object; {} is a mesh file", spec);
     CheckInput(std::filesystem::is_regular_file(spec), "{}: no such mesh or scene file", spec);
-    return spiral::MakeShinyObjectScene(spec, mesh_up[0]);
+    return spiral::MakeMeshObjectScene(spec, mesh_up[0],
+                                       matte ? spiral::MatteMaterial() : spiral::ShinyMaterial());
   }
+  CheckInput(!matte, "--matte applies to a mesh file; {} is a scene, whose materials are its own",
+             spec);
   const scene::SceneSetup setup = scene::LoadScene(spec, mesh_up[0]);
   const scene::Material shiny = spiral::ShinyMaterial();
   return scene::IsolateMeshObject(setup.scene, scene::FindObject(setup.scene, object),
@@ -136,7 +141,8 @@ void RunBuild(const BuildArgs& args) {
   CheckInput(std::int64_t{args.photo_count} * args.photo_size * args.photo_size <= kMaxImagePixels,
              "--photo-count {} photos of {}x{} px exceed the limit of {} pixels in all",
              args.photo_count, args.photo_size, args.photo_size, kMaxImagePixels);
-  const scene::Scene scene = LoadObject(args.mesh, args.object, args.mesh_up, args.glossy);
+  const scene::Scene scene =
+      LoadObject(args.mesh, args.object, args.mesh_up, args.glossy, args.matte);
   std::vector<spiral::SupportRect> rects =
       args.rects.empty() ? spiral::BoxSupportRects(scene.bounds(), 0.02, args.pixels_per_m)
                          : spiral::ReadSupportRects(args.rects);
@@ -194,36 +200,51 @@ void RunRender(const RenderArgs& args) {
 }
 
 // Held-out views of the object rendered from the spiral textures (both steps and the first
-// alone) beside the ray-traced truth, with the PSNR over the truth's object pixels.
+// alone) beside the ray-traced truth: per view the silhouettes' IoU, the pixels only one of them
+// shows as object, and the PSNR over the union of both object masks and over the truth's alone.
 void RunEval(const EvalArgs& args) {
   SetNumThreads(args.threads);
   const spiral::SpiralObject object = spiral::ReadSpiralFile(args.input);
-  const scene::Scene scene = LoadObject(args.mesh, args.object, args.mesh_up, args.glossy);
+  const scene::Scene scene =
+      LoadObject(args.mesh, args.object, args.mesh_up, args.glossy, args.matte);
   PrepareOutputDir(args.output_dir, {args.input, args.mesh});
   const spiral::SpiralRenderer renderer(object);
   spiral::SpiralRenderOptions vi_only;
   vi_only.view_dependent = false;
-  double mean_full = 0, mean_vi = 0;
+  spiral::TruthComparison mean_full, mean_vi;
   const std::vector<PinholeCamera> cameras =
       spiral::HeldOutCameras(scene.bounds(), args.views, args.size);
+  const double share = 1.0 / double(cameras.size());
   for (std::size_t i = 0; i < cameras.size(); ++i) {
     const scene::RenderedView truth = scene::RenderPinhole(scene, cameras[i], {});
     const ImageU8 truth_rgb = LinearToSrgb8(truth.color);
-    ImageU8 full, vi;
-    renderer.Render(cameras[i], {}, &full);
+    ImageU8 full, vi, mask;
+    renderer.Render(cameras[i], {}, &full, &mask);
     renderer.Render(cameras[i], vi_only, &vi);
-    const double psnr_full = spiral::ObjectPsnr(full, truth_rgb, truth.object_id);
-    const double psnr_vi = spiral::ObjectPsnr(vi, truth_rgb, truth.object_id);
-    mean_full += psnr_full / double(cameras.size());
-    mean_vi += psnr_vi / double(cameras.size());
+    const spiral::TruthComparison f =
+        spiral::CompareWithTruth(full, mask, truth_rgb, truth.object_id);
+    const spiral::TruthComparison v =
+        spiral::CompareWithTruth(vi, mask, truth_rgb, truth.object_id);
+    mean_full.iou += share * f.iou;
+    mean_full.union_psnr_db += share * f.union_psnr_db;
+    mean_full.truth_psnr_db += share * f.truth_psnr_db;
+    mean_vi.union_psnr_db += share * v.union_psnr_db;
+    mean_vi.truth_psnr_db += share * v.truth_psnr_db;
     WriteImage(JoinPath(args.output_dir, fmt::format("{:02d}_spiral.png", i)), full);
     WriteImage(JoinPath(args.output_dir, fmt::format("{:02d}_truth.png", i)), truth_rgb);
     WriteImage(JoinPath(args.output_dir, fmt::format("{:02d}_vi.png", i)), vi);
-    std::printf("view %zu: PSNR over object pixels %.2f dB, view-independent only %.2f dB\n", i,
-                psnr_full, psnr_vi);
+    std::printf(
+        "view %zu: silhouette IoU %.4f (%d pixels object only in the render, %d only in the "
+        "truth); PSNR over both masks %.2f dB (view-independent only %.2f), over the truth's "
+        "object pixels %.2f dB (%.2f)\n",
+        i, f.iou, f.render_only_px, f.truth_only_px, f.union_psnr_db, v.union_psnr_db,
+        f.truth_psnr_db, v.truth_psnr_db);
   }
-  std::printf("mean of %zu views: %.2f dB, view-independent only %.2f dB\n", cameras.size(),
-              mean_full, mean_vi);
+  std::printf(
+      "mean of %zu views: silhouette IoU %.4f; PSNR over both masks %.2f dB (view-independent "
+      "only %.2f), over the truth's object pixels %.2f dB (%.2f)\n",
+      cameras.size(), mean_full.iou, mean_full.union_psnr_db, mean_vi.union_psnr_db,
+      mean_full.truth_psnr_db, mean_vi.truth_psnr_db);
 }
 
 void RunInfo(const std::string& path) {
@@ -252,6 +273,8 @@ void AddSpiral(CLI::App& app) {
                     "Name or id of the scene's mesh object (default: its only mesh)");
   build->add_flag("--glossy", build_args->glossy,
                   "Give the scene's object the shiny material used for mesh files");
+  build->add_flag("--matte", build_args->matte,
+                  "Give a mesh file's object its albedo without highlights (default: shiny)");
   build->add_option("-o,--output", build_args->output, "Output .spiral file")->required();
   build->add_option("--photos", build_args->photos,
                     "transforms.json of calibrated photos (default: ray traced around the mesh)");
@@ -312,7 +335,9 @@ void AddSpiral(CLI::App& app) {
 
   auto eval_args = std::make_shared<EvalArgs>();
   CLI::App* eval = spiral->add_subcommand(
-      "eval", "Held-out views from the spiral textures beside the ray-traced truth, with PSNR");
+      "eval",
+      "Held-out views from the spiral textures beside the ray-traced truth, with silhouette IoU "
+      "and PSNR");
   eval->add_option("SPIRAL", eval_args->input, ".spiral file")
       ->required()
       ->check(CLI::ExistingFile);
@@ -320,6 +345,7 @@ void AddSpiral(CLI::App& app) {
       ->required();
   eval->add_option("--object", eval_args->object, "The scene's mesh object (as for build)");
   eval->add_flag("--glossy", eval_args->glossy, "The object made glossy (as for build)");
+  eval->add_flag("--matte", eval_args->matte, "The mesh file's object matte (as for build)");
   AddMeshUpOption(eval, &eval_args->mesh_up);
   eval->add_option("-o,--output", eval_args->output_dir,
                    "Output folder: NN_spiral.png, NN_truth.png, NN_vi.png")

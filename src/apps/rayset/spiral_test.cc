@@ -96,7 +96,8 @@ TEST(SpiralCliTest, BuildsASceneObjectAndShowsHeldOutViewsBesideTheTruth) {
   const CommandResult eval = RunRayset("spiral eval " + dir + "/bunny.spiral " + scene +
                                        " --object bunny --views 2 --size 64 -o " + dir + "/eval");
   ASSERT_EQ(eval.exit_code, 0) << eval.output;
-  EXPECT_NE(eval.output.find("mean of 2 views"), std::string::npos) << eval.output;
+  EXPECT_NE(eval.output.find("mean of 2 views: silhouette IoU"), std::string::npos) << eval.output;
+  EXPECT_NE(eval.output.find("PSNR over both masks"), std::string::npos) << eval.output;
   // The rendered object lies where the ray tracer sees it (the ball is not part of it).
   for (const char* view : {"00", "01"}) {
     const ImageU8 truth = ReadImageRgb(dir + "/eval/" + view + "_truth.png");
@@ -127,6 +128,9 @@ TEST(SpiralCliTest, RejectsObjectsThatAreNotMeshes) {
   ExpectOneLineError(
       RunRayset(std::string("spiral build ") + kBunny + " --glossy -o " + dir + "/x.spiral"),
       "mesh file");
+  ExpectOneLineError(
+      RunRayset("spiral build " + scene + " --object bunny --matte -o " + dir + "/x.spiral"),
+      "--matte applies to a mesh file");
   ExpectOneLineError(RunRayset("spiral build " + dir + "/missing.ply -o " + dir + "/x.spiral"),
                      "no such");
   ExpectOneLineError(RunRayset(std::string("spiral build ") + kBunny + " --perspective -1 -o " +

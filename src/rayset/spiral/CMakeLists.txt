@@ -7,6 +7,7 @@ rayset_library(spiral
     spiral_compress.cc
     spiral_file.cc
     spiral_object.cc
+    ldi_surface.cc
     spiral_render.cc
     support_rect.cc
     support_rect_json.cc
@@ -19,6 +20,7 @@ rayset_library(spiral
     photo_rig_test.cc
     shiny_object_test.cc
     spiral_build_test.cc
+    ldi_surface_test.cc
     spiral_compress_test.cc
     spiral_file_test.cc
     spiral_object_test.cc

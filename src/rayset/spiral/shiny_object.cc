@@ -15,14 +15,21 @@ scene::Material ShinyMaterial() {
   return material;
 }
 
-scene::Scene MakeShinyObjectScene(const std::string& mesh_path, char up_axis) {
+scene::Material MatteMaterial() {
+  scene::Material material = ShinyMaterial();
+  material.specular = Vec3::Zero();
+  return material;
+}
+
+scene::Scene MakeMeshObjectScene(const std::string& mesh_path, char up_axis,
+                                 const scene::Material& material) {
   scene::TriangleMesh mesh = scene::LoadMesh(mesh_path);
   scene::MeshPlacement placement;
   placement.up_axis = up_axis;
   placement.height_m = 1.0;
   scene::PlaceMesh(placement, &mesh);
   scene::Scene scene;
-  scene.AddMesh(std::move(mesh), ShinyMaterial(), "object");
+  scene.AddMesh(std::move(mesh), material, "object");
   scene.AddLight(scene::Light::Point(Vec3(2.5, -3, 3), Vec3::Constant(30)));
   scene.AddLight(scene::Light::Point(Vec3(-3, 1.5, 2), Vec3::Constant(15)));
   scene.AddLight(scene::Light::Directional(Vec3(0.3, 0.6, -1), Vec3::Constant(1.2)));

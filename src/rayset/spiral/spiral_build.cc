@@ -156,30 +156,39 @@ class Builder {
     ldi.height = height;
     ldi.max_depth_m = max_depth * 1.001 + epsilon_m_;
     if (centre) ldi.centre_local = frame.transpose() * (*centre - rect.origin);
-    std::vector<std::vector<std::uint8_t>> codes(std::size_t(width) * height);
+    std::vector<std::vector<std::uint16_t>> codes(std::size_t(width) * height);
     std::vector<std::vector<std::uint8_t>> colours(codes.size());
     Progress progress("spiral: layered depth image", height);
     ParallelFor(0, height, [&](std::int64_t j) {
       for (int i = 0; i < width; ++i) {
-        std::vector<Layer> layers;
-        const Vec3 start = rect.At((i + 0.5) / width, (j + 0.5) / height);
-        // The pixel's ray: along −normal, or from the centre of projection through the pixel.
-        const Vec3 direction = centre ? Vec3((start - *centre).normalized()) : inward;
-        const double depth_per_m = direction.dot(inward);
-        Vec3 origin = start;
-        int hits = 0;
-        while (int(layers.size()) < options_.max_layers && hits < 64) {
-          const double depth = inward.dot(origin - rect.origin);
-          const scene::SurfaceHit hit =
-              scene_.Intersect(Ray(origin, direction), (ldi.max_depth_m - depth) / depth_per_m);
-          if (hit.object_id < 0) break;
-          ++hits;
-          // Only surfaces facing the image plane (4.2.4); analytic solids by parity.
-          const Vec3 winding = WindingNormal(hit);
-          const bool front = winding.isZero() ? hits % 2 == 1 : winding.dot(direction) < 0;
-          if (front) layers.push_back({inward.dot(hit.point - rect.origin), hit.point, hit.normal});
-          origin = hit.point + epsilon_m_ * direction;
-        }
+        // The front-facing intersections of the ray through rectangle point (a, b): along
+        // −normal, or from the centre of projection through it.
+        const auto cast = [&](double a, double b) {
+          std::vector<Layer> layers;
+          const Vec3 start = rect.At(a, b);
+          const Vec3 direction = centre ? Vec3((start - *centre).normalized()) : inward;
+          const double depth_per_m = direction.dot(inward);
+          Vec3 origin = start;
+          int hits = 0;
+          while (int(layers.size()) < options_.max_layers && hits < 64) {
+            const double depth = inward.dot(origin - rect.origin);
+            const scene::SurfaceHit hit =
+                scene_.Intersect(Ray(origin, direction), (ldi.max_depth_m - depth) / depth_per_m);
+            if (hit.object_id < 0) break;
+            ++hits;
+            // Only surfaces facing the image plane (4.2.4); analytic solids by parity.
+            const Vec3 winding = WindingNormal(hit);
+            const bool front = winding.isZero() ? hits % 2 == 1 : winding.dot(direction) < 0;
+            if (front)
+              layers.push_back({inward.dot(hit.point - rect.origin), hit.point, hit.normal});
+            origin = hit.point + epsilon_m_ * direction;
+          }
+          return layers;
+        };
+        std::vector<Layer> layers = cast((i + 0.5) / width, (j + 0.5) / height);
+        // A ray through a vertex where many triangles meet (a pole) can slip between them; a
+        // ray a thousandth of a pixel beside it does not, and samples the same point.
+        if (layers.empty()) layers = cast((i + 0.501) / width, (j + 0.501) / height);
         const std::size_t p = std::size_t(j) * width + i;
         for (const Layer& layer : layers) {
           std::array<std::uint8_t, 3> rgb = {0, 0, 0};

@@ -28,6 +28,11 @@ class SpiralBuildTest : public ::testing::Test {
   }
 };
 
+// The test sphere's tessellation (48 rings of 96 segments) lies within 0.6 mm of the sphere of
+// radius 0.5; along a ray that meets the sphere at angle θ to its normal, cos θ = √disc / 0.5,
+// that is 0.6 mm / cos θ of depth.
+double FacetErrorAlongRay(double disc) { return 6e-4 * 0.5 / std::sqrt(disc); }
+
 TEST_F(SpiralBuildTest, LayeredDepthImagesHoldTheSphereSurface) {
   const SpiralObject object = BuildSphere(0, 1.0 / 8);
   ASSERT_EQ(object.textures.size(), 6u);
@@ -52,7 +57,8 @@ TEST_F(SpiralBuildTest, LayeredDepthImagesHoldTheSphereSurface) {
         if (disc > 0.01) {
           ASSERT_EQ(layers, 1) << "pixel " << x << "," << y;
           const double truth = -b - std::sqrt(disc);
-          EXPECT_NEAR(ldi.Depth(int(ldi.offsets[index])), truth, ldi.max_depth_m / 256 + 2e-3);
+          EXPECT_NEAR(ldi.Depth(int(ldi.offsets[index])), truth,
+                      ldi.max_depth_m / kDepthCodes + FacetErrorAlongRay(disc));
           ++covered;
         }
       }
@@ -89,7 +95,7 @@ TEST_F(SpiralBuildTest, PerspectiveLayeredDepthImagesHoldTheSphereSurface) {
         }
         if (disc > 0.01) {
           // A ray through the tessellated sphere's pole can slip between the triangles of its
-          // fan (the scene's own intersection misses it): count those instead of failing.
+          // fan (the scene's own intersection misses it); the builder casts another beside it.
           if (layers == 0) {
             ++missed;
             continue;
@@ -97,12 +103,13 @@ TEST_F(SpiralBuildTest, PerspectiveLayeredDepthImagesHoldTheSphereSurface) {
           EXPECT_EQ(layers, 1) << "pixel " << x << "," << y;
           // Depth below the rectangle's plane, not the distance along the ray.
           const double truth = inward.dot(p + (-b - std::sqrt(disc)) * d - rect.origin);
-          EXPECT_NEAR(ldi.Depth(int(ldi.offsets[index])), truth, ldi.max_depth_m / 256 + 2e-3);
+          EXPECT_NEAR(ldi.Depth(int(ldi.offsets[index])), truth,
+                      ldi.max_depth_m / kDepthCodes + FacetErrorAlongRay(disc));
           ++covered;
         }
       }
     }
-    EXPECT_LE(missed, 2);
+    EXPECT_EQ(missed, 0);
     // The rays diverge: the sphere covers fewer pixels than in parallel projection (over half).
     EXPECT_GT(covered, ldi.width * ldi.height / 4);
     EXPECT_LT(layered, ldi.width * ldi.height * 3 / 4);

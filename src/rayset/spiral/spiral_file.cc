@@ -56,7 +56,13 @@ void WriteSpiralFile(const std::string& path, const SpiralObject& object) {
     for (std::size_t p = 0; p + 1 < ldi.offsets.size(); ++p)
       counts[p] = std::uint8_t(ldi.offsets[p + 1] - ldi.offsets[p]);
     out.Write(counts.data(), counts.size());
-    out.Write(ldi.depth_code.data(), ldi.depth_code.size());
+    // Depth codes little-endian, two bytes each.
+    std::vector<std::uint8_t> depths(2 * ldi.depth_code.size());
+    for (std::size_t l = 0; l < ldi.depth_code.size(); ++l) {
+      depths[2 * l] = std::uint8_t(ldi.depth_code[l] & 0xff);
+      depths[2 * l + 1] = std::uint8_t(ldi.depth_code[l] >> 8);
+    }
+    out.Write(depths.data(), depths.size());
     out.Write(ldi.rgb.data(), ldi.rgb.size());
     out.Write(texture.code.codebook.data(), texture.code.codebook.size());
     for (const std::vector<std::uint8_t>& image : texture.code.data)
@@ -98,7 +104,10 @@ SpiralObject ReadSpiralFile(const std::string& path) {
         ldi.offsets[p + 1] = ldi.offsets[p] + counts[p];
       CheckInput(ldi.offsets.back() == layers, "{}: layer counts add up to {}, not {}", path,
                  ldi.offsets.back(), layers);
-      ldi.depth_code = Take(in, layers, path);
+      const std::vector<std::uint8_t> depths = Take(in, 2 * std::uint64_t(layers), path);
+      ldi.depth_code.resize(std::size_t(layers));
+      for (std::size_t l = 0; l < ldi.depth_code.size(); ++l)
+        ldi.depth_code[l] = std::uint16_t(depths[2 * l] | depths[2 * l + 1] << 8);
       ldi.rgb = Take(in, 3 * layers, path);
       ldi.Check();
       const nlohmann::json& vd = node.at("view_dependent");

@@ -12,7 +12,7 @@ namespace rayset::spiral {
 // whose JSON header holds each texture's rayset parameters, layered-depth-image size and depth
 // range and view-dependent encoding, and whose payload holds per texture its layer counts, depth
 // codes, colours, codebook and image codes.
-inline constexpr std::uint32_t kSpiralFileVersion = 2;
+inline constexpr std::uint32_t kSpiralFileVersion = 3;
 
 // Throws InputError when the file cannot be written.
 void WriteSpiralFile(const std::string& path, const SpiralObject& object);

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include "rayset/core/error.h"
 #include "rayset/spiral/spiral_compress.h"
 
@@ -30,7 +32,7 @@ SpiralObject RandomObject(VdEncoding encoding) {
     for (int p = 0; p < 12 * 7; ++p) {
       const int layers = int(rng() % 3);
       for (int l = 0; l < layers; ++l) {
-        ldi.depth_code.push_back(std::uint8_t(rng()));
+        ldi.depth_code.push_back(std::uint16_t(rng()));
         for (int c = 0; c < 3; ++c) ldi.rgb.push_back(std::uint8_t(rng()));
       }
       ldi.offsets.push_back(std::uint32_t(ldi.depth_code.size()));
@@ -103,20 +105,24 @@ TEST(SpiralFile, RejectsForeignTruncatedAndCorruptFiles) {
   WriteBytes(path, foreign);
   EXPECT_THROW(ReadSpiralFile(path), InputError);
   std::vector<char> newer = good;
-  newer[8] = 3;
+  newer[8] = 4;
   WriteBytes(path, newer);
   EXPECT_THROW(ReadSpiralFile(path), InputError);
-  // Version 1 (its own checksum over the payload alone) is refused with a reason.
-  std::vector<char> older = good;
-  older[8] = 1;
-  WriteBytes(path, older);
-  try {
-    ReadSpiralFile(path);
-    ADD_FAILURE() << "accepted a version 1 file";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("version 1; this build reads version 2"),
-              std::string::npos)
-        << e.what();
+  // Version 1 (its own checksum over the payload alone) and version 2 (8-bit depth codes) are
+  // refused with a reason.
+  for (const char version : {1, 2}) {
+    std::vector<char> older = good;
+    older[8] = version;
+    WriteBytes(path, older);
+    try {
+      ReadSpiralFile(path);
+      ADD_FAILURE() << "accepted a version " << int(version) << " file";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(
+                    fmt::format("version {}; this build reads version 3", int(version))),
+                std::string::npos)
+          << e.what();
+    }
   }
   std::vector<char> flipped = good;
   flipped[good.size() - 20] ^= 0x40;

@@ -10,8 +10,9 @@
 
 namespace rayset::spiral {
 
-std::uint8_t LayeredDepthImage::Quantise(double depth_m) const {
-  return std::uint8_t(std::clamp(std::floor(depth_m / max_depth_m * 256.0), 0.0, 255.0));
+std::uint16_t LayeredDepthImage::Quantise(double depth_m) const {
+  return std::uint16_t(
+      std::clamp(std::floor(depth_m / max_depth_m * kDepthCodes), 0.0, double(kDepthCodes - 1)));
 }
 
 Vec2 LayeredDepthImage::ImagePoint(const Vec3& local) const {
@@ -57,7 +58,7 @@ std::int64_t VdCode::bytes() const {
 std::int64_t SpiralObject::ViewIndependentBytes() const {
   std::int64_t total = 0;
   for (const SpiralTextureData& texture : textures) {
-    total += std::int64_t(texture.ldi.width) * texture.ldi.height + 4 * texture.ldi.num_layers();
+    total += std::int64_t(texture.ldi.width) * texture.ldi.height + 5 * texture.ldi.num_layers();
   }
   return total;
 }

@@ -15,19 +15,22 @@ namespace rayset::spiral {
 // support rectangle, one pixel per perpendicular sample (M × N), in parallel projection along −z
 // of the rectangle's frame or in perspective from a centre of projection in front of it. Each
 // pixel holds the front-facing intersections of its ray with the object, in ascending depth, each
-// with its depth below the rectangle's plane (−z) quantised to 8 bits over [0, max_depth_m] and
-// its diffuse colour (8-bit sRGB).
+// with its depth below the rectangle's plane (−z) quantised to 16 bits over [0, max_depth_m] and
+// its diffuse colour (8-bit sRGB). (The thesis quantises depth to 8 bits: 4 mm over a 1 m object,
+// half a pixel of a view of it at 320 px, which moves the outline of the surface the renderer
+// reconstructs by as much; 16 bits cost one byte more per layer.)
+inline constexpr int kDepthCodes = 65536;
 struct LayeredDepthImage {
   int width = 0;
   int height = 0;
   // Perspective projection: the centre in the rectangle's frame (z > 0); the ray of a pixel runs
   // from it through the pixel's centre on the rectangle. Unset: parallel projection.
   std::optional<Vec3> centre_local;
-  // The depth range the 8-bit codes span: code c stands for (c + 0.5) / 256 · max_depth_m.
+  // The depth range the codes span: code c stands for (c + 0.5) / kDepthCodes · max_depth_m.
   double max_depth_m = 1;
   // Layers of pixel p = x + y · width are [offsets[p], offsets[p + 1]); width · height + 1 entries.
   std::vector<std::uint32_t> offsets;
-  std::vector<std::uint8_t> depth_code;
+  std::vector<std::uint16_t> depth_code;
   // Three bytes (R, G, B) per layer.
   std::vector<std::uint8_t> rgb;
 
@@ -35,9 +38,11 @@ struct LayeredDepthImage {
   // Where a point of the rectangle's frame (z <= 0) lies on the rectangle along its pixel ray:
   // (x, y) in metres of the rectangle's frame.
   Vec2 ImagePoint(const Vec3& local) const;
-  double Depth(int layer) const { return (depth_code[layer] + 0.5) / 256.0 * max_depth_m; }
-  // The code nearest to `depth_m`, clamped to [0, 255].
-  std::uint8_t Quantise(double depth_m) const;
+  double Depth(int layer) const {
+    return (depth_code[layer] + 0.5) / double(kDepthCodes) * max_depth_m;
+  }
+  // The code of the interval holding `depth_m`, clamped to [0, kDepthCodes − 1].
+  std::uint16_t Quantise(double depth_m) const;
   // Throws InputError when the arrays do not fit together.
   void Check() const;
 };
@@ -78,7 +83,7 @@ struct SpiralObject {
   std::array<std::uint8_t, 3> zero_rgb = {64, 64, 64};
   std::vector<SpiralTextureData> textures;
 
-  // Bytes of the view-independent layers (1 depth + 3 colour bytes per layer, 1 count byte per
+  // Bytes of the view-independent layers (2 depth + 3 colour bytes per layer, 1 count byte per
   // pixel) and of the stored view-dependent images.
   std::int64_t ViewIndependentBytes() const;
   std::int64_t ViewDependentBytes() const;

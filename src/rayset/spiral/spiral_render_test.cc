@@ -1,30 +1,23 @@
 #include "rayset/spiral/spiral_render.h"
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "rayset/core/io/image_io.h"
 #include "rayset/scene/camera_render.h"
+#include "rayset/scene/mesh_io.h"
+#include "rayset/scene/tube_mesh.h"
+#include "rayset/spiral/shiny_object.h"
 #include "rayset/spiral/spiral_build.h"
 #include "rayset/spiral/spiral_compress.h"
 #include "rayset/spiral/spiral_test_scene.h"
 
 namespace rayset::spiral {
 namespace {
-
-// Intersection over union of the ray tracer's object pixels and the renderer's mask.
-double SilhouetteIou(const Image<std::int32_t>& object_ids, const ImageU8& mask) {
-  int both = 0, either = 0;
-  for (int y = 0; y < mask.height(); ++y)
-    for (int x = 0; x < mask.width(); ++x) {
-      const bool a = object_ids.at(x, y) >= 0, b = mask.at(x, y) != 0;
-      both += a && b;
-      either += a || b;
-    }
-  return double(both) / either;
-}
 
 class SpiralRenderTest : public ::testing::Test {
  protected:
@@ -77,9 +70,41 @@ TEST_F(SpiralRenderTest, SilhouetteMatchesRayTracedTruth) {
     const scene::RenderedView truth = scene::RenderPinhole(*scene_, view, {});
     ImageU8 rgb, mask;
     renderer.Render(view, {}, &rgb, &mask);
-    // The layered depth images' pitch (about 2 cm, 2.7 pixels of these views) bounds the
-    // silhouette's accuracy: a one-pitch band around the sphere's outline is about 8 % of it.
-    EXPECT_GT(SilhouetteIou(truth.object_id, mask), 0.9);
+    const TruthComparison c =
+        CompareWithTruth(rgb, mask, LinearToSrgb8(truth.color), truth.object_id);
+    // The layered depth images' pitch is about 2 cm, 2.7 pixels of these views: a layer widened
+    // into a box of a pitch would grow the outline (about 230 pixels long) by a pixel or two all
+    // round; the surface between the layers misses or adds a few pixels in all.
+    EXPECT_GT(c.iou, 0.99);
+    EXPECT_LT(c.render_only_px + c.truth_only_px, 25) << c.render_only_px << " " << c.truth_only_px;
+  }
+}
+
+// A knotted tube, which no setting was tuned on: thin parts and long outlines. Matte, so that
+// highlights (sampled by the spiral's directions) do not hide what the outline costs.
+TEST(SpiralRenderKnotTest, OutlinesOfAnUnseenKnotMatchTheTruth) {
+  const std::string path = ::testing::TempDir() + "/figure_eight_knot.obj";
+  scene::WriteObjMesh(path, scene::MakeKnotTube("figure-eight"));
+  const scene::Scene knot = MakeMeshObjectScene(path, 'y', MatteMaterial());
+  std::remove(path.c_str());
+  PhotoRigOptions rig;
+  rig.count = 40;
+  rig.width = rig.height = 128;
+  BuildOptions options;
+  options.k = 1.0 / 8;
+  const SpiralObject object = BuildSpiralObject(knot, BoxSupportRects(knot.bounds(), 0.02, 128),
+                                                RenderPhotosAround(knot, rig), options);
+  const SpiralRenderer renderer(object);
+  for (const PinholeCamera& view : HeldOutCameras(knot.bounds(), 3, 200)) {
+    const scene::RenderedView truth = scene::RenderPinhole(knot, view, {});
+    ImageU8 rgb, mask;
+    renderer.Render(view, {}, &rgb, &mask);
+    const TruthComparison c =
+        CompareWithTruth(rgb, mask, LinearToSrgb8(truth.color), truth.object_id);
+    // An outline about 900 pixels long, 1 cm of the tube's 12 cm width a pixel; layers widened
+    // into boxes gave an IoU of 0.91 here and a PSNR over both masks of 17 dB.
+    EXPECT_GE(c.iou, 0.99);
+    EXPECT_GE(c.union_psnr_db, 25) << "over the truth's object pixels " << c.truth_psnr_db;
   }
 }
 
@@ -113,7 +138,7 @@ TEST_F(SpiralRenderTest, PerspectiveLayeredDepthImagesRenderLikeParallelOnes) {
     ImageU8 rgb, mask, parallel_rgb;
     renderer.Render(view, {}, &rgb, &mask);
     parallel.Render(view, {}, &parallel_rgb);
-    EXPECT_GT(SilhouetteIou(truth.object_id, mask), 0.9);
+    EXPECT_GT(CompareWithTruth(rgb, mask, truth_rgb, truth.object_id).iou, 0.99);
     const double psnr = ObjectPsnr(rgb, truth_rgb, truth.object_id);
     EXPECT_GT(psnr, ObjectPsnr(parallel_rgb, truth_rgb, truth.object_id) - 1.0);
   }
