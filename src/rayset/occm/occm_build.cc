@@ -47,69 +47,47 @@ OccmRayset OccmRaysetForObject(const scene::Scene& scene, int object_id,
   return OccmRayset(cylinder, size);
 }
 
-Occm BuildOccmFromScene(const scene::Scene& scene, const OccmRayset& rayset,
-                        const OccmBuildOptions& options) {
-  options.Check();
-  const raysets::OccmSize& size = rayset.size();
-  const int rows = size.rows, n = options.coverage_rays;
-  Occm occm(rayset, options.depth_bits);
-  std::unique_ptr<Progress> progress;
-  if (!options.progress_label.empty()) {
-    progress = std::make_unique<Progress>(options.progress_label, std::int64_t(size.angles));
+namespace {
+
+// Traces the samples of one angle α_j of an OCCM in the scene.
+class AngleTracer {
+ public:
+  AngleTracer(const scene::Scene& scene, const OccmRayset& rayset, const OccmBuildOptions& options,
+              int j, Occm* occm)
+      : scene_(scene),
+        rayset_(rayset),
+        options_(options),
+        size_(rayset.size()),
+        j_(j),
+        occm_(*occm),
+        u_(3),
+        hits_(std::size_t(size_.mosaics) * size_.rows, 0) {
+    u_[1] = rayset.Angle(j);
   }
-  ParallelFor(0, size.angles, [&](std::int64_t j) {
-    // The ray through (r, α_j, v) and, when it hits inside the cylinder, its colour (linear) and
-    // its depth from the start of the ray at r_i (the lines of one angle are parallel: a point
-    // of the line at r is √(R² − r²) past its start before the axis's perpendicular).
-    Params u(3);
-    u[1] = rayset.Angle(int(j));
-    const double radius = rayset.cylinder().radius_m;
-    auto trace = [&](double r, double v, double r_i, Vec3* color, double* depth) {
-      u[0] = r;
-      u[2] = v;
-      const Ray ray = rayset.Support(u);
-      const double half_chord = rayset.ChordLength(r) / 2;
-      // Only what lies inside the cylinder belongs to the object's rays.
-      const scene::SurfaceHit hit = scene.Intersect(ray, 2 * half_chord);
-      if (hit.object_id < 0) return false;
-      *color = scene.Shade(ray, hit, options.shading);
-      *depth = hit.distance - half_chord + std::sqrt(std::max(0.0, radius * radius - r_i * r_i));
-      return true;
-    };
-    auto store = [&](int i, int k, const Vec3& color, double depth) {
-      const float rgb[3] = {float(color[0]), float(color[1]), float(color[2])};
-      occm.set_sample(i, int(j), k, rgb,
-                      std::clamp(depth, 0.0, rayset.ChordLength(rayset.Radius(i))));
-    };
-    std::vector<std::uint8_t> hits(std::size_t(size.mosaics) * rows, 0);
-    for (int i = 0; i < size.mosaics; ++i) {
-      const double r_i = rayset.Radius(i);
-      for (int k = 0; k < rows; ++k) {
+
+  // One ray through each cell's centre.
+  void TraceCentres() {
+    for (int i = 0; i < size_.mosaics; ++i) {
+      const double r_i = rayset_.Radius(i);
+      for (int k = 0; k < size_.rows; ++k) {
         Vec3 color;
         double depth;
-        if (!trace(r_i, rayset.Height(k), r_i, &color, &depth)) continue;
-        hits[std::size_t(i) * rows + k] = 1;
-        store(i, k, color, depth);
+        if (!Trace(r_i, rayset_.Height(k), r_i, &color, &depth)) continue;
+        hits_[std::size_t(i) * size_.rows + k] = 1;
+        Store(i, k, color, depth);
       }
     }
-    if (n == 1) {
-      if (progress) progress->Advance();
-      return;
-    }
-    // The silhouette samples' cells, n × n rays each, evenly spread.
-    auto hit_at = [&](int i, int k) {
-      return i >= 0 && i < size.mosaics && k >= 0 && k < rows && hits[std::size_t(i) * rows + k];
-    };
-    const double radius_step = rayset.radius_step_m(), row_step = rayset.row_step_m();
-    for (int i = 0; i < size.mosaics; ++i) {
-      const double r_i = rayset.Radius(i);
-      for (int k = 0; k < rows; ++k) {
-        const bool centre = hit_at(i, k);
-        bool silhouette = false;
-        for (int di = -1; di <= 1 && !silhouette; ++di)
-          for (int dk = -1; dk <= 1 && !silhouette; ++dk)
-            silhouette = hit_at(i + di, k + dk) != centre;
-        if (!silhouette) continue;
+  }
+
+  // The cells on the silhouette (whose centre ray and a neighbour's disagree), n × n rays each,
+  // evenly spread; their coverage is the fraction that hits. After TraceCentres.
+  void TraceSilhouettes() {
+    const int n = options_.coverage_rays;
+    const double radius_step = rayset_.radius_step_m(), row_step = rayset_.row_step_m();
+    for (int i = 0; i < size_.mosaics; ++i) {
+      const double r_i = rayset_.Radius(i);
+      for (int k = 0; k < size_.rows; ++k) {
+        if (!OnSilhouette(i, k)) continue;
         Vec3 sum = Vec3::Zero();
         double depth_sum = 0;
         int count = 0;
@@ -119,20 +97,82 @@ Occm BuildOccmFromScene(const scene::Scene& scene, const OccmRayset& rayset,
             double depth;
             const double dr = ((a + 0.5) / n - 0.5) * radius_step;
             const double dv = ((b + 0.5) / n - 0.5) * row_step;
-            if (!trace(r_i + dr, rayset.Height(k) + dv, r_i, &color, &depth)) continue;
+            if (!Trace(r_i + dr, rayset_.Height(k) + dv, r_i, &color, &depth)) continue;
             sum += color;
             depth_sum += depth;
             ++count;
           }
         }
         // A centre ray's hit between the cell's rays keeps the least coverage there is.
-        if (count > 0) store(i, k, sum / count, depth_sum / count);
-        if (count > 0 || centre) {
-          occm.set_coverage(i, int(j), k,
-                            std::uint8_t(std::lround(255.0 * std::max(count, 1) / (n * n))));
+        if (count > 0) Store(i, k, sum / count, depth_sum / count);
+        if (count > 0 || HitAt(i, k)) {
+          occm_.set_coverage(i, j_, k,
+                             std::uint8_t(std::lround(255.0 * std::max(count, 1) / (n * n))));
         }
       }
     }
+  }
+
+ private:
+  // The ray through (r, α_j, v) and, when it hits inside the cylinder, its colour (linear) and
+  // its depth from the start of the ray at r_i (the lines of one angle are parallel: a point of
+  // the line at r is √(R² − r²) past its start before the axis's perpendicular).
+  bool Trace(double r, double v, double r_i, Vec3* color, double* depth) {
+    u_[0] = r;
+    u_[2] = v;
+    const Ray ray = rayset_.Support(u_);
+    const double half_chord = rayset_.ChordLength(r) / 2;
+    // Only what lies inside the cylinder belongs to the object's rays.
+    const scene::SurfaceHit hit = scene_.Intersect(ray, 2 * half_chord);
+    if (hit.object_id < 0) return false;
+    *color = scene_.Shade(ray, hit, options_.shading);
+    const double radius = rayset_.cylinder().radius_m;
+    *depth = hit.distance - half_chord + std::sqrt(std::max(0.0, radius * radius - r_i * r_i));
+    return true;
+  }
+
+  void Store(int i, int k, const Vec3& color, double depth) {
+    const float rgb[3] = {float(color[0]), float(color[1]), float(color[2])};
+    occm_.set_sample(i, j_, k, rgb, std::clamp(depth, 0.0, rayset_.ChordLength(rayset_.Radius(i))));
+  }
+
+  bool HitAt(int i, int k) const {
+    return i >= 0 && i < size_.mosaics && k >= 0 && k < size_.rows &&
+           hits_[std::size_t(i) * size_.rows + k];
+  }
+
+  bool OnSilhouette(int i, int k) const {
+    const bool centre = HitAt(i, k);
+    for (int di = -1; di <= 1; ++di)
+      for (int dk = -1; dk <= 1; ++dk)
+        if (HitAt(i + di, k + dk) != centre) return true;
+    return false;
+  }
+
+  const scene::Scene& scene_;
+  const OccmRayset& rayset_;
+  const OccmBuildOptions& options_;
+  const raysets::OccmSize& size_;
+  const int j_;
+  Occm& occm_;
+  Params u_;                        // (r, α_j, v), the support function's parameters
+  std::vector<std::uint8_t> hits_;  // the centre ray of cell (i, k) hits, at [i · rows + k]
+};
+
+}  // namespace
+
+Occm BuildOccmFromScene(const scene::Scene& scene, const OccmRayset& rayset,
+                        const OccmBuildOptions& options) {
+  options.Check();
+  Occm occm(rayset, options.depth_bits);
+  std::unique_ptr<Progress> progress;
+  if (!options.progress_label.empty())
+    progress =
+        std::make_unique<Progress>(options.progress_label, std::int64_t(rayset.size().angles));
+  ParallelFor(0, rayset.size().angles, [&](std::int64_t j) {
+    AngleTracer tracer(scene, rayset, options, int(j), &occm);
+    tracer.TraceCentres();
+    if (options.coverage_rays > 1) tracer.TraceSilhouettes();
     if (progress) progress->Advance();
   });
   return occm;

@@ -80,14 +80,81 @@ ConcentricMosaicRenderer::ConcentricMosaicRenderer(const raysets::ConcentricMosa
   });
 }
 
-BackwardRendering ConcentricMosaicRenderer::Render(const PinholeCamera& camera,
-                                                   const MosaicRenderOptions& options) const {
-  options.Check();
+void ConcentricMosaicRenderer::RowParams(const PinholeCamera& camera, int y,
+                                         const MosaicRenderOptions& options, double* params) const {
+  const LatticeAxis& a_axis = mosaic_.lattice().axis(1);
+  const Vec3 o = mosaic_.center(), p = camera.center();
+  const double f = mosaic_.focal();
+  const int w = camera.width();
+  for (int x = 0; x < w; ++x) {
+    const Vec3 d = camera.world_from_cam().linear() * camera.PixelDirectionCam(x + 0.5, y + 0.5);
+    const double horizontal = std::hypot(d.x(), d.y());
+    double* u = params + 3 * x;
+    if (horizontal <= 1e-12) {
+      u[0] = u[1] = u[2] = std::numeric_limits<double>::quiet_NaN();
+      continue;
+    }
+    // The column: the ray's vertical plane is tangent to the circle of signed radius r at
+    // angle α = θ − π/2 (Eq. 3-11 reversed).
+    const double alpha = raysets::WrapAngleToAxis(Theta(d) - std::numbers::pi / 2, a_axis);
+    const Vec2 radial(std::cos(alpha), std::sin(alpha));
+    const double r = (p.x() - o.x()) * radial.x() + (p.y() - o.y()) * radial.y();
+    // The row: the same elevation, or the mosaic ray from the tangent point C that meets the
+    // wanted ray at the assumed depth D. Along the tangent, P sits t_P from C, so the point
+    // D further on is t_P + D from C and D tan φ + (P_z − O_z) above C.
+    const double tan_phi = d.z() / horizontal;
+    double tan_mosaic = tan_phi;
+    if (std::isfinite(options.assumed_depth_m)) {
+      const double t_p = -(p.x() - o.x()) * radial.y() + (p.y() - o.y()) * radial.x();
+      const double depth = options.assumed_depth_m;
+      tan_mosaic = (depth * tan_phi + p.z() - o.z()) / (t_p + depth);
+    }
+    u[0] = mosaic_.RadialOf(r);
+    u[1] = alpha;
+    u[2] = f * tan_mosaic;
+  }
+  if (options.filter) options.filter->Apply(params, w, 3);
+}
+
+bool ConcentricMosaicRenderer::Sample(const double* u, bool nearest, float* rgb) const {
   const Lattice& lattice = mosaic_.lattice();
   const LatticeAxis &r_axis = lattice.axis(0), &a_axis = lattice.axis(1), &v_axis = lattice.axis(2);
   const int nr = r_axis.count, na = a_axis.count, nv = v_axis.count;
-  const Vec3 o = mosaic_.center(), p = camera.center();
-  const double f = mosaic_.focal();
+  if (!std::isfinite(u[1])) return false;
+  const double ri = r_axis.Index(u[0]), ai = a_axis.Index(u[1]), vi = v_axis.Index(u[2]);
+  if (!(ri >= -0.5 && ri <= nr - 0.5 && vi >= -0.5 && vi <= nv - 0.5)) return false;
+  const auto slit = [&](int a, int r_index) {
+    return colors_.data() + 3 * (std::int64_t(a) * nr + r_index) * nv;
+  };
+  if (nearest) {
+    const int rn = std::min(int(std::clamp(ri, 0.0, nr - 1.0) + 0.5), nr - 1);
+    const int an = int(std::lround(ai)) % na;
+    const int vn = std::min(int(std::clamp(vi, 0.0, nv - 1.0) + 0.5), nv - 1);
+    std::copy(slit(an, rn) + 3 * vn, slit(an, rn) + 3 * vn + 3, rgb);
+    return true;
+  }
+  // Trilinear: r and v clamped to the samples, α periodic.
+  const double rc = std::clamp(ri, 0.0, nr - 1.0), vc = std::clamp(vi, 0.0, nv - 1.0);
+  const int r0 = std::min(int(rc), std::max(nr - 2, 0)), r1 = std::min(r0 + 1, nr - 1);
+  const int v0 = std::min(int(vc), std::max(nv - 2, 0)), v1 = std::min(v0 + 1, nv - 1);
+  const int a0 = int(std::floor(ai)) % na, a1 = (a0 + 1) % na;
+  const float wr = float(rc - r0), wv = float(vc - v0), wa = float(ai - std::floor(ai));
+  for (int k = 0; k < 3; ++k) {
+    float value = 0;
+    for (int corner = 0; corner < 4; ++corner) {
+      const int a = corner & 1 ? a1 : a0, rr = corner & 2 ? r1 : r0;
+      const float* s = slit(a, rr);
+      const float along_v = s[3 * v0 + k] + wv * (s[3 * v1 + k] - s[3 * v0 + k]);
+      value += (corner & 1 ? wa : 1 - wa) * (corner & 2 ? wr : 1 - wr) * along_v;
+    }
+    rgb[k] = value;
+  }
+  return true;
+}
+
+BackwardRendering ConcentricMosaicRenderer::Render(const PinholeCamera& camera,
+                                                   const MosaicRenderOptions& options) const {
+  options.Check();
   const float background[3] = {float(options.background_rgb[0]), float(options.background_rgb[1]),
                                float(options.background_rgb[2])};
   const int w = camera.width(), h = camera.height();
@@ -96,71 +163,15 @@ BackwardRendering ConcentricMosaicRenderer::Render(const PinholeCamera& camera,
   std::vector<std::int64_t> covered(h, 0);
   ParallelFor(0, h, [&](std::int64_t row) {
     const int y = int(row);
-    // The wanted rays' parameters (radial parameter, α, v), NaN for a vertical ray.
     std::vector<double> params(3 * std::size_t(w));
-    for (int x = 0; x < w; ++x) {
-      const Vec3 d = camera.world_from_cam().linear() * camera.PixelDirectionCam(x + 0.5, y + 0.5);
-      const double horizontal = std::hypot(d.x(), d.y());
-      double* u = params.data() + 3 * x;
-      if (horizontal <= 1e-12) {
-        u[0] = u[1] = u[2] = std::numeric_limits<double>::quiet_NaN();
-        continue;
-      }
-      // The column: the ray's vertical plane is tangent to the circle of signed radius r at
-      // angle α = θ − π/2 (Eq. 3-11 reversed).
-      const double alpha = raysets::WrapAngleToAxis(Theta(d) - std::numbers::pi / 2, a_axis);
-      const Vec2 radial(std::cos(alpha), std::sin(alpha));
-      const double r = (p.x() - o.x()) * radial.x() + (p.y() - o.y()) * radial.y();
-      // The row: the same elevation, or the mosaic ray from the tangent point C that meets the
-      // wanted ray at the assumed depth D. Along the tangent, P sits t_P from C, so the point
-      // D further on is t_P + D from C and D tan φ + (P_z − O_z) above C.
-      const double tan_phi = d.z() / horizontal;
-      double tan_mosaic = tan_phi;
-      if (std::isfinite(options.assumed_depth_m)) {
-        const double t_p = -(p.x() - o.x()) * radial.y() + (p.y() - o.y()) * radial.x();
-        const double depth = options.assumed_depth_m;
-        tan_mosaic = (depth * tan_phi + p.z() - o.z()) / (t_p + depth);
-      }
-      u[0] = mosaic_.RadialOf(r);
-      u[1] = alpha;
-      u[2] = f * tan_mosaic;
-    }
-    if (options.filter) options.filter->Apply(params.data(), w, 3);
+    RowParams(camera, y, options, params.data());
     float* out = result.color.row(y);
     for (int x = 0; x < w; ++x) {
-      const double* u = params.data() + 3 * x;
       float* dst = out + 3 * x;
-      std::copy(background, background + 3, dst);
-      if (!std::isfinite(u[1])) continue;
-      const double ri = r_axis.Index(u[0]), ai = a_axis.Index(u[1]), vi = v_axis.Index(u[2]);
-      if (!(ri >= -0.5 && ri <= nr - 0.5 && vi >= -0.5 && vi <= nv - 0.5)) continue;
-      ++covered[y];
-      const auto slit = [&](int a, int r_index) {
-        return colors_.data() + 3 * (std::int64_t(a) * nr + r_index) * nv;
-      };
-      if (options.nearest) {
-        const int rn = std::min(int(std::clamp(ri, 0.0, nr - 1.0) + 0.5), nr - 1);
-        const int an = int(std::lround(ai)) % na;
-        const int vn = std::min(int(std::clamp(vi, 0.0, nv - 1.0) + 0.5), nv - 1);
-        std::copy(slit(an, rn) + 3 * vn, slit(an, rn) + 3 * vn + 3, dst);
-        continue;
-      }
-      // Trilinear: r and v clamped to the samples, α periodic.
-      const double rc = std::clamp(ri, 0.0, nr - 1.0), vc = std::clamp(vi, 0.0, nv - 1.0);
-      const int r0 = std::min(int(rc), std::max(nr - 2, 0)), r1 = std::min(r0 + 1, nr - 1);
-      const int v0 = std::min(int(vc), std::max(nv - 2, 0)), v1 = std::min(v0 + 1, nv - 1);
-      const int a0 = int(std::floor(ai)) % na, a1 = (a0 + 1) % na;
-      const float wr = float(rc - r0), wv = float(vc - v0), wa = float(ai - std::floor(ai));
-      for (int k = 0; k < 3; ++k) {
-        float value = 0;
-        for (int corner = 0; corner < 4; ++corner) {
-          const int a = corner & 1 ? a1 : a0, rr = corner & 2 ? r1 : r0;
-          const float* s = slit(a, rr);
-          const float along_v = s[3 * v0 + k] + wv * (s[3 * v1 + k] - s[3 * v0 + k]);
-          value += (corner & 1 ? wa : 1 - wa) * (corner & 2 ? wr : 1 - wr) * along_v;
-        }
-        dst[k] = value;
-      }
+      if (Sample(params.data() + 3 * x, options.nearest, dst))
+        ++covered[y];
+      else
+        std::copy(background, background + 3, dst);
     }
   });
   for (std::int64_t n : covered) result.covered_pixels += n;

@@ -71,6 +71,14 @@ class ConcentricMosaicRenderer {
   BackwardRendering Render(const PinholeCamera& camera, const MosaicRenderOptions& options) const;
 
  private:
+  // The parameters (radial parameter, α, v) of the rays of row `y` of `camera`, filtered,
+  // NaN for a vertical ray: 3 per pixel into `params`.
+  void RowParams(const PinholeCamera& camera, int y, const MosaicRenderOptions& options,
+                 double* params) const;
+  // The colour of the ray with parameters `u` into `rgb`; false (untouched) where the ray
+  // lies outside the mosaic.
+  bool Sample(const double* u, bool nearest, float* rgb) const;
+
   raysets::ConcentricMosaic mosaic_;
   // Sample (r, α, v) at ((α · nr + r) · nv + v): RGB.
   std::vector<float> colors_;

@@ -156,42 +156,80 @@ LightSlabRenderer::LightSlabRenderer(const raysets::LightSlab& slab,
   });
 }
 
+// For the line C + λ d, d = R d_cam: per plane, λ = n·(O − C) / (n·d) and
+// (a, b) = (a*·(C − O) + λ a*·d, b*·(C − O) + λ b*·d), with the world vectors n, a*, b* turned
+// into the camera frame once.
+class LightSlabRenderer::RayMapper {
+ public:
+  RayMapper(const PinholeCamera& camera, const Plane& uv, const Plane& st)
+      : camera_(camera), uv_(InCamera(camera, uv)), st_(InCamera(camera, st)) {}
+
+  // The (u, v, s, t) of the rays through the pixel centres of row `y`, 4 per pixel, NaN where
+  // a ray does not cross the UV plane and then the ST plane.
+  void Row(int y, double* params) const {
+    const int w = camera_.width();
+    const Intrinsics& in = camera_.intrinsics();
+    const PlaneInCamera &uv = uv_, &st = st_;
+    if (in.has_distortion()) {
+      for (int x = 0; x < w; ++x) {
+        const Vec3 d = camera_.PixelDirectionCam(x + 0.5, y + 0.5);
+        Map(uv.n.dot(d), uv.a.dot(d), uv.b.dot(d), st.n.dot(d), st.a.dot(d), st.b.dot(d),
+            params + 4 * x);
+      }
+      return;
+    }
+    // Pinhole: d = d0 + x (1/fx, 0, 0) along the row, so each dot product q·d is q·d0 + x q_x/fx.
+    const Vec3 d0((0.5 - in.cx) / in.fx, (y + 0.5 - in.cy) / in.fy, 1.0);
+    const double dx = 1 / in.fx;
+    const double n_uv = uv.n.dot(d0), a_uv = uv.a.dot(d0), b_uv = uv.b.dot(d0);
+    const double n_st = st.n.dot(d0), a_st = st.a.dot(d0), b_st = st.b.dot(d0);
+    const double n_uv_x = uv.n.x() * dx, a_uv_x = uv.a.x() * dx, b_uv_x = uv.b.x() * dx;
+    const double n_st_x = st.n.x() * dx, a_st_x = st.a.x() * dx, b_st_x = st.b.x() * dx;
+    for (int x = 0; x < w; ++x)
+      Map(n_uv + x * n_uv_x, a_uv + x * a_uv_x, b_uv + x * b_uv_x, n_st + x * n_st_x,
+          a_st + x * a_st_x, b_st + x * b_st_x, params + 4 * x);
+  }
+
+ private:
+  struct PlaneInCamera {
+    Vec3 n, a, b;
+    double n_offset, a_offset, b_offset;
+  };
+
+  static PlaneInCamera InCamera(const PinholeCamera& camera, const Plane& p) {
+    const Mat3 cam_from_world_rot = camera.world_from_cam().linear().transpose();
+    const Vec3 c = camera.center();
+    return PlaneInCamera{cam_from_world_rot * p.normal, cam_from_world_rot * p.a_dual,
+                         cam_from_world_rot * p.b_dual, p.normal.dot(p.origin - c),
+                         p.a_dual.dot(c - p.origin),    p.b_dual.dot(c - p.origin)};
+  }
+
+  // The parameters of one ray from its direction's dot products with each plane's n, a*, b*.
+  void Map(double nd_uv, double ad_uv, double bd_uv, double nd_st, double ad_st, double bd_st,
+           double* p) const {
+    const double lambda_uv = uv_.n_offset / nd_uv, lambda_st = st_.n_offset / nd_st;
+    // The line must cross both planes, from UV to ST (the slab's own ray orientation).
+    if (!(std::isfinite(lambda_uv) && std::isfinite(lambda_st) && lambda_st > lambda_uv)) {
+      p[0] = p[1] = p[2] = p[3] = std::numeric_limits<double>::quiet_NaN();
+      return;
+    }
+    p[0] = uv_.a_offset + lambda_uv * ad_uv;
+    p[1] = uv_.b_offset + lambda_uv * bd_uv;
+    p[2] = st_.a_offset + lambda_st * ad_st;
+    p[3] = st_.b_offset + lambda_st * bd_st;
+  }
+
+  const PinholeCamera& camera_;
+  PlaneInCamera uv_, st_;
+};
+
 template <typename Shade>
 BackwardRendering LightSlabRenderer::RenderRows(const PinholeCamera& camera,
                                                 const LightSlabRenderOptions& options,
                                                 const Shade& shade) const {
   options.Check();
   const int w = camera.width(), h = camera.height();
-  const Intrinsics& in = camera.intrinsics();
-  const Mat3 cam_from_world_rot = camera.world_from_cam().linear().transpose();
-  const Vec3 c = camera.center();
-  // The reverse mapping of Eq. 3-10 for the line C + λ d, d = R d_cam: per plane,
-  // λ = n·(O − C) / (n·d) and (a, b) = (a*·(C − O) + λ a*·d, b*·(C − O) + λ b*·d), with the
-  // world vectors n, a*, b* turned into the camera frame once.
-  struct PlaneInCamera {
-    Vec3 n, a, b;
-    double n_offset, a_offset, b_offset;
-  };
-  const auto in_camera = [&](const Plane& p) {
-    return PlaneInCamera{cam_from_world_rot * p.normal, cam_from_world_rot * p.a_dual,
-                         cam_from_world_rot * p.b_dual, p.normal.dot(p.origin - c),
-                         p.a_dual.dot(c - p.origin),    p.b_dual.dot(c - p.origin)};
-  };
-  const PlaneInCamera uv = in_camera(uv_), st = in_camera(st_);
-  // The parameters of one ray from its direction's dot products with each plane's n, a*, b*.
-  const auto map_ray = [&](double nd_uv, double ad_uv, double bd_uv, double nd_st, double ad_st,
-                           double bd_st, double* p) {
-    const double lambda_uv = uv.n_offset / nd_uv, lambda_st = st.n_offset / nd_st;
-    // The line must cross both planes, from UV to ST (the slab's own ray orientation).
-    if (!(std::isfinite(lambda_uv) && std::isfinite(lambda_st) && lambda_st > lambda_uv)) {
-      p[0] = p[1] = p[2] = p[3] = std::numeric_limits<double>::quiet_NaN();
-      return;
-    }
-    p[0] = uv.a_offset + lambda_uv * ad_uv;
-    p[1] = uv.b_offset + lambda_uv * bd_uv;
-    p[2] = st.a_offset + lambda_st * ad_st;
-    p[3] = st.b_offset + lambda_st * bd_st;
-  };
+  const RayMapper mapper(camera, uv_, st_);
   const float background[3] = {float(options.background_rgb[0]), float(options.background_rgb[1]),
                                float(options.background_rgb[2])};
 
@@ -201,25 +239,7 @@ BackwardRendering LightSlabRenderer::RenderRows(const PinholeCamera& camera,
   ParallelFor(0, (h + kBandRows - 1) / kBandRows, [&](std::int64_t band) {
     std::vector<double> params(4 * std::size_t(w));
     for (int y = int(band) * kBandRows; y < std::min(h, int(band + 1) * kBandRows); ++y) {
-      if (in.has_distortion()) {
-        for (int x = 0; x < w; ++x) {
-          const Vec3 d = camera.PixelDirectionCam(x + 0.5, y + 0.5);
-          map_ray(uv.n.dot(d), uv.a.dot(d), uv.b.dot(d), st.n.dot(d), st.a.dot(d), st.b.dot(d),
-                  &params[4 * x]);
-        }
-      } else {
-        // Pinhole: d = d0 + x (1/fx, 0, 0) along the row, so each dot product q·d is
-        // q·d0 + x q_x/fx.
-        const Vec3 d0((0.5 - in.cx) / in.fx, (y + 0.5 - in.cy) / in.fy, 1.0);
-        const double dx = 1 / in.fx;
-        const double n_uv = uv.n.dot(d0), a_uv = uv.a.dot(d0), b_uv = uv.b.dot(d0);
-        const double n_st = st.n.dot(d0), a_st = st.a.dot(d0), b_st = st.b.dot(d0);
-        const double n_uv_x = uv.n.x() * dx, a_uv_x = uv.a.x() * dx, b_uv_x = uv.b.x() * dx;
-        const double n_st_x = st.n.x() * dx, a_st_x = st.a.x() * dx, b_st_x = st.b.x() * dx;
-        for (int x = 0; x < w; ++x)
-          map_ray(n_uv + x * n_uv_x, a_uv + x * a_uv_x, b_uv + x * b_uv_x, n_st + x * n_st_x,
-                  a_st + x * a_st_x, b_st + x * b_st_x, &params[4 * x]);
-      }
+      mapper.Row(y, params.data());
       if (options.filter) options.filter->Apply(params.data(), w, 4);
       float* out = result.color.row(y);
       for (int x = 0; x < w; ++x) {

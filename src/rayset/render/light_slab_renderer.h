@@ -91,6 +91,9 @@ class LightSlabRenderer {
     bool at_infinity = false;
   };
 
+  // The reverse mapping of Eq. 3-10 for the rays of one camera (light_slab_renderer.cc).
+  class RayMapper;
+
   template <typename Shade>
   BackwardRendering RenderRows(const PinholeCamera& camera, const LightSlabRenderOptions& options,
                                const Shade& shade) const;

@@ -151,6 +151,10 @@ float SolveWithoutDiscontinuityCost(const float* costs, int length, int num_d,
   }
   return total;
 }
+bool IsGroundControl(const DisparityIndex* ground_control, int p) {
+  return ground_control != nullptr && ground_control[p] != kNoDisparity;
+}
+
 }  // namespace
 
 void ReliabilityDp::CheckTolerance(int tolerance) {
@@ -163,25 +167,28 @@ float ReliabilityDp::Solve(const float* costs, int length, int num_disparities,
                            DisparityIndex* path, float* reliability, int tolerance) {
   CheckTolerance(tolerance);
   CheckInput(discontinuity_cost >= 0, "discontinuity cost {} must be >= 0", discontinuity_cost);
-  const int num_d = num_disparities;
-  const float lambda = discontinuity_cost;
-  if (lambda == 0)
-    return SolveWithoutDiscontinuityCost(costs, length, num_d, ground_control, path, reliability,
-                                         tolerance);
-  s_.resize(std::max(s_.size(), std::size_t(length) * num_d));
+  if (discontinuity_cost == 0)
+    return SolveWithoutDiscontinuityCost(costs, length, num_disparities, ground_control, path,
+                                         reliability, tolerance);
+  s_.resize(std::max(s_.size(), std::size_t(length) * num_disparities));
   best_.resize(length);
   best_cost_.resize(length);
   gcp_jumped_.assign(length, 0);
   blocked_.assign(length, 0);
-  const auto is_gcp = [ground_control](int p) {
-    return ground_control != nullptr && ground_control[p] != kNoDisparity;
-  };
-  const auto row = [&](int p) { return s_.data() + std::size_t(p) * num_d; };
+  const float total =
+      ForwardPass(costs, length, num_disparities, discontinuity_cost, ground_control);
+  TracePaths(length, num_disparities, discontinuity_cost, ground_control, tolerance, path,
+             reliability);
+  return total + best_cost_[length - 1];
+}
 
-  float total = 0;  // cost of the path up to the last ground control point
-  // Forward pass: S[p, ·] for every pixel, kept for the tracing. Each pixel waits for
-  // min_d S[p − 1, d] only; finding m[p] lies off that chain. A ground control point
-  // has only S[p, g], in best_cost_.
+float ReliabilityDp::ForwardPass(const float* costs, int length, int num_d, float lambda,
+                                 const DisparityIndex* ground_control) {
+  const auto is_gcp = [ground_control](int p) { return IsGroundControl(ground_control, p); };
+  const auto row = [&](int p) { return s_.data() + std::size_t(p) * num_d; };
+  float total = 0;
+  // Each pixel waits for min_d S[p − 1, d] only; finding m[p] lies off that chain. A ground
+  // control point has only S[p, g], in best_cost_.
   for (int p = 0; p < length; ++p) {
     const float* c = costs + std::size_t(p) * num_d;
     const bool prev_is_gcp = p > 0 && is_gcp(p - 1);
@@ -225,7 +232,14 @@ float ReliabilityDp::Solve(const float* costs, int length, int num_disparities,
     best_cost_[p] = lowest;  // = S[p, m[p]]
     best_[p] = DisparityIndex(FirstIndexOf(s, num_d, lowest));
   }
+  return total;
+}
 
+void ReliabilityDp::TracePaths(int length, int num_d, float lambda,
+                               const DisparityIndex* ground_control, int tolerance,
+                               DisparityIndex* path, float* reliability) const {
+  const auto is_gcp = [ground_control](int p) { return IsGroundControl(ground_control, p); };
+  const auto row = [&](int p) { return s_.data() + std::size_t(p) * num_d; };
   // T[p, d], the disparity at p − 1 of the best path to <p, d>: m[p − 1] where that path jumps.
   // After a ground control point every path comes from it.
   const auto previous = [&](int p, int d) {
@@ -235,11 +249,9 @@ float ReliabilityDp::Solve(const float* costs, int length, int num_disparities,
     return row(p - 1)[d] < best_cost_[p - 1] + lambda ? d : m_prev;
   };
 
-  // Fig. 5-4: trace the best path and the alternate path together from the last pixel; where
-  // they merge (always at m[p]; with a tolerance, where they come within it), a new alternate
-  // path starts at m'[p], and R' of the segment is S[p, m'[p]] − S[p, m[p]].
+  // Where the paths merge (always at m[p]; with a tolerance, where they come within it), a new
+  // alternate path starts at m'[p], and R' of the segment is S[p, m'[p]] − S[p, m[p]].
   const auto merged = [tolerance](int a, int b) { return std::abs(a - b) <= tolerance; };
-  total += best_cost_[length - 1];
   int best_id = best_[length - 1], second_id = best_id;
   float r = kInf;
   for (int p = length - 1; p >= 0; --p) {
@@ -256,7 +268,6 @@ float ReliabilityDp::Solve(const float* costs, int length, int num_disparities,
     best_id = previous(p, best_id);
     second_id = alternate_pending ? previous(p, second_id) : best_id;
   }
-  return total;
 }
 
 void ThresholdPath(const DisparityIndex* path, const float* reliability, int length,

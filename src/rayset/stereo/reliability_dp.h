@@ -41,6 +41,15 @@ class ReliabilityDp {
   static void CheckTolerance(int tolerance);
 
  private:
+  // The forward pass: S[p, ·] for every pixel, m[p] and S[p, m[p]]; returns the cost of the
+  // best path up to the last ground control point (0 without one).
+  float ForwardPass(const float* costs, int length, int num_d, float lambda,
+                    const DisparityIndex* ground_control);
+  // Fig. 5-4's tracing of the best and the alternate path from the last pixel, after the
+  // forward pass.
+  void TracePaths(int length, int num_d, float lambda, const DisparityIndex* ground_control,
+                  int tolerance, DisparityIndex* path, float* reliability) const;
+
   std::vector<float> s_;  // S[p, d] at [p · D + d]; ground control points leave theirs unused
   std::vector<std::uint8_t> gcp_jumped_;  // the best path to a ground control point jumps
   std::vector<DisparityIndex> best_;      // m[p]
