@@ -128,7 +128,7 @@ CLI::Option* AddFramesOption(CLI::App* command, int* frames, const std::string& 
       ->capture_default_str();
 }
 
-void AddFpsOption(CLI::App* command, double* fps, const std::string& help) {
+CLI::Option* AddFpsOption(CLI::App* command, double* fps, const std::string& help) {
   // CLI::Range lets NaN through (no comparison with it fails): a validator of its own.
   const CLI::Validator frame_rate(
       [](const std::string& text) {
@@ -139,7 +139,7 @@ void AddFpsOption(CLI::App* command, double* fps, const std::string& help) {
                    : fmt::format("{} must be a frame rate in (0, {}]", text, kMaxFps);
       },
       fmt::format("FLOAT in (0, {}]", kMaxFps));
-  command->add_option("--fps", *fps, help)->check(frame_rate)->capture_default_str();
+  return command->add_option("--fps", *fps, help)->check(frame_rate)->capture_default_str();
 }
 
 void CheckNotAnInput(const std::string& output, const std::vector<std::string>& inputs) {

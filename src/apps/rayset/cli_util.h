@@ -38,7 +38,7 @@ void AddThreadsOption(CLI::App* command, int* threads);
 // bounded by kMaxFrames and kMaxFps (core/limits.h).
 CLI::Option* AddFramesOption(CLI::App* command, int* frames, const std::string& help,
                              int minimum = 1);
-void AddFpsOption(CLI::App* command, double* fps, const std::string& help);
+CLI::Option* AddFpsOption(CLI::App* command, double* fps, const std::string& help);
 
 // Throws InputError unless `output` is a different file from every path in `inputs` (the
 // contract: never overwrite an input).

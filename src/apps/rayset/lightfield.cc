@@ -207,6 +207,7 @@ void AddLightfield(CLI::App& app) {
   render_cmd
       ->add_option("--interpolation", render->interpolation,
                    "nearest, bilinear-st, quadrilinear or depth (lumigraph-style)")
+      ->check(CLI::IsMember({"nearest", "bilinear-st", "quadrilinear", "depth"}))
       ->capture_default_str();
   AddEditOptions(render_cmd, &render->edits);
   render_cmd->add_option("--focal-depth", render->focal_depth_m,

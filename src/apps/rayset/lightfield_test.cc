@@ -121,6 +121,9 @@ TEST(LightfieldCliTest, ImageWarpsAnImageFileByItsVelocityField) {
 TEST(LightfieldCliTest, BadInputGivesOneLine) {
   const std::string dir = FreshTempDir("lightfield_bad");
   ExpectOneLineError(
+      RunRayset("lightfield render " + SmallSlab() + " -o " + dir + "/a --interpolation cubic"),
+      "--interpolation: cubic not in {nearest,bilinear-st,quadrilinear,depth}");
+  ExpectOneLineError(
       RunRayset("lightfield render " + SmallSlab() + " -o " + dir + "/a --filter swirl"),
       "unknown distortion filter 'swirl'");
   ExpectOneLineError(

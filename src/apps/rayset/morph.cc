@@ -123,7 +123,10 @@ void AddMorph(CLI::App& app) {
       ->required();
   CLI::Option* t =
       cmd->add_option("--t", args->t, "In-between parameter in [0, 1]")->capture_default_str();
-  AddFramesOption(cmd, &args->frames, "Write N frames, t = 0 to 1, and an MP4", 2)->excludes(t);
+  // 0 (not given): one frame at --t; --help shows no default outside the range.
+  AddFramesOption(cmd, &args->frames, "Write N frames, t = 0 to 1, and an MP4", 2)
+      ->excludes(t)
+      ->default_str("");
   AddFpsOption(cmd, &args->fps, "Frame rate of the MP4");
   cmd->add_option("--method", args->method,
                   "layer: layer-based (4.3); feature: one Beier-Neely warp with all segments; "

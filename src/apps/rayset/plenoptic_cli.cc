@@ -74,7 +74,7 @@ void AddEditOptions(CLI::App* command, EditArgs* args) {
   command
       ->add_option("--filter", args->filters,
                    "Distortion filter NAME[:k=..,lambda=..] (random, wide-angle, ripple-h, "
-                   "ripple-v, ripple-circular); repeat to compose, in order")
+                   "ripple-v, ripple-circular, warp); repeat to compose, in order")
       ->take_all()
       ->expected(1);
   command

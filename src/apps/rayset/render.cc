@@ -5,12 +5,14 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
 #include "apps/rayset/cli_util.h"
+#include "apps/rayset/stereo_options.h"
 #include "apps/rayset/subcommands.h"
 #include "rayset/core/error.h"
 #include "rayset/core/io/image_io.h"
@@ -28,6 +30,7 @@ namespace {
 struct RenderArgs {
   std::string field, cameras, path, output, method = "combined";
   render::FieldRenderOptions options;
+  DisparityRangeFlags range;
   bool debug = false, no_compute = false;
   int frames = 60;
   double fps = 24;
@@ -69,10 +72,18 @@ DisparityPlan PlanDisparities(const render::CameraField& field,
 void RunRender(const RenderArgs& args) {
   CheckInput(args.cameras.empty() != args.path.empty(),
              "give exactly one of --cameras CAMS.json and --path (KEYS.json or orbit)");
-  args.options.Check();
   SetNumThreads(args.threads);
   render::FieldRenderOptions options = args.options;
   options.method = render::ParseFieldMethod(args.method);
+  for (const auto& [text, flag, end] :
+       {std::tuple(args.range.min, "--min-disp", &options.min_disparity_px),
+        std::tuple(args.range.max, "--max-disp", &options.max_disparity_px)}) {
+    if (const std::optional<int> given = ParseDisparityBound(text, flag)) {
+      CheckInput(*given >= 0, "{} {}: a field's disparities are >= 0", flag, *given);
+      *end = *given;
+    }
+  }
+  options.Check();
   render::CameraField field = render::LoadCameraField(args.field);
   CheckInput(
       !render::NeedsDisparities(options.method) || field.has_disparities() || !args.no_compute,
@@ -185,12 +196,14 @@ void AddRender(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--aperture", o.drlf.aperture, "DRLF aperture radius in grid steps")
       ->capture_default_str();
-  cmd->add_option("--min-disp", o.min_disparity_px,
-                  "Smallest disparity searched, px (default: from the maps, or from sparse "
-                  "feature matches between the views)");
-  cmd->add_option("--max-disp", o.max_disparity_px,
-                  "Largest disparity searched, px (default: from the maps, or from sparse "
-                  "feature matches between the views)");
+  cmd->add_option("--min-disp", args->range.min,
+                  "Smallest disparity searched, px (auto: from the maps, or from sparse feature "
+                  "matches between the views)")
+      ->capture_default_str();
+  cmd->add_option("--max-disp", args->range.max,
+                  "Largest disparity searched, px (auto: from the maps, or from sparse feature "
+                  "matches between the views)")
+      ->capture_default_str();
   cmd->add_flag("--no-compute", args->no_compute,
                 "Refuse a field without disparity maps for the methods that need them, instead "
                 "of computing them first (as `rayset mvs` would)");

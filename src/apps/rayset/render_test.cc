@@ -146,6 +146,15 @@ TEST_F(RenderCliTest, BadInputGivesOneLine) {
   testing::ExpectOneLineError("render " + field_ + " -o " + out, "exactly one of");
   testing::ExpectOneLineError(
       "render " + field_ + " --cameras " + cams_ + " -o " + out + " --threshold -1", "threshold");
+  testing::ExpectOneLineError(
+      "render " + field_ + " --cameras " + cams_ + " -o " + out + " --max-disp 12.5",
+      "--max-disp 12.5: give a whole number of pixels or auto");
+  testing::ExpectOneLineError(
+      "render " + field_ + " --cameras " + cams_ + " -o " + out + " --min-disp -3",
+      "--min-disp -3: a field's disparities are >= 0");
+  testing::ExpectOneLineError(
+      "render " + field_ + " --cameras " + cams_ + " -o " + out + " --min-disp 9 --max-disp 4",
+      "the minimum exceeds the maximum");
   // Writing into the field's own folder would replace its image 0000.png.
   testing::ExpectOneLineError(
       "render " + field_ + " --cameras " + cams_ + " -o " + JoinPath(dir_, "field"),

@@ -18,26 +18,30 @@ struct DisparityRangeFlags {
   std::string min = "auto", max = "auto";
 };
 
+// One end as given: a whole number of pixels, or nullopt for "auto". Throws InputError naming
+// `flag` for anything else.
+inline std::optional<int> ParseDisparityBound(const std::string& text, const char* flag) {
+  if (text == "auto") return std::nullopt;
+  std::size_t used = 0;
+  int value = 0;
+  try {
+    value = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  CheckInput(used == text.size() && used > 0, "{} {}: give a whole number of pixels or auto", flag,
+             text);
+  return value;
+}
+
 // The ends given as numbers (nullopt: from the data). A given maximum with an automatic minimum
 // starts the range at 0. Throws InputError for a value that is neither "auto" nor an integer.
 struct GivenDisparityRange {
   std::optional<int> min, max;
 };
 inline GivenDisparityRange ParseDisparityRange(const DisparityRangeFlags& flags) {
-  const auto parse = [](const std::string& text, const char* flag) -> std::optional<int> {
-    if (text == "auto") return std::nullopt;
-    std::size_t used = 0;
-    int value = 0;
-    try {
-      value = std::stoi(text, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    CheckInput(used == text.size() && used > 0, "{} {}: give a whole number of pixels or auto",
-               flag, text);
-    return value;
-  };
-  GivenDisparityRange range{parse(flags.min, "--min-disp"), parse(flags.max, "--max-disp")};
+  GivenDisparityRange range{ParseDisparityBound(flags.min, "--min-disp"),
+                            ParseDisparityBound(flags.max, "--max-disp")};
   if (range.max && !range.min) range.min = 0;
   return range;
 }

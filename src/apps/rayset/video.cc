@@ -540,6 +540,7 @@ void AddRectifyOptions(CLI::App* cmd, VideoArgs& args) {
                   "How to find the rotations: matches (features between neighbours), vanishing "
                   "(two families of parallel lines, the thesis's) or auto (matches, vanishing "
                   "points where matches fail)")
+      ->check(CLI::IsMember({"matches", "vanishing", "auto"}))
       ->capture_default_str();
 }
 
@@ -552,6 +553,7 @@ void AddSyncOptions(CLI::App* cmd, VideoArgs& args) {
       ->capture_default_str();
   cmd->add_option("--sync-pictures", args.sync.max_pictures,
                   "Pictures per camera analysed for synchronisation")
+      ->check(CLI::Range(8, kMaxFrames))
       ->capture_default_str();
 }
 
@@ -595,7 +597,7 @@ void AddRenderOptions(CLI::App* cmd, VideoArgs& args) {
   cmd->add_flag("--redraw-moved", args.redraw_moved,
                 "A still camera redraws only the pixels that can see a change since its last "
                 "frame (7.2.2; pays where little of the picture moves)");
-  AddFpsOption(cmd, &args.fps, "Frame rate of novel.mp4 (default: the rig's)");
+  AddFpsOption(cmd, &args.fps, "Frame rate of novel.mp4 (default: the rig's)")->default_str("");
 }
 
 }  // namespace

@@ -76,6 +76,10 @@ TEST(VideoCliTest, BadRigsAreOneLineErrors) {
   // 100000 threads crashed the OpenMP runtime in the other commands.
   testing::ExpectOneLineError("video field " + rig + " -o " + dir + "/out --threads 100000",
                               "--threads: Value 100000 not in range 0 to 1024");
+  testing::ExpectOneLineError("video rectify " + rig + " -o " + dir + "/out --rectify lines",
+                              "--rectify: lines not in {matches,vanishing,auto}");
+  testing::ExpectOneLineError("video sync " + rig + " -o " + dir + "/out --sync-pictures 2",
+                              "--sync-pictures: Value 2 not in range 8 to");
 }
 
 // The whole capture chain on a moving 3x3 rig, and the field it writes read by `rayset mvs` and
