@@ -69,10 +69,8 @@ DisparityPlan PlanDisparities(const render::CameraField& field,
   return plan;
 }
 
-void RunRender(const RenderArgs& args) {
-  CheckInput(args.cameras.empty() != args.path.empty(),
-             "give exactly one of --cameras CAMS.json and --path (KEYS.json or orbit)");
-  SetNumThreads(args.threads);
+// The options the flags give, checked.
+render::FieldRenderOptions RenderOptionsOf(const RenderArgs& args) {
   render::FieldRenderOptions options = args.options;
   options.method = render::ParseFieldMethod(args.method);
   for (const auto& [text, flag, end] :
@@ -84,6 +82,29 @@ void RunRender(const RenderArgs& args) {
     }
   }
   options.Check();
+  return options;
+}
+
+// The maps of a field that has none, as `rayset mvs` computes them, with what was done.
+void ComputeMissingDisparities(const std::string& path, const DisparityPlan& plan,
+                               render::CameraField* field) {
+  const auto start = std::chrono::steady_clock::now();
+  render::FieldDisparities maps =
+      render::ComputeFieldDisparities(*field, plan.matching, "disparities");
+  std::fprintf(stderr,
+               "%s: no disparity maps: computed them as `rayset mvs` would (range %d–%d px, "
+               "%.1f s)\n",
+               path.c_str(), maps.min_disparity, maps.max_disparity,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  for (const std::string& line : maps.warnings) std::fprintf(stderr, "%s\n", line.c_str());
+  field->SetDisparities(std::move(maps.disparity_px));
+}
+
+void RunRender(const RenderArgs& args) {
+  CheckInput(args.cameras.empty() != args.path.empty(),
+             "give exactly one of --cameras CAMS.json and --path (KEYS.json or orbit)");
+  SetNumThreads(args.threads);
+  render::FieldRenderOptions options = RenderOptionsOf(args);
   render::CameraField field = render::LoadCameraField(args.field);
   CheckInput(
       !render::NeedsDisparities(options.method) || field.has_disparities() || !args.no_compute,
@@ -134,18 +155,7 @@ void RunRender(const RenderArgs& args) {
     std::fprintf(stderr, "%s: %s\n", args.field.c_str(), line.c_str());
   if (plan.estimate)
     std::fprintf(stderr, "%s: %s\n", args.field.c_str(), plan.estimate->Describe().c_str());
-  if (plan.compute) {
-    const auto start = std::chrono::steady_clock::now();
-    render::FieldDisparities maps =
-        render::ComputeFieldDisparities(field, plan.matching, "disparities");
-    std::fprintf(stderr,
-                 "%s: no disparity maps: computed them as `rayset mvs` would (range %d–%d px, "
-                 "%.1f s)\n",
-                 args.field.c_str(), maps.min_disparity, maps.max_disparity,
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    for (const std::string& line : maps.warnings) std::fprintf(stderr, "%s\n", line.c_str());
-    field.SetDisparities(std::move(maps.disparity_px));
-  }
+  if (plan.compute) ComputeMissingDisparities(args.field, plan, &field);
 
   Progress progress("render", std::int64_t(cameras.size()));
   std::vector<ImageU8> video;

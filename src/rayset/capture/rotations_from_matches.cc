@@ -89,6 +89,86 @@ struct Refinement {
   double rms_px = 0;
 };
 
+// The Huber-weighted epipolar residuals of every pair in pixels, with the prior holding the
+// cameras' mean rotation at the identity.
+class EpipolarCost {
+ public:
+  EpipolarCost(const std::vector<EpipolarPair>& pairs, double focal, int cameras, double huber_px)
+      : pairs_(pairs), focal_(focal), n_(cameras), huber_px_(huber_px) {
+    for (const EpipolarPair& p : pairs) residuals_ += int(p.rays_a.size());
+    prior_weight_ = double(residuals_) * focal * focal;
+  }
+
+  // The cost of rotations `r`; `rms` (if given) gets the RMS residual without the prior.
+  double Cost(const std::vector<Eigen::Matrix3d>& r, double* rms) const {
+    double cost = 0, squares = 0;
+    for (const EpipolarPair& p : pairs_)
+      for (std::size_t m = 0; m < p.rays_a.size(); ++m) {
+        const double e =
+            focal_ * EpipolarResidual(p.baseline_rig, r[p.a] * p.rays_a[m], r[p.b] * p.rays_b[m]);
+        const double abs_e = std::abs(e);
+        cost += abs_e <= huber_px_ ? 0.5 * e * e : huber_px_ * (abs_e - 0.5 * huber_px_);
+        squares += e * e;
+      }
+    cost += 0.5 * prior_weight_ * MeanLog(r).squaredNorm();
+    if (rms) *rms = std::sqrt(squares / std::max(residuals_, 1));
+    return cost;
+  }
+
+  // The Gauss-Newton normal equations h ω = −g in the rotation increments ω_i (R_i <- exp(ω_i)
+  // R_i), the Huber weights as in iteratively reweighted least squares.
+  void Linearise(const std::vector<Eigen::Matrix3d>& rotations, Eigen::MatrixXd* h_out,
+                 Eigen::VectorXd* g_out) const {
+    Eigen::MatrixXd& h = *h_out;
+    Eigen::VectorXd& g = *g_out;
+    h = Eigen::MatrixXd::Zero(3 * n_, 3 * n_);
+    g = Eigen::VectorXd::Zero(3 * n_);
+    const double eps = 1e-7;
+    for (const EpipolarPair& p : pairs_)
+      for (std::size_t m = 0; m < p.rays_a.size(); ++m) {
+        const Vec3 ra = rotations[p.a] * p.rays_a[m];
+        const Vec3 rb = rotations[p.b] * p.rays_b[m];
+        const double e = focal_ * EpipolarResidual(p.baseline_rig, ra, rb);
+        Eigen::Vector3d ja, jb;
+        for (int k = 0; k < 3; ++k) {
+          const Vec3 dw = Vec3::Unit(k) * eps;
+          ja(k) = (focal_ * EpipolarResidual(p.baseline_rig, ra + dw.cross(ra), rb) - e) / eps;
+          jb(k) = (focal_ * EpipolarResidual(p.baseline_rig, ra, rb + dw.cross(rb)) - e) / eps;
+        }
+        const double w = std::abs(e) <= huber_px_ ? 1.0 : huber_px_ / std::abs(e);
+        const int ia = 3 * p.a, ib = 3 * p.b;
+        h.block<3, 3>(ia, ia) += w * ja * ja.transpose();
+        h.block<3, 3>(ib, ib) += w * jb * jb.transpose();
+        h.block<3, 3>(ia, ib) += w * ja * jb.transpose();
+        h.block<3, 3>(ib, ia) += w * jb * ja.transpose();
+        g.segment<3>(ia) += w * e * ja;
+        g.segment<3>(ib) += w * e * jb;
+      }
+    // The prior's residual sqrt(weight) · mean_i log(R_i); d/dω_i = I / n.
+    const Vec3 mean = MeanLog(rotations);
+    for (int i = 0; i < n_; ++i) {
+      g.segment<3>(3 * i) += prior_weight_ * mean / n_;
+      for (int j = 0; j < n_; ++j)
+        h.block<3, 3>(3 * i, 3 * j) +=
+            prior_weight_ / (double(n_) * n_) * Eigen::Matrix3d::Identity();
+    }
+  }
+
+ private:
+  Vec3 MeanLog(const std::vector<Eigen::Matrix3d>& r) const {
+    Vec3 mean = Vec3::Zero();
+    for (const Eigen::Matrix3d& m : r) mean += Log(m) / n_;
+    return mean;
+  }
+
+  const std::vector<EpipolarPair>& pairs_;
+  const double focal_;
+  const int n_;
+  const double huber_px_;
+  int residuals_ = 0;
+  double prior_weight_ = 0;
+};
+
 // Levenberg-Marquardt on all rotations together, R_i <- exp(ω_i) R_i, on Huber-weighted
 // epipolar residuals in pixels. The residuals fix the cameras' relative rotations well but
 // their common rotation only weakly (tilting every baseline toward the view shows only through
@@ -99,64 +179,14 @@ Refinement RefineRotations(const std::vector<EpipolarPair>& pairs, double focal,
                            std::vector<Eigen::Matrix3d>* rotations_io) {
   std::vector<Eigen::Matrix3d>& rotations = *rotations_io;
   const int n = int(rotations.size());
-  int residuals = 0;
-  for (const EpipolarPair& p : pairs) residuals += int(p.rays_a.size());
-  const double prior_weight = double(residuals) * focal * focal;
-  const double eps = 1e-7;
-  const auto mean_log = [&](const std::vector<Eigen::Matrix3d>& r) {
-    Vec3 mean = Vec3::Zero();
-    for (const Eigen::Matrix3d& m : r) mean += Log(m) / n;
-    return mean;
-  };
-  const auto cost_of = [&](const std::vector<Eigen::Matrix3d>& r, double* rms) {
-    double cost = 0, squares = 0;
-    for (const EpipolarPair& p : pairs)
-      for (std::size_t m = 0; m < p.rays_a.size(); ++m) {
-        const double e =
-            focal * EpipolarResidual(p.baseline_rig, r[p.a] * p.rays_a[m], r[p.b] * p.rays_b[m]);
-        const double abs_e = std::abs(e);
-        cost += abs_e <= options.huber_px ? 0.5 * e * e
-                                          : options.huber_px * (abs_e - 0.5 * options.huber_px);
-        squares += e * e;
-      }
-    cost += 0.5 * prior_weight * mean_log(r).squaredNorm();
-    if (rms) *rms = std::sqrt(squares / std::max(residuals, 1));
-    return cost;
-  };
+  const EpipolarCost problem(pairs, focal, n, options.huber_px);
   Refinement result;
-  double cost = cost_of(rotations, nullptr);
+  double cost = problem.Cost(rotations, nullptr);
   double damping = 1e-3;
   for (; result.iterations < options.max_iterations && !result.converged; ++result.iterations) {
-    Eigen::MatrixXd h = Eigen::MatrixXd::Zero(3 * n, 3 * n);
-    Eigen::VectorXd g = Eigen::VectorXd::Zero(3 * n);
-    for (const EpipolarPair& p : pairs)
-      for (std::size_t m = 0; m < p.rays_a.size(); ++m) {
-        const Vec3 ra = rotations[p.a] * p.rays_a[m];
-        const Vec3 rb = rotations[p.b] * p.rays_b[m];
-        const double e = focal * EpipolarResidual(p.baseline_rig, ra, rb);
-        Eigen::Vector3d ja, jb;
-        for (int k = 0; k < 3; ++k) {
-          const Vec3 dw = Vec3::Unit(k) * eps;
-          ja(k) = (focal * EpipolarResidual(p.baseline_rig, ra + dw.cross(ra), rb) - e) / eps;
-          jb(k) = (focal * EpipolarResidual(p.baseline_rig, ra, rb + dw.cross(rb)) - e) / eps;
-        }
-        // Huber weight (iteratively reweighted least squares).
-        const double w = std::abs(e) <= options.huber_px ? 1.0 : options.huber_px / std::abs(e);
-        const int ia = 3 * p.a, ib = 3 * p.b;
-        h.block<3, 3>(ia, ia) += w * ja * ja.transpose();
-        h.block<3, 3>(ib, ib) += w * jb * jb.transpose();
-        h.block<3, 3>(ia, ib) += w * ja * jb.transpose();
-        h.block<3, 3>(ib, ia) += w * jb * ja.transpose();
-        g.segment<3>(ia) += w * e * ja;
-        g.segment<3>(ib) += w * e * jb;
-      }
-    // The prior's residual sqrt(weight) · mean_i log(R_i); d/dω_i = I / n.
-    const Vec3 mean = mean_log(rotations);
-    for (int i = 0; i < n; ++i) {
-      g.segment<3>(3 * i) += prior_weight * mean / n;
-      for (int j = 0; j < n; ++j)
-        h.block<3, 3>(3 * i, 3 * j) += prior_weight / (double(n) * n) * Eigen::Matrix3d::Identity();
-    }
+    Eigen::MatrixXd h;
+    Eigen::VectorXd g;
+    problem.Linearise(rotations, &h, &g);
     bool stepped = false;
     for (int attempt = 0; attempt < 20 && !stepped; ++attempt) {
       Eigen::MatrixXd damped = h;
@@ -164,12 +194,9 @@ Refinement RefineRotations(const std::vector<EpipolarPair>& pairs, double focal,
       const Eigen::VectorXd step = SolveNormalEquations(damped, -g);
       std::vector<Eigen::Matrix3d> trial = rotations;
       for (int i = 0; i < n; ++i) trial[i] = Exp(step.segment<3>(3 * i)) * rotations[i];
-      const double trial_cost = cost_of(trial, nullptr);
+      const double trial_cost = problem.Cost(trial, nullptr);
       if (trial_cost <= cost) {
-        double largest = 0;
-        for (Eigen::Index k = 0; k < step.size(); ++k)
-          largest = std::max(largest, std::abs(step[k]));
-        result.converged = largest < 1e-9 || cost - trial_cost <= 1e-10 * cost;
+        result.converged = step.cwiseAbs().maxCoeff() < 1e-9 || cost - trial_cost <= 1e-10 * cost;
         rotations = trial;
         cost = trial_cost;
         damping = std::max(damping / 10, 1e-9);
@@ -180,8 +207,70 @@ Refinement RefineRotations(const std::vector<EpipolarPair>& pairs, double focal,
     }
     if (!stepped) result.converged = true;  // no step lowers the cost: a minimum
   }
-  cost_of(rotations, &result.rms_px);
+  problem.Cost(rotations, &result.rms_px);
   return result;
+}
+
+// Every pair of grid neighbours (8-neighbourhood), a < b, with its baseline; no matches yet.
+std::vector<EpipolarPair> NeighbourPairs(const Rig& rig) {
+  const int n = int(rig.cameras.size());
+  std::vector<EpipolarPair> pairs;
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b) {
+      const int dc = rig.cameras[b].grid[0] - rig.cameras[a].grid[0];
+      const int dr = rig.cameras[b].grid[1] - rig.cameras[a].grid[1];
+      if (std::abs(dc) > 1 || std::abs(dr) > 1) continue;
+      EpipolarPair pair;
+      pair.a = a;
+      pair.b = b;
+      // The rig frame in OpenCV axes: x along increasing column, y along increasing row.
+      pair.baseline_rig = Vec3(dc * rig.spacing_m[0], dr * rig.spacing_m[1], 0).normalized();
+      pairs.push_back(pair);
+    }
+  return pairs;
+}
+
+// The pair's matches that RANSAC keeps as inliers of an essential matrix, as rays.
+void MatchPair(const std::vector<CameraFeatures>& features, double focal,
+               const MatchRotationOptions& options, EpipolarPair* pair) {
+  const CameraFeatures &fa = features[pair->a], &fb = features[pair->b];
+  const auto matches = MatchFeatures(fa, fb, options.ratio);
+  if (int(matches.size()) < options.min_pair_matches) return;
+  std::vector<cv::Point2d> na, nb;
+  for (const auto& [ia, ib] : matches) {
+    const Vec3 &ra = fa.rays[ia], &rb = fb.rays[ib];
+    na.emplace_back(ra.x() / ra.z(), ra.y() / ra.z());
+    nb.emplace_back(rb.x() / rb.z(), rb.y() / rb.z());
+  }
+  cv::Mat inliers;
+  cv::findEssentialMat(na, nb, 1.0, cv::Point2d(0, 0), cv::RANSAC, 0.999,
+                       options.ransac_threshold_px / focal, inliers);
+  if (inliers.empty()) return;
+  for (std::size_t m = 0; m < matches.size(); ++m)
+    if (inliers.at<std::uint8_t>(int(m))) {
+      pair->rays_a.push_back(fa.rays[matches[m][0]]);
+      pair->rays_b.push_back(fb.rays[matches[m][1]]);
+    }
+}
+
+// Drops the matches `rotations` leave farther than `trim_px` from their epipolar planes, and
+// the pairs left without any.
+void TrimMatches(const std::vector<Eigen::Matrix3d>& rotations, double focal, double trim_px,
+                 std::vector<EpipolarPair>* pairs) {
+  for (EpipolarPair& p : *pairs) {
+    EpipolarPair kept = p;
+    kept.rays_a.clear();
+    kept.rays_b.clear();
+    for (std::size_t m = 0; m < p.rays_a.size(); ++m)
+      if (focal * std::abs(EpipolarResidual(p.baseline_rig, rotations[p.a] * p.rays_a[m],
+                                            rotations[p.b] * p.rays_b[m])) <=
+          trim_px) {
+        kept.rays_a.push_back(p.rays_a[m]);
+        kept.rays_b.push_back(p.rays_b[m]);
+      }
+    p = std::move(kept);
+  }
+  std::erase_if(*pairs, [&](const EpipolarPair& p) { return p.rays_a.empty(); });
 }
 
 }  // namespace
@@ -207,45 +296,14 @@ RotationEstimate RotationsFromMatches(const Rig& rig, const std::vector<ImageU8>
   double focal = 0;
   for (const Intrinsics& k : intrinsics) focal += 0.5 * (k.fx + k.fy) / n;
 
-  // Every pair of grid neighbours (8-neighbourhood), its matches and RANSAC inliers.
-  std::vector<EpipolarPair> pairs;
-  for (int a = 0; a < n; ++a)
-    for (int b = a + 1; b < n; ++b) {
-      const int dc = rig.cameras[b].grid[0] - rig.cameras[a].grid[0];
-      const int dr = rig.cameras[b].grid[1] - rig.cameras[a].grid[1];
-      if (std::abs(dc) > 1 || std::abs(dr) > 1) continue;
-      EpipolarPair pair;
-      pair.a = a;
-      pair.b = b;
-      // The rig frame in OpenCV axes: x along increasing column, y along increasing row.
-      pair.baseline_rig = Vec3(dc * rig.spacing_m[0], dr * rig.spacing_m[1], 0).normalized();
-      pairs.push_back(pair);
-    }
-  RotationEstimate estimate;
-  ParallelFor(0, std::int64_t(pairs.size()), [&](std::int64_t p) {
-    EpipolarPair& pair = pairs[p];
-    const auto matches = MatchFeatures(features[pair.a], features[pair.b], options.ratio);
-    if (int(matches.size()) < options.min_pair_matches) return;
-    std::vector<cv::Point2d> na, nb;
-    for (const auto& [ia, ib] : matches) {
-      const Vec3& ra = features[pair.a].rays[ia];
-      const Vec3& rb = features[pair.b].rays[ib];
-      na.emplace_back(ra.x() / ra.z(), ra.y() / ra.z());
-      nb.emplace_back(rb.x() / rb.z(), rb.y() / rb.z());
-    }
-    cv::Mat inliers;
-    cv::findEssentialMat(na, nb, 1.0, cv::Point2d(0, 0), cv::RANSAC, 0.999,
-                         options.ransac_threshold_px / focal, inliers);
-    if (inliers.empty()) return;
-    for (std::size_t m = 0; m < matches.size(); ++m)
-      if (inliers.at<std::uint8_t>(int(m))) {
-        pair.rays_a.push_back(features[pair.a].rays[matches[m][0]]);
-        pair.rays_b.push_back(features[pair.b].rays[matches[m][1]]);
-      }
-  });
+  // Every pair of grid neighbours, its matches and RANSAC inliers.
+  std::vector<EpipolarPair> pairs = NeighbourPairs(rig);
+  ParallelFor(0, std::int64_t(pairs.size()),
+              [&](std::int64_t p) { MatchPair(features, focal, options, &pairs[p]); });
   std::erase_if(pairs, [&](const EpipolarPair& p) {
     return int(p.rays_a.size()) < options.min_pair_matches;
   });
+  RotationEstimate estimate;
   std::vector<int> pairs_of_camera(n, 0);
   for (const EpipolarPair& p : pairs) {
     ++pairs_of_camera[p.a];
@@ -262,20 +320,7 @@ RotationEstimate RotationsFromMatches(const Rig& rig, const std::vector<ImageU8>
   // farther than trim_px from their epipolar planes (repeated texture, highlights), refine again.
   std::vector<Eigen::Matrix3d> rotations(n, Eigen::Matrix3d::Identity());
   Refinement refinement = RefineRotations(pairs, focal, options, &rotations);
-  for (EpipolarPair& p : pairs) {
-    EpipolarPair kept = p;
-    kept.rays_a.clear();
-    kept.rays_b.clear();
-    for (std::size_t m = 0; m < p.rays_a.size(); ++m)
-      if (focal * std::abs(EpipolarResidual(p.baseline_rig, rotations[p.a] * p.rays_a[m],
-                                            rotations[p.b] * p.rays_b[m])) <=
-          options.trim_px) {
-        kept.rays_a.push_back(p.rays_a[m]);
-        kept.rays_b.push_back(p.rays_b[m]);
-      }
-    p = std::move(kept);
-  }
-  std::erase_if(pairs, [&](const EpipolarPair& p) { return p.rays_a.empty(); });
+  TrimMatches(rotations, focal, options.trim_px, &pairs);
   const int first_iterations = refinement.iterations;
   refinement = RefineRotations(pairs, focal, options, &rotations);
   estimate.iterations = first_iterations + refinement.iterations;

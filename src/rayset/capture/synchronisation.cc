@@ -148,6 +148,93 @@ PairSync AlignPair(const MotionProfiles& a, const MotionProfiles& b, bool horizo
   return pair;
 }
 
+// Only the part every camera sees: elsewhere a moving object shows in one camera only.
+ImageU8 CommonValidMask(const std::vector<RectificationMap>& maps) {
+  ImageU8 common = maps[0].valid().Clone();
+  for (const RectificationMap& m : maps)
+    for (int y = 0; y < common.height(); ++y)
+      for (int x = 0; x < common.width(); ++x) common.at(x, y) &= m.valid().at(x, y);
+  return common;
+}
+
+// The pairs of grid neighbours, a < b.
+std::vector<PairSync> NeighbourPairs(const Rig& rig) {
+  std::vector<PairSync> pairs;
+  const int n = int(rig.cameras.size());
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b) {
+      const int dc = rig.cameras[b].grid[0] - rig.cameras[a].grid[0];
+      const int dr = rig.cameras[b].grid[1] - rig.cameras[a].grid[1];
+      if (std::abs(dc) + std::abs(dr) != 1) continue;
+      PairSync pair;
+      pair.camera_a = a;
+      pair.camera_b = b;
+      pairs.push_back(pair);
+    }
+  return pairs;
+}
+
+// Throws InputError naming the first camera that the used pairs do not link to camera 0.
+void CheckLinked(const Rig& rig, const std::vector<PairSync>& pairs,
+                 const std::vector<MotionProfiles>& profiles) {
+  const int n = int(rig.cameras.size());
+  std::vector<int> reached(n, 0), stack = {0};
+  reached[0] = 1;
+  while (!stack.empty()) {
+    const int c = stack.back();
+    stack.pop_back();
+    for (const PairSync& pair : pairs) {
+      if (!pair.used || (pair.camera_a != c && pair.camera_b != c)) continue;
+      const int other = pair.camera_a == c ? pair.camera_b : pair.camera_a;
+      if (!reached[other]) {
+        reached[other] = 1;
+        stack.push_back(other);
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    if (reached[i]) continue;
+    double moving = 0;
+    for (const MotionProfiles& p : profiles) moving = std::max(moving, p.moving_share);
+    throw InputError(fmt::format(
+        "{}: {} cannot be synchronised from the pictures: {} (most moving pixels in any camera: "
+        "{:.3g} %); name an event with --sync-event COLxROW:FRAME,...",
+        rig.path, rig.cameras[i].Name(),
+        moving < 1e-4 ? "there is no moving content"
+                      : "its motion profiles do not correlate with its neighbours'",
+        100 * moving));
+  }
+}
+
+// Least squares: (o_b − o_a) = shift for every used pair, Σ o = 0; the pairs' weights are their
+// correlations. The offsets of the `n` cameras in pictures; `residual` gets the weighted RMS
+// misfit.
+Eigen::VectorXd SolveOffsets(const std::vector<PairSync>& pairs, int n, double* residual) {
+  Eigen::MatrixXd normal = Eigen::MatrixXd::Ones(n, n);  // the Σ o = 0 row, squared
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+  for (const PairSync& pair : pairs) {
+    if (!pair.used) continue;
+    const double w = pair.correlation;
+    const int a = pair.camera_a, b = pair.camera_b;
+    normal(a, a) += w;
+    normal(b, b) += w;
+    normal(a, b) -= w;
+    normal(b, a) -= w;
+    rhs(a) -= w * pair.shift_pictures;
+    rhs(b) += w * pair.shift_pictures;
+  }
+  const Eigen::VectorXd offsets = SolveNormalEquations(normal, rhs);
+  double squares = 0, weights = 0;
+  for (const PairSync& pair : pairs) {
+    if (!pair.used) continue;
+    const double misfit = offsets(pair.camera_b) - offsets(pair.camera_a) - pair.shift_pictures;
+    squares += pair.correlation * misfit * misfit;
+    weights += pair.correlation;
+  }
+  *residual = std::sqrt(squares / std::max(weights, 1e-12));
+  return offsets;
+}
+
 }  // namespace
 
 std::vector<SyncEvent> ParseSyncEvents(const std::string& text) {
@@ -210,12 +297,7 @@ PictureSyncResult SyncFromPictures(const Rig& rig, std::vector<PictureSequence>&
              "{}: synchronising from the pictures needs at least 8 pictures per "
              "camera, the rig has {}",
              rig.path, count);
-  // Only the part every camera sees: elsewhere a moving object shows in one camera only.
-  ImageU8 common = maps[0].valid().Clone();
-  for (const RectificationMap& m : maps)
-    for (int y = 0; y < common.height(); ++y)
-      for (int x = 0; x < common.width(); ++x) common.at(x, y) &= m.valid().at(x, y);
-
+  const ImageU8 common = CommonValidMask(maps);
   std::vector<MotionProfiles> profiles(n);
   {
     Progress progress("sync: motion profiles", std::int64_t(n) * count);
@@ -230,16 +312,7 @@ PictureSyncResult SyncFromPictures(const Rig& rig, std::vector<PictureSequence>&
       std::max(0, std::min(int(std::ceil(options.max_offset_s * rate)), count - min_pictures));
 
   PictureSyncResult result;
-  for (int a = 0; a < n; ++a)
-    for (int b = a + 1; b < n; ++b) {
-      const int dc = rig.cameras[b].grid[0] - rig.cameras[a].grid[0];
-      const int dr = rig.cameras[b].grid[1] - rig.cameras[a].grid[1];
-      if (std::abs(dc) + std::abs(dr) != 1) continue;
-      PairSync pair;
-      pair.camera_a = a;
-      pair.camera_b = b;
-      result.pairs.push_back(pair);
-    }
+  result.pairs = NeighbourPairs(rig);
   ParallelFor(0, std::int64_t(result.pairs.size()), [&](std::int64_t p) {
     PairSync& pair = result.pairs[p];
     const bool horizontal =
@@ -250,62 +323,8 @@ PictureSyncResult SyncFromPictures(const Rig& rig, std::vector<PictureSequence>&
     pair.correlation = aligned.correlation;
     pair.used = pair.correlation >= options.min_correlation;
   });
-
-  // Least squares: (o_b − o_a) · rate = shift for every used pair, Σ o = 0; the pairs' weights
-  // are their correlations.
-  Eigen::MatrixXd normal = Eigen::MatrixXd::Ones(n, n);  // the Σ o = 0 row, squared
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
-  std::vector<int> links(n, 0);
-  for (const PairSync& pair : result.pairs) {
-    if (!pair.used) continue;
-    const double w = pair.correlation;
-    const int a = pair.camera_a, b = pair.camera_b;
-    normal(a, a) += w;
-    normal(b, b) += w;
-    normal(a, b) -= w;
-    normal(b, a) -= w;
-    rhs(a) -= w * pair.shift_pictures;
-    rhs(b) += w * pair.shift_pictures;
-    ++links[a];
-    ++links[b];
-  }
-  // Connectivity: every camera reached from camera 0 through used pairs.
-  std::vector<int> reached(n, 0), stack = {0};
-  reached[0] = 1;
-  while (!stack.empty()) {
-    const int c = stack.back();
-    stack.pop_back();
-    for (const PairSync& pair : result.pairs) {
-      if (!pair.used || (pair.camera_a != c && pair.camera_b != c)) continue;
-      const int other = pair.camera_a == c ? pair.camera_b : pair.camera_a;
-      if (!reached[other]) {
-        reached[other] = 1;
-        stack.push_back(other);
-      }
-    }
-  }
-  for (int i = 0; i < n; ++i) {
-    if (reached[i]) continue;
-    double moving = 0;
-    for (const MotionProfiles& p : profiles) moving = std::max(moving, p.moving_share);
-    throw InputError(fmt::format(
-        "{}: {} cannot be synchronised from the pictures: {} (most moving pixels in any camera: "
-        "{:.3g} %); name an event with --sync-event COLxROW:FRAME,...",
-        rig.path, rig.cameras[i].Name(),
-        moving < 1e-4 ? "there is no moving content"
-                      : "its motion profiles do not correlate with its neighbours'",
-        100 * moving));
-  }
-  const Eigen::VectorXd offset_pictures = SolveNormalEquations(normal, rhs);
-  double squares = 0, weights = 0;
-  for (const PairSync& pair : result.pairs) {
-    if (!pair.used) continue;
-    const double misfit =
-        offset_pictures(pair.camera_b) - offset_pictures(pair.camera_a) - pair.shift_pictures;
-    squares += pair.correlation * misfit * misfit;
-    weights += pair.correlation;
-  }
-  result.residual_pictures = std::sqrt(squares / std::max(weights, 1e-12));
+  CheckLinked(rig, result.pairs, profiles);
+  const Eigen::VectorXd offset_pictures = SolveOffsets(result.pairs, n, &result.residual_pictures);
   result.sync.method = "pictures";
   for (int i = 0; i < n; ++i) result.sync.offset_s.push_back(offset_pictures(i) / rate);
   return result;

@@ -1,7 +1,9 @@
 #include "rayset/capture/vanishing_points.h"
 
+#include <array>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
@@ -71,6 +73,97 @@ std::vector<int> BestFamily(const std::vector<Segment>& segments, const std::vec
     best = Inliers(segments, pool, *point, sin_threshold, &weight);
   }
   return best;
+}
+
+// A camera's strongest families, greedily: the best family, then the best of the rest away
+// from it, and so on; their vanishing directions.
+std::vector<Vec3> CandidateDirections(const std::vector<Segment>& segments,
+                                      const VanishingPointOptions& options, std::mt19937* rng) {
+  std::vector<Vec3> candidates;
+  std::vector<int> pool(segments.size());
+  for (std::size_t i = 0; i < pool.size(); ++i) pool[i] = int(i);
+  for (int f = 0; f < options.candidate_families; ++f) {
+    Vec3 point;
+    const std::vector<int> family = BestFamily(segments, pool, options, candidates, &point, rng);
+    if (int(family.size()) < options.min_family_segments) break;
+    candidates.push_back(point);
+    std::vector<char> taken(segments.size(), 0);
+    for (int i : family) taken[i] = 1;
+    std::erase_if(pool, [&](int i) { return taken[i] != 0; });
+  }
+  return candidates;
+}
+
+// The rig's cameras are nearly parallel, so one family of scene lines has nearly one vanishing
+// direction in every camera's frame: the two directions found by the most cameras (a box's
+// stripes in one view, a shadow's edge in another, do not win). Fewer than two when the cameras
+// agree on fewer.
+std::vector<Vec3> RigDirections(const std::vector<std::vector<Vec3>>& candidates,
+                                const VanishingPointOptions& options) {
+  const double cos_agree = std::cos(options.agreement_deg * M_PI / 180);
+  const double cos_min = std::cos(options.min_family_angle_deg * M_PI / 180);
+  const auto support = [&](const Vec3& v) {
+    int cameras_agreeing = 0;
+    for (const std::vector<Vec3>& camera : candidates) {
+      bool agrees = false;
+      for (const Vec3& w : camera) agrees |= std::abs(v.dot(w)) > cos_agree;
+      cameras_agreeing += agrees;
+    }
+    return cameras_agreeing;
+  };
+  std::vector<Vec3> rig_points;
+  for (int k = 0; k < 2; ++k) {
+    int best_support = 0;
+    Vec3 best = Vec3::Zero();
+    for (const std::vector<Vec3>& camera : candidates)
+      for (const Vec3& v : camera) {
+        bool near = false;
+        for (const Vec3& p : rig_points) near |= std::abs(v.dot(p)) > cos_min;
+        const int s = near ? 0 : support(v);
+        if (s > best_support) {
+          best_support = s;
+          best = v;
+        }
+      }
+    if (best_support == 0) break;
+    rig_points.push_back(best);
+  }
+  return rig_points;
+}
+
+// The camera's two vanishing points, refined from the rig's two directions (V0 the one nearer
+// the optical axis) with the camera's own segments.
+VanishingPoints RefineInCamera(const std::vector<Segment>& segments,
+                               const std::vector<Vec3>& candidates,
+                               const std::array<Vec3, 2>& rig_points,
+                               const VanishingPointOptions& options) {
+  const double cos_agree = std::cos(options.agreement_deg * M_PI / 180);
+  const double sin_threshold = std::sin(options.inlier_angle_deg * M_PI / 180);
+  std::vector<int> all(segments.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = int(i);
+  Vec3 refined[2];
+  int counts[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    // Start from this camera's own candidate nearest the rig's direction, if it has one.
+    Vec3 start = rig_points[k];
+    for (const Vec3& w : candidates)
+      if (std::abs(w.dot(rig_points[k])) > cos_agree) start = w;
+    double weight = 0;
+    std::vector<int> members = Inliers(segments, all, start, sin_threshold, &weight);
+    for (int round = 0; round < 3 && members.size() >= 2; ++round) {
+      start = FitPoint(segments, members);
+      members = Inliers(segments, all, start, sin_threshold, &weight);
+    }
+    refined[k] = start;
+    counts[k] = int(members.size());
+  }
+  VanishingPoints v;
+  v.found = counts[0] >= options.min_family_segments && counts[1] >= options.min_family_segments;
+  v.depth = refined[0].z() < 0 ? -refined[0] : refined[0];
+  v.across = refined[1].x() < 0 ? -refined[1] : refined[1];
+  v.depth_segments = counts[0];
+  v.across_segments = counts[1];
+  return v;
 }
 
 }  // namespace
@@ -166,88 +259,18 @@ std::vector<VanishingPoints> FindRigVanishingPoints(const std::vector<LineSegmen
   options.Check();
   const int n = int(cameras.size());
   std::mt19937 rng(12345);
-  // Each camera's strongest families, greedily: the best family, then the best of the rest
-  // away from it, and so on.
   std::vector<std::vector<Vec3>> candidates(n);
-  for (int c = 0; c < n; ++c) {
-    const std::vector<Segment>& segments = cameras[c].segments;
-    std::vector<int> pool(segments.size());
-    for (std::size_t i = 0; i < pool.size(); ++i) pool[i] = int(i);
-    for (int f = 0; f < options.candidate_families; ++f) {
-      Vec3 point;
-      const std::vector<int> family =
-          BestFamily(segments, pool, options, candidates[c], &point, &rng);
-      if (int(family.size()) < options.min_family_segments) break;
-      candidates[c].push_back(point);
-      std::vector<char> taken(segments.size(), 0);
-      for (int i : family) taken[i] = 1;
-      std::erase_if(pool, [&](int i) { return taken[i] != 0; });
-    }
-  }
-  // The rig's cameras are nearly parallel, so one family of scene lines has nearly one
-  // vanishing direction in every camera's frame: the two directions found by the most cameras
-  // (a box's stripes in one view, a shadow's edge in another, do not win).
-  const double cos_agree = std::cos(options.agreement_deg * M_PI / 180);
-  const double cos_min = std::cos(options.min_family_angle_deg * M_PI / 180);
-  const auto support = [&](const Vec3& v) {
-    int cameras_agreeing = 0;
-    for (int c = 0; c < n; ++c) {
-      bool agrees = false;
-      for (const Vec3& w : candidates[c]) agrees |= std::abs(v.dot(w)) > cos_agree;
-      cameras_agreeing += agrees;
-    }
-    return cameras_agreeing;
-  };
-  std::vector<Vec3> rig_points;
-  for (int k = 0; k < 2; ++k) {
-    int best_support = 0;
-    Vec3 best = Vec3::Zero();
-    for (int c = 0; c < n; ++c)
-      for (const Vec3& v : candidates[c]) {
-        bool near = false;
-        for (const Vec3& p : rig_points) near |= std::abs(v.dot(p)) > cos_min;
-        const int s = near ? 0 : support(v);
-        if (s > best_support) {
-          best_support = s;
-          best = v;
-        }
-      }
-    if (best_support == 0) break;
-    rig_points.push_back(best);
-  }
+  for (int c = 0; c < n; ++c)
+    candidates[c] = CandidateDirections(cameras[c].segments, options, &rng);
+  const std::vector<Vec3> rig = RigDirections(candidates, options);
   std::vector<VanishingPoints> out(n);
-  if (rig_points.size() < 2) return out;
+  if (rig.size() < 2) return out;
+  std::array<Vec3, 2> rig_points = {rig[0], rig[1]};
   // V0 is the direction nearer the optical axis.
   if (std::abs(rig_points[1].z()) > std::abs(rig_points[0].z()))
     std::swap(rig_points[0], rig_points[1]);
-  const double sin_threshold = std::sin(options.inlier_angle_deg * M_PI / 180);
-  for (int c = 0; c < n; ++c) {
-    const std::vector<Segment>& segments = cameras[c].segments;
-    std::vector<int> all(segments.size());
-    for (std::size_t i = 0; i < all.size(); ++i) all[i] = int(i);
-    Vec3 refined[2];
-    int counts[2] = {0, 0};
-    for (int k = 0; k < 2; ++k) {
-      // Start from this camera's own candidate nearest the rig's direction, if it has one.
-      Vec3 start = rig_points[k];
-      for (const Vec3& w : candidates[c])
-        if (std::abs(w.dot(rig_points[k])) > cos_agree) start = w;
-      double weight = 0;
-      std::vector<int> members = Inliers(segments, all, start, sin_threshold, &weight);
-      for (int round = 0; round < 3 && members.size() >= 2; ++round) {
-        start = FitPoint(segments, members);
-        members = Inliers(segments, all, start, sin_threshold, &weight);
-      }
-      refined[k] = start;
-      counts[k] = int(members.size());
-    }
-    VanishingPoints& v = out[c];
-    v.found = counts[0] >= options.min_family_segments && counts[1] >= options.min_family_segments;
-    v.depth = refined[0].z() < 0 ? -refined[0] : refined[0];
-    v.across = refined[1].x() < 0 ? -refined[1] : refined[1];
-    v.depth_segments = counts[0];
-    v.across_segments = counts[1];
-  }
+  for (int c = 0; c < n; ++c)
+    out[c] = RefineInCamera(cameras[c].segments, candidates[c], rig_points, options);
   return out;
 }
 
