@@ -9,6 +9,7 @@
 #include "rayset/core/parallel.h"
 #include "rayset/core/progress.h"
 #include "rayset/raysets/spiral_texture.h"
+#include "rayset/spiral/ldi_surface.h"
 
 namespace rayset::spiral {
 namespace {
@@ -57,6 +58,12 @@ class Builder {
       object.zero_rgb[c] =
           std::uint8_t(options_.zero_level >= 0 ? options_.zero_level
                                                 : std::lround(0.5 * sum[c] / double(layers)));
+    }
+    // The surfaces the renderer interpolates the diffuse colour over (ldi_surface.h).
+    for (const SpiralTextureData& texture : object.textures) {
+      const raysets::ParametricPlane& rect = texture.geometry.rectangle();
+      surfaces_.push_back(TriangulateLayers(texture.ldi, rect.a_axis.norm() / texture.ldi.width,
+                                            rect.b_axis.norm() / texture.ldi.height));
     }
     for (SpiralTextureData& texture : object.textures) {
       BuildViewDependentImages(object, &texture);
@@ -208,10 +215,11 @@ class Builder {
   }
 
   // The diffuse colour of a surface point from the layered depth image of the texture whose
-  // normal is closest to the surface normal (4.2.4): the layer nearest in depth, in the pixel or
-  // its 8 neighbours.
+  // normal is closest to the surface normal (4.2.4), as the renderer interpolates it: over the
+  // triangle of its surface under the point (the one nearest in depth, within a pitch); else the
+  // layer nearest in depth in the pixel or its 8 neighbours.
   bool DiffuseFromLayers(const SpiralObject& object, const Vec3& point, const Vec3& normal,
-                         std::array<int, 3>* rgb) const {
+                         std::array<float, 3>* rgb) const {
     int best_texture = 0;
     double best_alignment = -2;
     for (int t = 0; t < int(object.textures.size()); ++t) {
@@ -228,9 +236,32 @@ class Builder {
     const double pitch_x = rect.a_axis.norm() / ldi.width,
                  pitch_y = rect.b_axis.norm() / ldi.height;
     const Vec2 on_rect = ldi.ImagePoint(local);
+    const double depth = -local.z();
+    // The cell of the point between pixel centres, and where in it.
+    const LdiSurface& surface = surfaces_[best_texture];
+    const double cell_x = on_rect.x() / pitch_x - 0.5, cell_y = on_rect.y() / pitch_y - 0.5;
+    const int cx = int(std::floor(cell_x)), cy = int(std::floor(cell_y));
+    if (cx >= 0 && cy >= 0 && cx < surface.cells_x && cy < surface.cells_y) {
+      const std::size_t c = std::size_t(cy) * surface.cells_x + cx;
+      double nearest = std::max(pitch_x, pitch_y);
+      for (std::uint32_t t = surface.offsets[c]; t < surface.offsets[c + 1]; ++t) {
+        const LdiTriangle& triangle = surface.triangles[t];
+        const std::array<double, 3> w = TriangleWeights(triangle, cell_x - cx, cell_y - cy);
+        if (w[0] < -1e-9 || w[1] < -1e-9 || w[2] < -1e-9) continue;
+        double interpolated = 0;
+        for (int k = 0; k < 3; ++k) interpolated += w[k] * ldi.Depth(int(triangle.layer[k]));
+        if (std::abs(interpolated - depth) >= nearest) continue;
+        nearest = std::abs(interpolated - depth);
+        for (int ch = 0; ch < 3; ++ch) {
+          (*rgb)[ch] = 0;
+          for (int k = 0; k < 3; ++k)
+            (*rgb)[ch] += float(std::max(0.0, w[k]) * ldi.rgb[3 * triangle.layer[k] + ch]);
+        }
+      }
+      if (nearest < std::max(pitch_x, pitch_y)) return true;
+    }
     const int px = int(std::floor(on_rect.x() / pitch_x)),
               py = int(std::floor(on_rect.y() / pitch_y));
-    const double depth = -local.z();
     double best = std::numeric_limits<double>::infinity();
     for (int ring = 0; ring <= 1 && !std::isfinite(best); ++ring) {
       for (int dy = -ring; dy <= ring; ++dy) {
@@ -242,7 +273,7 @@ class Builder {
             const double error = std::abs(ldi.Depth(int(l)) - depth);
             if (error >= best) continue;
             best = error;
-            for (int c = 0; c < 3; ++c) (*rgb)[c] = ldi.rgb[3 * l + c];
+            for (int ch = 0; ch < 3; ++ch) (*rgb)[ch] = ldi.rgb[3 * l + ch];
           }
         }
       }
@@ -314,7 +345,7 @@ class Builder {
         const scene::SurfaceHit hit = scene_.Intersect(Ray(origin, -to_viewer));
         if (hit.object_id < 0) continue;
         std::array<float, 3> seen;
-        std::array<int, 3> diffuse;
+        std::array<float, 3> diffuse;
         if (!ViewColour(hit.point, hit.normal, to_viewer, &seen)) continue;
         if (!DiffuseFromLayers(object, hit.point, hit.normal, &diffuse)) continue;
         for (int c = 0; c < 3; ++c) {
@@ -330,6 +361,7 @@ class Builder {
   const std::vector<SupportRect>& rects_;
   const std::vector<Photo>& photos_;
   BuildOptions options_;
+  std::vector<LdiSurface> surfaces_;  // per texture, once its layered depth image is built
   double orientation_ = 1;
   double scale_m_ = 1;
   double epsilon_m_ = 1e-6;

@@ -227,10 +227,10 @@ void SpiralRenderer::March(int index, const Vec3& o, const Vec3& r, Hit* hit) co
         const LdiTriangle& triangle = mesh.triangles[i];
         // The triangle's depth coordinate c + a u + b v against the ray's d0 + s dd.
         const std::array<double, 3>& plane = frame.planes[i];
-        // Only crossings from the side the layers face (towards the rectangle): the ray meets
-        // the surface from outside the object.
+        // Crossings from either side count: scanned meshes are open and in places wound the
+        // other way, and the inside of a skin seen through a hole is surface all the same.
         const double rate = plane[1] * dx + plane[2] * dy - dd;
-        if (rate >= 0) continue;
+        if (rate == 0) continue;
         const double s = -(plane[0] + plane[1] * u0 + plane[2] * v0 - d0) / rate;
         if (s < s_enter || s > s_exit || s >= best_s) continue;
         const double u = u0 + s * dx, v = v0 + s * dy;

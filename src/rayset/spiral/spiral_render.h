@@ -21,13 +21,12 @@ struct SpiralRenderOptions {
 // ray tracing: every viewing ray is clipped to each texture's box (the rectangle swept over its
 // depth range) and walked cell by cell through the surface its layered depth image samples
 // (LdiSurface: triangles between the layers of neighbouring pixels, a 2D DDA over the cells
-// between pixel centres) until it crosses a triangle from the side its layers face; the nearest hit
-// over all textures wins, its diffuse colour interpolated over the triangle's layers. The
-// view-dependent component comes from the texture whose rectangle the ray enters (the one that
-// sampled the hit from this direction): the four spiral directions around the viewing direction
-// (Eq. 4-14 and the table), the hit projected along each onto the rectangle (depth correction) and
-// read bilinearly from that direction's image, weighted, added to the diffuse colour less the
-// zero-difference colour.
+// between pixel centres) until it crosses a triangle; the nearest hit over all textures wins, its
+// diffuse colour interpolated over the triangle's layers. The view-dependent component comes from
+// the texture whose rectangle the ray enters (the one that sampled the hit from this direction):
+// the four spiral directions around the viewing direction (Eq. 4-14 and the table), the hit
+// projected along each onto the rectangle (depth correction) and read bilinearly from that
+// direction's image, weighted, added to the diffuse colour less the zero-difference colour.
 class SpiralRenderer {
  public:
   explicit SpiralRenderer(const SpiralObject& object, const LdiSurfaceOptions& surface = {});
