@@ -214,7 +214,8 @@ float ReliabilityDp::ForwardPass(const float* costs, int length, int num_d, floa
       continue;
     }
     float* s = row(p);
-    const float* s_prev = prev_is_gcp ? nullptr : row(p - 1);
+    // No row before the first pixel (forming its address would be undefined behaviour).
+    const float* s_prev = prev_is_gcp || p == 0 ? nullptr : row(p - 1);
     const auto relax = [&](const float* pixel_costs) {
       if (p == 0) {
         std::copy(pixel_costs, pixel_costs + num_d, s);
