@@ -26,6 +26,7 @@ rayset_library(capture
     deinterlace_test.cc
     field_steps_test.cc
     rig_test.cc
+    rig_files_test.cc
     rectified_view_test.cc
     rotations_from_matches_test.cc
     synchronisation_test.cc
@@ -34,3 +35,9 @@ rayset_library(capture
   TEST_DEPS
     rayset_scene
 )
+# frame_reader.cc calls cv::VideoCapture through its virtual members without linking videoio
+# (core/io/opencv_media.h), so the typeinfo UBSan's vptr check refers to is not linked: that
+# one check is left out of this file.
+if(RAYSET_SANITIZE MATCHES "undefined")
+  set_source_files_properties(frame_reader.cc PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()

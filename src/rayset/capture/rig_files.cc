@@ -9,6 +9,7 @@
 
 #include "rayset/core/error.h"
 #include "rayset/core/io/atomic_file.h"
+#include "rayset/core/limits.h"
 
 namespace rayset::capture {
 namespace {
@@ -50,6 +51,15 @@ double Number(const json& node, const char* key, const std::string& path) {
   CheckInput(node.contains(key) && node[key].is_number() && std::isfinite(node[key].get<double>()),
              "{}: grid {}: '{}' must be a finite number", path, node["grid"].dump(), key);
   return node[key].get<double>();
+}
+
+// An image side, checked before it is converted to int.
+int Side(const json& node, const char* key, const std::string& path) {
+  const double side = Number(node, key, path);
+  CheckInput(side >= 1 && side <= kMaxImageSide && side == std::floor(side),
+             "{}: grid {}: '{}' must be a whole number of pixels in [1, {}]", path,
+             node["grid"].dump(), key, kMaxImageSide);
+  return int(side);
 }
 
 std::string Method(const std::string& path) {
@@ -95,8 +105,8 @@ RigCalibration ReadRigCalibration(const std::string& path, const Rig& rig) {
   RigCalibration calib;
   for (const json& node : ReadCameras(path, rig)) {
     Intrinsics k;
-    k.width = int(Number(node, "w", path));
-    k.height = int(Number(node, "h", path));
+    k.width = Side(node, "w", path);
+    k.height = Side(node, "h", path);
     k.fx = Number(node, "fl_x", path);
     k.fy = Number(node, "fl_y", path);
     k.cx = Number(node, "cx", path);
@@ -146,9 +156,10 @@ void WriteRigRectification(const std::string& path, const Rig& rig, const RigRec
 RigRectification ReadRigRectification(const std::string& path, const Rig& rig) {
   RigRectification rect;
   for (const json& node : ReadCameras(path, rig)) {
-    const json& m = node["rotation"];
-    CheckInput(m.is_array() && m.size() == 3, "{}: grid {}: 'rotation' must be a 3x3 matrix", path,
-               node["grid"].dump());
+    const auto found = node.find("rotation");
+    CheckInput(found != node.end() && found->is_array() && found->size() == 3,
+               "{}: grid {}: 'rotation' must be a 3x3 matrix", path, node["grid"].dump());
+    const json& m = *found;
     Eigen::Matrix3d r;
     for (int i = 0; i < 3; ++i) {
       CheckInput(m[i].is_array() && m[i].size() == 3,
