@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "rayset/core/error.h"
+#include "rayset/core/io/atomic_file.h"
 #include "rayset/core/io/image_io.h"
 #include "rayset/core/io/transforms.h"
 #include "rayset/core/io/video_io.h"
@@ -53,9 +53,7 @@ json MatrixJson(const Eigen::MatrixXd& m) {
 }
 
 void WriteJson(const std::string& path, const json& document) {
-  std::ofstream out(path);
-  out << document.dump(2) << "\n";
-  CheckInput(out.good(), "{}: cannot write", path);
+  WriteFileAtomically(path, document.dump(2) + "\n");
 }
 
 // rig_truth.json's description of the rig as a whole (the cameras and boards are added later).

@@ -7,6 +7,7 @@
 #include <iterator>
 
 #include "rayset/core/error.h"
+#include "rayset/core/io/atomic_file.h"
 
 namespace rayset {
 namespace {
@@ -50,9 +51,7 @@ void WriteWav(const std::string& path, const MonoAudio& audio) {
     const double clipped = std::fmax(-1.0, std::fmin(1.0, double(sample)));
     Put16(&bytes, std::uint16_t(std::int16_t(std::lround(clipped * 32767))));
   }
-  std::ofstream out(path, std::ios::binary);
-  out.write(bytes.data(), std::streamsize(bytes.size()));
-  CheckInput(out.good(), "{}: cannot write", path);
+  WriteFileAtomically(path, bytes);
 }
 
 MonoAudio ReadWav(const std::string& path) {

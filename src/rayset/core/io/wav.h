@@ -11,8 +11,8 @@ struct MonoAudio {
   std::vector<float> samples;
 };
 
-// RIFF WAVE, 16-bit PCM, one channel; samples outside [−1, 1] clip. Throws InputError when the
-// file cannot be written.
+// RIFF WAVE, 16-bit PCM, one channel; samples outside [−1, 1] clip. Written through a temporary
+// renamed over `path` (core/io/atomic_file.h). Throws InputError when the file cannot be written.
 void WriteWav(const std::string& path, const MonoAudio& audio);
 // Reads a 16-bit PCM WAVE file; with several channels, the first. Throws InputError naming the
 // file for a missing, truncated or foreign file.
