@@ -36,4 +36,14 @@ std::string WriteFuzzInput(const std::uint8_t* data, std::size_t size, const std
   return path;
 }
 
+Intrinsics SmallIntrinsics() {
+  Intrinsics intrinsics;
+  intrinsics.width = 64;
+  intrinsics.height = 48;
+  intrinsics.fx = intrinsics.fy = 50;
+  intrinsics.cx = 32;
+  intrinsics.cy = 24;
+  return intrinsics;
+}
+
 }  // namespace rayset::fuzz

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "rayset/core/camera.h"
 #include "rayset/core/error.h"
 
 namespace rayset::fuzz {
@@ -12,6 +13,9 @@ namespace rayset::fuzz {
 // process (created on first use, removed at exit) and the path returned. libFuzzer runs one input
 // at a time per process, so one file per target is enough.
 std::string WriteFuzzInput(const std::uint8_t* data, std::size_t size, const std::string& name);
+
+// 64 × 48 pixel intrinsics, for the readers that take defaults for what a file leaves out.
+Intrinsics SmallIntrinsics();
 
 // The body of every target: writes the input to `name` and calls read(path). Reading succeeds or
 // throws InputError (the CLI's exit 2 with a message); anything else escapes and is a finding, as

@@ -8,12 +8,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       rayset::ReadTransforms(path);
     } catch (const rayset::InputError&) {
     }
-    rayset::Intrinsics fallback;
-    fallback.width = 64;
-    fallback.height = 48;
-    fallback.fx = fallback.fy = 50;
-    fallback.cx = 32;
-    fallback.cy = 24;
+    const rayset::Intrinsics fallback = rayset::fuzz::SmallIntrinsics();
     rayset::ReadTransforms(path, &fallback);
   });
 }
