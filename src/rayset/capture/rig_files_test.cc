@@ -81,7 +81,8 @@ TEST(RigFiles, WrittenFilesReadBack) {
 }
 
 // Both were undefined behaviour: a side beyond int was converted before it was checked, and a
-// camera without 'rotation' was looked up in a const JSON object (a read past the object's end).
+// camera without 'rotation' was looked up in a const JSON object (a heap-use-after-free under
+// ASan, found by fuzz/rig_files_fuzzer.cc; its input is in the seed corpus, no_rotation.json).
 TEST(RigFiles, HugeSidesAndMissingRotationsAreNamed) {
   const Rig rig = TwoCameraRig();
   const std::string camera =
