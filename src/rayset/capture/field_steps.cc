@@ -42,7 +42,7 @@ FieldSteps ReadFieldSteps(const std::string& path) {
   json root;
   try {
     root = json::parse(file);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or a number beyond double ("1e999")
     throw InputError(fmt::format("{}: malformed JSON ({})", path, e.what()));
   }
   FieldSteps steps;

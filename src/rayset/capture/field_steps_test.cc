@@ -55,6 +55,9 @@ TEST(FieldSteps, MalformedFilesAreOneLineErrors) {
     return std::string("no error");
   };
   EXPECT_NE(error_of("{").find("malformed JSON"), std::string::npos);
+  // A number beyond double's range (found by fuzz/rig_fuzzer.cc in RIG.json) escaped as nlohmann's
+  // out_of_range.
+  EXPECT_NE(error_of(R"({"fps": 1e999})").find("malformed JSON"), std::string::npos);
   EXPECT_NE(error_of(R"({"fps": 0, "begin_s": 0, "steps": []})").find("fps 0 must be positive"),
             std::string::npos);
   EXPECT_NE(error_of(R"({"fps": 25, "begin_s": 0, "steps": []})").find("non-empty"),

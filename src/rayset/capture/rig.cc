@@ -126,7 +126,7 @@ Rig ReadRig(const std::string& path) {
   json root;
   try {
     root = json::parse(file);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or a number beyond double ("1e999")
     throw InputError(fmt::format("{}: malformed JSON ({})", path, e.what()));
   }
   CheckInput(root.is_object(), "{}: a rig file holds a JSON object", path);

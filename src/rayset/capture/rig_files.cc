@@ -25,7 +25,7 @@ std::vector<json> ReadCameras(const std::string& path, const Rig& rig) {
   json root;
   try {
     root = json::parse(file);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or a number beyond double ("1e999")
     throw InputError(fmt::format("{}: malformed JSON ({})", path, e.what()));
   }
   CheckInput(root.is_object() && root.contains("cameras") && root["cameras"].is_array(),

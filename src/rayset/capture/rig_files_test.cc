@@ -96,6 +96,12 @@ TEST(RigFiles, HugeSidesAndMissingRotationsAreNamed) {
             std::string::npos)
       << ErrorOf([&] { ReadRigCalibration(calib_path, rig); });
 
+  // A number beyond double's range escaped as nlohmann's out_of_range, not InputError.
+  const std::string overflow_path =
+      Write("overflow.json", R"({"cameras": [{"grid": [0, 1e999]}]})");
+  EXPECT_NE(ErrorOf([&] { ReadRigSync(overflow_path, rig); }).find("malformed JSON"),
+            std::string::npos);
+
   const std::string rect_path = Write("no_rotation.json", R"({"cameras": [{"grid": [0, 0]},
           {"grid": [1, 0], "rotation": [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}]})");
   EXPECT_NE(ErrorOf([&] {

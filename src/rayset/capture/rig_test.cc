@@ -69,6 +69,9 @@ TEST_F(RigTest, BadRigsGiveOneLineNamingTheProblem) {
                                           {"images": "cam/*.png", "grid": [1, 0]}])";
   const std::string good = std::string(R"({"fps": 30, "spacing": [0.1, 0.1], )") + kCalibration;
   EXPECT_NE(Error("{").find("malformed JSON"), std::string::npos);
+  // A number beyond double's range (found by fuzz/rig_fuzzer.cc) escaped as nlohmann's
+  // out_of_range, not InputError.
+  EXPECT_NE(Error(R"({"fps": 1e999})").find("malformed JSON"), std::string::npos);
   EXPECT_NE(Error(R"({"spacing": [0.1, 0.1]})").find("missing 'fps'"), std::string::npos);
   EXPECT_NE(Error(R"({"fps": -2, "spacing": [0.1, 0.1]})").find("'fps' is -2, it must be > 0"),
             std::string::npos);
