@@ -69,6 +69,7 @@ if(RAYSET_BUILD_BENCH)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(RaysetPrecompiledHeaders)
 include(RaysetLibrary)
 
 add_subdirectory(src/rayset)

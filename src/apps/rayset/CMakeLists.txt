@@ -33,6 +33,7 @@ target_link_libraries(rayset PRIVATE rayset_capture)
 target_link_libraries(rayset PRIVATE rayset_video)
 target_link_libraries(rayset PRIVATE rayset_occm)
 set_target_properties(rayset PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+rayset_precompiled_headers(rayset code)
 
 if(RAYSET_BUILD_TESTS)
   # Command-line tests run the built binary: one _test.cc per subcommand file.
@@ -57,6 +58,7 @@ if(RAYSET_BUILD_TESTS)
     ${PROJECT_SOURCE_DIR}/src/rayset/capture/testing.cc
   )
   target_include_directories(rayset_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  rayset_precompiled_headers(rayset_cli_test test)
   target_link_libraries(rayset_cli_test PRIVATE rayset_core opencv_videoio GTest::gtest_main
                                               rayset_warnings)
   target_sources(rayset_cli_test PRIVATE cli_util.cc)
