@@ -18,6 +18,12 @@ set(RAYSET_MARCH "native" CACHE STRING "Value of -march for Release builds (empt
 include(CheckCXXCompilerFlag)
 add_library(rayset_warnings INTERFACE)
 target_compile_options(rayset_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+# GCC 12 reports its own AVX-512 intrinsics, inlined from Eigen under -march=native, as "may be
+# used uninitialized" (about 220 false reports in a build); clang's -Wsometimes-uninitialized,
+# on in the sanitizer builds, keeps checking our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(rayset_warnings INTERFACE -Wno-maybe-uninitialized)
+endif()
 if(RAYSET_MARCH)
   check_cxx_compiler_flag("-march=${RAYSET_MARCH}" RAYSET_HAS_MARCH)
   if(RAYSET_HAS_MARCH)
