@@ -86,10 +86,7 @@ struct FloatSums {
     for (std::size_t l = 0; l < count; ++l) out[i + l] = scaled[l];
   }
 };
-// (GCC 12 warns about the narrowing conversion below with AVX-512: a false positive inside its
-// own intrinsics' headers.)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
 struct CodeSums {
   std::uint16_t* out;
   float scale, codes_per_cost;
@@ -106,7 +103,6 @@ struct CodeSums {
     for (std::size_t l = 0; l < count; ++l) out[i + l] = codes[l];
   }
 };
-#pragma GCC diagnostic pop
 struct IntegerSums {
   std::uint16_t* out;
   using Cell = std::uint16_t;

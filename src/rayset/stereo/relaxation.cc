@@ -36,10 +36,6 @@ namespace {
 // The disparity space as step 3 has updated it, decoded to floats: where cell <p, j>'s partner
 // has a match k, the cell lies in its occlusion zone (j < k: the occlusion cost) or its
 // inhibition zone (j > k: forbidden).
-// (GCC 12 warns about the widening loads below with AVX-512: a false positive inside its own
-// intrinsics' headers.)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 struct CostUpdate {
   float cost_per_code, occlusion_cost;
 
@@ -128,7 +124,6 @@ std::array<BestTwoMatches, Pixels> UpdatedBestTwoMatches(const std::uint16_t* co
       },
       num_d, tolerance);
 }
-#pragma GCC diagnostic pop
 
 // Step 1 on one view's scanline: re-solves each range between neighbouring ground control points
 // (or the ends) that holds a changed pixel and a pixel that is not one; the others keep their
